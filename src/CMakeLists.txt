@@ -1,0 +1,2 @@
+add_executable(penner_parameterize penner_parameterize.cpp)
+target_link_libraries(penner_parameterize PRIVATE CGAL::Penner_parameterization Penner_parameterization_warnings)
