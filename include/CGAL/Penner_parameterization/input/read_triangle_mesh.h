@@ -1,0 +1,266 @@
+// Copyright (c) 2026 The CGAL Penner_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PENNER_PARAMETERIZATION_INPUT_READ_TRIANGLE_MESH_H
+#define CGAL_PENNER_PARAMETERIZATION_INPUT_READ_TRIANGLE_MESH_H
+
+#include <CGAL/Penner_parameterization/input/Input_error.h>
+#include <CGAL/Penner_parameterization/input/mesh_statistics.h>
+#include <CGAL/Penner_parameterization/internal/input/diagnose_text_mesh.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Kernel_traits.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Penner_parameterization {
+
+/// \ingroup PkgPennerParameterizationInput
+/// What `read_triangle_mesh()` did to the file's content besides reading it.
+struct Input_notices
+{
+  /// polygonal faces (more than three vertices) that were triangulated
+  std::size_t triangulated_polygons = 0;
+  /// vertices referenced by no face, dropped
+  std::size_t isolated_vertices_removed = 0;
+  /// faces whose orientation was flipped to make the surface consistently oriented
+  bool reoriented = false;
+  /// one human-readable line per notice
+  std::vector<std::string> messages;
+};
+
+namespace internal {
+
+inline std::string lower_extension(const std::string& path)
+{
+  const std::size_t dot = path.find_last_of('.');
+  const std::size_t slash = path.find_last_of("/\\");
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return std::string();
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+inline std::string edge_name(std::size_t a, std::size_t b)
+{
+  return "(" + std::to_string(std::min(a, b)) + ", " + std::to_string(std::max(a, b)) + ")";
+}
+
+// Checks that a triangle soup is an oriented 2-manifold (possibly with boundary) and fixes the
+// orientation when a consistent one exists. Throws Input_error naming the first offending element.
+template <class Point>
+void check_manifold_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t>>& triangles,
+                         Input_notices& notices)
+{
+  // Sorted (min, max, face, direction) records group the faces of each undirected edge.
+  struct Edge_use { std::size_t a, b, face; bool forward; };
+  std::vector<Edge_use> uses;
+  uses.reserve(3 * triangles.size());
+  for (std::size_t f = 0; f < triangles.size(); ++f)
+    for (int j = 0; j < 3; ++j) {
+      const std::size_t a = triangles[f][j], b = triangles[f][(j + 1) % 3];
+      uses.push_back({std::min(a, b), std::max(a, b), f, a < b});
+    }
+  std::sort(uses.begin(), uses.end(), [](const Edge_use& x, const Edge_use& y) {
+    return x.a != y.a ? x.a < y.a : (x.b != y.b ? x.b < y.b : x.face < y.face);
+  });
+  bool consistent = true;
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i;
+    while (j < uses.size() && uses[j].a == uses[i].a && uses[j].b == uses[i].b) ++j;
+    if (j - i > 2)
+      throw Input_error("non-manifold edge " + edge_name(uses[i].a, uses[i].b) + " shared by " +
+                        std::to_string(j - i) + " faces (first: face " + std::to_string(uses[i].face) + ")");
+    if (j - i == 2 && uses[i].forward == uses[i + 1].forward) consistent = false;
+    i = j;
+  }
+
+  // A vertex is manifold when its incident faces form a single fan, i.e. they are connected through
+  // the edges at the vertex. Valences are small, so a local union-find over the fan suffices.
+  std::vector<std::vector<std::size_t>> vertex_faces(points.size());
+  for (std::size_t f = 0; f < triangles.size(); ++f)
+    for (std::size_t v : triangles[f]) vertex_faces[v].push_back(f);
+  std::vector<std::size_t> parent;
+  for (std::size_t v = 0; v < points.size(); ++v) {
+    const std::vector<std::size_t>& faces = vertex_faces[v];
+    if (faces.size() < 2) continue;
+    parent.resize(faces.size());
+    for (std::size_t i = 0; i < faces.size(); ++i) parent[i] = i;
+    auto find = [&parent](std::size_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    auto shares_edge_at_v = [&](std::size_t f, std::size_t g) {
+      for (std::size_t w : triangles[f])
+        if (w != v && std::find(triangles[g].begin(), triangles[g].end(), w) != triangles[g].end()) return true;
+      return false;
+    };
+    std::size_t fans = faces.size();
+    for (std::size_t i = 0; i < faces.size(); ++i)
+      for (std::size_t k = i + 1; k < faces.size(); ++k)
+        if (shares_edge_at_v(faces[i], faces[k])) {
+          const std::size_t ri = find(i), rk = find(k);
+          if (ri != rk) { parent[ri] = rk; --fans; }
+        }
+    if (fans > 1)
+      throw Input_error("non-manifold vertex " + std::to_string(v) + " (its faces form " + std::to_string(fans) +
+                        " separate fans)");
+  }
+
+  if (!consistent) {
+    const std::size_t before = points.size();
+    const bool oriented = CGAL::Polygon_mesh_processing::orient_polygon_soup(points, triangles);
+    if (!oriented || points.size() != before)
+      throw Input_error("the surface is not orientable (no consistent face orientation exists)");
+    notices.reoriented = true;
+    notices.messages.push_back("some faces were reoriented to make the surface consistently oriented");
+  }
+}
+
+} // namespace internal
+
+/// \ingroup PkgPennerParameterizationInput
+/// reads a mesh file (OFF, OBJ, PLY or STL, through `CGAL::IO`) into `mesh` and validates it for the
+/// parameterization: finite coordinates, face indices in range, a 2-manifold oriented surface, no
+/// degenerate (zero-area, tested with exact predicates) face. Polygonal faces are triangulated and
+/// isolated vertices are dropped; both are reported in the returned notices. Several connected
+/// components and boundaries are accepted.
+///
+/// \throws Input_error with a one-line message naming the problem and the first offending element.
+/// On error `mesh` is left empty.
+template <class Point>
+Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Point>& mesh)
+{
+  using Kernel = typename CGAL::Kernel_traits<Point>::Kernel;
+  mesh.clear();
+  Input_notices notices;
+
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw Input_error("cannot open '" + path + "' (missing or unreadable file)");
+    if (probe.peek() == std::ifstream::traits_type::eof()) throw Input_error("'" + path + "' is empty");
+  }
+  const std::string ext = internal::lower_extension(path);
+  if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
+    throw Input_error("'" + path + "': unsupported file extension '" + ext + "' (expected .off, .obj, .ply or .stl)");
+
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  bool read_ok = false;
+  {
+    // CGAL's readers print their own diagnostics to std::cerr; keep them out of our one-line error.
+    std::ostringstream silenced;
+    std::streambuf* saved = std::cerr.rdbuf(silenced.rdbuf());
+    read_ok = CGAL::IO::read_polygon_soup(path, points, polygons);
+    std::cerr.rdbuf(saved);
+  }
+  if (!read_ok) {
+    std::string detail = "malformed or truncated file";
+    if (ext == "off") detail = internal::describe_off_problem(path);
+    if (ext == "obj") detail = internal::describe_obj_problem(path);
+    throw Input_error("cannot read '" + path + "': " + detail);
+  }
+
+  if (polygons.empty()) throw Input_error("'" + path + "' contains no faces");
+  for (std::size_t v = 0; v < points.size(); ++v)
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(CGAL::to_double(points[v][k])))
+        throw Input_error("vertex " + std::to_string(v) + " has a non-finite coordinate");
+  for (std::size_t f = 0; f < polygons.size(); ++f) {
+    if (polygons[f].size() < 3)
+      throw Input_error("face " + std::to_string(f) + " has fewer than 3 vertices");
+    for (std::size_t v : polygons[f])
+      if (v >= points.size())
+        throw Input_error("face " + std::to_string(f) + " uses vertex index " + std::to_string(v) +
+                          " out of range [0, " + std::to_string(points.size()) + ")");
+    std::vector<std::size_t> sorted = polygons[f];
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      throw Input_error("face " + std::to_string(f) + " is degenerate (it repeats a vertex)");
+  }
+
+  // Triangulate polygonal faces one by one, so that each triangle knows the face it came from.
+  std::vector<std::vector<std::size_t>> triangles;
+  std::vector<std::size_t> source_face;
+  triangles.reserve(polygons.size());
+  for (std::size_t f = 0; f < polygons.size(); ++f) {
+    const std::vector<std::size_t>& polygon = polygons[f];
+    if (polygon.size() == 3) {
+      triangles.push_back(polygon);
+      source_face.push_back(f);
+      continue;
+    }
+    std::vector<Point> polyline;
+    for (std::size_t v : polygon) polyline.push_back(points[v]);
+    std::vector<CGAL::Triple<int, int, int>> patch;
+    CGAL::Polygon_mesh_processing::triangulate_hole_polyline(polyline, std::back_inserter(patch));
+    if (patch.size() != polygon.size() - 2)
+      throw Input_error("face " + std::to_string(f) + " (a polygon with " + std::to_string(polygon.size()) +
+                        " vertices) could not be triangulated");
+    for (const auto& t : patch) {
+      triangles.push_back({polygon[t.first], polygon[t.second], polygon[t.third]});
+      source_face.push_back(f);
+    }
+    ++notices.triangulated_polygons;
+  }
+  if (notices.triangulated_polygons > 0)
+    notices.messages.push_back(std::to_string(notices.triangulated_polygons) +
+                               " polygonal faces were triangulated");
+
+  // Zero area means the three corners are collinear (or coincide); decided with exact predicates.
+  typename Kernel::Collinear_3 collinear = Kernel().collinear_3_object();
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    if (collinear(points[triangles[t][0]], points[triangles[t][1]], points[triangles[t][2]])) {
+      const std::size_t f = source_face[t];
+      throw Input_error("face " + std::to_string(f) + (polygons[f].size() > 3 ? " (after triangulation)" : "") +
+                        " is degenerate (zero area)");
+    }
+  }
+
+  internal::check_manifold_soup(points, triangles, notices);
+
+  // Drop isolated vertices, keeping the order of the others.
+  std::vector<std::size_t> new_index(points.size(), std::size_t(-1));
+  for (const auto& t : triangles)
+    for (std::size_t v : t) new_index[v] = 0;
+  std::vector<Point> used_points;
+  for (std::size_t v = 0; v < points.size(); ++v)
+    if (new_index[v] == 0) {
+      new_index[v] = used_points.size();
+      used_points.push_back(points[v]);
+    }
+  notices.isolated_vertices_removed = points.size() - used_points.size();
+  if (notices.isolated_vertices_removed > 0) {
+    for (auto& t : triangles)
+      for (std::size_t& v : t) v = new_index[v];
+    notices.messages.push_back(std::to_string(notices.isolated_vertices_removed) +
+                               " isolated vertices were dropped");
+  }
+
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(used_points, triangles, mesh);
+  if (mesh.number_of_faces() != triangles.size() || !CGAL::is_valid_polygon_mesh(mesh)) {
+    mesh.clear();
+    throw Input_error("'" + path + "' could not be turned into a valid halfedge mesh");
+  }
+  return notices;
+}
+
+} // namespace Penner_parameterization
+} // namespace CGAL
+
+#endif // CGAL_PENNER_PARAMETERIZATION_INPUT_READ_TRIANGLE_MESH_H

@@ -1,0 +1,206 @@
+// Input stage: every class of bad input gets an Input_error naming the problem; valid inputs with
+// polygons, isolated vertices, several components and boundaries are read and described.
+
+#include <CGAL/Penner_parameterization/input/mesh_statistics.h>
+#include <CGAL/Penner_parameterization/input/read_triangle_mesh.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace PP = CGAL::Penner_parameterization;
+using Mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
+
+namespace {
+
+std::string write_temp(const std::string& name, const std::string& content)
+{
+  const std::string path = ::testing::TempDir() + "penner_input_" + name;
+  std::ofstream out(path, std::ios::binary);
+  out << content;
+  return path;
+}
+
+// Expects read_triangle_mesh to throw an Input_error whose message contains `expected`.
+void expect_input_error(const std::string& path, const std::string& expected)
+{
+  Mesh mesh;
+  try {
+    PP::read_triangle_mesh(path, mesh);
+    FAIL() << "no error for " << path;
+  } catch (const PP::Input_error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(expected), std::string::npos) << "message: " << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "the message must be one line: " << message;
+    EXPECT_EQ(mesh.number_of_faces(), 0u);
+  }
+}
+
+const std::string tetrahedron_vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+const std::string tetrahedron_faces = "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+
+} // namespace
+
+TEST(Input, MissingFile) { expect_input_error(::testing::TempDir() + "no_such_mesh.off", "cannot open"); }
+
+TEST(Input, EmptyFile) { expect_input_error(write_temp("empty.off", ""), "is empty"); }
+
+TEST(Input, UnsupportedExtension) { expect_input_error(write_temp("mesh.xyz", "1 2 3\n"), "unsupported file extension"); }
+
+TEST(Input, TruncatedFile)
+{
+  expect_input_error(write_temp("truncated.off", "OFF\n4 4 0\n" + tetrahedron_vertices + "3 0 2 1\n3 0 1 3\n"),
+                     "truncated");
+}
+
+TEST(Input, NotANumber)
+{
+  expect_input_error(write_temp("nan.off", "OFF\n4 4 0\n0 0 0\n1 nan 0\n0 1 0\n0 0 1\n" + tetrahedron_faces),
+                     "vertex 1");
+}
+
+TEST(Input, InfiniteCoordinate)
+{
+  expect_input_error(write_temp("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 1e999 0\nf 1 2 3\n"), "non-finite");
+}
+
+TEST(Input, FaceIndexOutOfRange)
+{
+  expect_input_error(write_temp("index.off", "OFF\n4 4 0\n" + tetrahedron_vertices + "3 0 2 1\n3 0 1 3\n3 1 2 9\n3 0 3 2\n"),
+                     "out of range");
+  expect_input_error(write_temp("index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"), "out of range");
+}
+
+TEST(Input, NoFaces) { expect_input_error(write_temp("nofaces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), "no faces"); }
+
+TEST(Input, DegenerateFace)
+{
+  // The third face has collinear corners: zero area, decided exactly.
+  expect_input_error(write_temp("degenerate.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n3 0 0\n3 0 1 2\n3 1 3 4\n"),
+                     "face 1 is degenerate");
+  expect_input_error(write_temp("repeated.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1\n"), "repeats a vertex");
+}
+
+TEST(Input, NonManifoldEdge)
+{
+  // Three triangles share the edge (0, 1).
+  expect_input_error(write_temp("nm_edge.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n"),
+                     "non-manifold edge (0, 1)");
+}
+
+TEST(Input, NonManifoldVertex)
+{
+  // Two triangles touching only at vertex 0 (a bow tie).
+  expect_input_error(write_temp("nm_vertex.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n"),
+                     "non-manifold vertex 0");
+}
+
+TEST(Input, NonOrientable)
+{
+  // A Moebius strip: bottom vertices 0-2, top vertices 3-5, the last quad glued with a half twist.
+  const std::string off =
+    "OFF\n6 6 0\n"
+    "0 0 0\n1 0 0\n2 0 0.5\n0 1 0\n1 1 0.2\n2 1 0.8\n"
+    "3 0 1 4\n3 0 4 3\n3 1 2 5\n3 1 5 4\n3 2 3 0\n3 2 0 5\n";
+  expect_input_error(write_temp("moebius.off", off), "not orientable");
+}
+
+TEST(Input, InconsistentOrientationIsFixed)
+{
+  // The tetrahedron with one face listed the wrong way round.
+  Mesh mesh;
+  const PP::Input_notices notices =
+    PP::read_triangle_mesh(write_temp("flipped.off", "OFF\n4 4 0\n" + tetrahedron_vertices +
+                                                       "3 0 1 2\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"), mesh);
+  EXPECT_TRUE(notices.reoriented);
+  EXPECT_EQ(mesh.number_of_faces(), 4u);
+  EXPECT_TRUE(CGAL::is_closed(mesh));
+}
+
+TEST(Input, PolygonsAreTriangulatedAndIsolatedVerticesDropped)
+{
+  // A cube with quad faces plus one unused vertex.
+  const std::string off =
+    "OFF\n9 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n5 5 5\n"
+    "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+  Mesh mesh;
+  const PP::Input_notices notices = PP::read_triangle_mesh(write_temp("quads.off", off), mesh);
+  EXPECT_EQ(notices.triangulated_polygons, 6u);
+  EXPECT_EQ(notices.isolated_vertices_removed, 1u);
+  EXPECT_EQ(mesh.number_of_vertices(), 8u);
+  EXPECT_EQ(mesh.number_of_faces(), 12u);
+  EXPECT_TRUE(CGAL::is_triangle_mesh(mesh));
+  EXPECT_TRUE(CGAL::is_closed(mesh));
+}
+
+TEST(Input, ComponentsGenusAndBoundaries)
+{
+  // A closed tetrahedron, plus a separate open square made of two triangles.
+  const std::string off = "OFF\n8 6 0\n" + tetrahedron_vertices + "5 0 0\n6 0 0\n6 1 0\n5 1 0\n" + tetrahedron_faces +
+                          "3 4 5 6\n3 4 6 7\n";
+  Mesh mesh;
+  PP::read_triangle_mesh(write_temp("two_components.off", off), mesh);
+  const PP::Mesh_statistics stats = PP::compute_mesh_statistics(mesh);
+  ASSERT_EQ(stats.components.size(), 2u);
+  std::size_t closed = 0, open = 0;
+  for (const PP::Component_statistics& c : stats.components) {
+    EXPECT_EQ(c.genus, 0);
+    if (c.boundary_loops == 0) {
+      ++closed;
+      EXPECT_EQ(c.euler_characteristic, 2);
+    } else {
+      ++open;
+      EXPECT_EQ(c.boundary_loops, 1u);
+      EXPECT_EQ(c.euler_characteristic, 1);
+    }
+  }
+  EXPECT_EQ(closed, 1u);
+  EXPECT_EQ(open, 1u);
+  EXPECT_EQ(stats.boundary_edges, 4u);
+}
+
+TEST(Input, ReadsObjPlyAndStl)
+{
+  const std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                          "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n" +
+                          tetrahedron_vertices + tetrahedron_faces;
+  std::string stl = "solid t\n";
+  const double p[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const int f[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  for (const auto& t : f) {
+    stl += "facet normal 0 0 0\nouter loop\n";
+    for (int k : t)
+      stl += "vertex " + std::to_string(p[k][0]) + " " + std::to_string(p[k][1]) + " " + std::to_string(p[k][2]) + "\n";
+    stl += "endloop\nendfacet\n";
+  }
+  stl += "endsolid t\n";
+  for (const auto& file : {write_temp("t.obj", obj), write_temp("t.ply", ply), write_temp("t.stl", stl)}) {
+    Mesh mesh;
+    PP::read_triangle_mesh(file, mesh);
+    EXPECT_EQ(mesh.number_of_vertices(), 4u) << file;
+    EXPECT_EQ(mesh.number_of_faces(), 4u) << file;
+    EXPECT_TRUE(CGAL::is_closed(mesh)) << file;
+  }
+}
+
+TEST(Input, CgalDataMeshes)
+{
+  // Genus and boundary counts of a few of CGAL's data meshes (see shared/design/cgal_test_meshes.md).
+  struct Expected { const char* name; std::size_t faces; long genus; std::size_t boundary_loops; };
+  for (const Expected& e : {Expected{"meshes/fandisk.off", 12946, 0, 0}, Expected{"meshes/elephant.off", 5558, 3, 0},
+                            Expected{"meshes/joint.off", 446, 2, 0}, Expected{"meshes/mushroom.off", 4608, 0, 1}}) {
+    Mesh mesh;
+    PP::read_triangle_mesh(CGAL::data_file_path(e.name), mesh);
+    const PP::Mesh_statistics stats = PP::compute_mesh_statistics(mesh);
+    EXPECT_EQ(stats.faces, e.faces) << e.name;
+    ASSERT_EQ(stats.components.size(), 1u) << e.name;
+    EXPECT_EQ(stats.components[0].genus, e.genus) << e.name;
+    EXPECT_EQ(stats.components[0].boundary_loops, e.boundary_loops) << e.name;
+  }
+}
