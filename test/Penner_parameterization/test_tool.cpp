@@ -1,0 +1,121 @@
+// The command-line tool: bad input ends with exit status 2, a one-line message and no output file;
+// a good run writes the refined mesh and a report whose counts agree with each other.
+
+#include <CGAL/config.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Tool_run
+{
+  int status = -1;
+  std::string err;
+  std::string out;
+};
+
+// ctest runs the tests of this file in parallel processes: every path carries the test's name.
+std::string temp_path(const std::string& name)
+{
+  return ::testing::TempDir() + "penner_tool_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+         "_" + name;
+}
+
+std::string read_all(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+Tool_run run_tool(const std::string& arguments)
+{
+  const std::string out = temp_path("stdout.txt"), err = temp_path("stderr.txt");
+  const std::string command = std::string(CGAL_PENNER_TEST_TOOL) + " " + arguments + " >" + out + " 2>" + err;
+  const int raw = std::system(command.c_str());
+  Tool_run run;
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  run.out = read_all(out);
+  run.err = read_all(err);
+  return run;
+}
+
+std::string write_temp(const std::string& name, const std::string& content)
+{
+  const std::string path = temp_path(name);
+  std::ofstream(path, std::ios::binary) << content;
+  return path;
+}
+
+void expect_bad_input(const std::string& input, const std::string& expected)
+{
+  const std::string output = temp_path("must_not_exist.obj"), report = temp_path("failed_report.json");
+  std::remove(output.c_str());
+  std::remove(report.c_str());
+  const Tool_run run = run_tool("'" + input + "' -o '" + output + "' --report '" + report + "'");
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << "one line expected: " << run.err;
+  EXPECT_FALSE(exists(output)) << "a failed run left an output file";
+  // The report of a failed run is complete and says why.
+  const std::string json = read_all(report);
+  EXPECT_NE(json.find("\"status\": \"failed\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"error\""), std::string::npos) << json;
+}
+
+} // namespace
+
+TEST(Tool, Help)
+{
+  const Tool_run run = run_tool("--help");
+  EXPECT_EQ(run.status, 0);
+  for (const char* option : {"--output", "--features", "--feature-angle", "--report", "--quiet"})
+    EXPECT_NE(run.out.find(option), std::string::npos) << option;
+}
+
+TEST(Tool, UsageErrors)
+{
+  EXPECT_EQ(run_tool("--no-such-option").status, 1);
+  EXPECT_EQ(run_tool("--feature-angle abc").status, 1);
+  EXPECT_EQ(run_tool("-o").status, 1);
+}
+
+TEST(Tool, BadInputsExitWithStatus2)
+{
+  expect_bad_input(temp_path("missing.off"), "cannot open");
+  expect_bad_input(write_temp("empty.off", ""), "is empty");
+  expect_bad_input(write_temp("truncated.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n"), "truncated");
+  expect_bad_input(write_temp("nan.off", "OFF\n3 1 0\n0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n"), "non-finite");
+  expect_bad_input(write_temp("range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n"), "out of range");
+  expect_bad_input(write_temp("degenerate.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n"), "degenerate");
+  expect_bad_input(write_temp("nm_edge.off",
+                              "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n"),
+                   "non-manifold edge");
+  expect_bad_input(write_temp("nm_vertex.off",
+                              "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n"),
+                   "non-manifold vertex");
+}
+
+TEST(Tool, ReportsInputCounts)
+{
+  const std::string report = temp_path("joint.json");
+  std::remove(report.c_str());
+  const Tool_run run = run_tool("'" + CGAL::data_file_path("meshes/joint.off") + "' -q --report '" + report + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(run.out.empty()) << "-q must silence progress: " << run.out;
+  const std::string json = read_all(report);
+  EXPECT_NE(json.find("\"faces\": 446"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"genus\": [2]"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"total\""), std::string::npos) << json;
+}
