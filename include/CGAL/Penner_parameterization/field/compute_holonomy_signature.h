@@ -1,0 +1,178 @@
+// Copyright (c) 2026 The CGAL Penner_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PENNER_PARAMETERIZATION_FIELD_COMPUTE_HOLONOMY_SIGNATURE_H
+#define CGAL_PENNER_PARAMETERIZATION_FIELD_COMPUTE_HOLONOMY_SIGNATURE_H
+
+#include <CGAL/Penner_parameterization/field/compute_cross_field.h>
+
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Penner_parameterization {
+
+/// \ingroup PkgPennerParameterizationField
+/// One angle target of the holonomy signature: the total angle `quarter_turns · π/2` of either an
+/// interior vertex (a cone when it differs from 4) or a sector of a vertex on a feature or boundary
+/// curve (the corners between two consecutive feature or boundary edges).
+struct Angle_target
+{
+  /// the vertex (index in the mesh)
+  std::size_t vertex = 0;
+  /// for a sector, its first corner: the halfedge `h` with `target(h)` the vertex, `face(h)` inside the
+  /// sector and `edge(h)` a feature or boundary edge; the sector runs clockwise from `face(h)`.
+  /// For an interior vertex: an arbitrary incoming halfedge.
+  std::size_t first_halfedge = 0;
+  bool is_sector = false;
+  /// the sector is bounded by a single dangling feature edge on both sides
+  bool is_dangling_end = false;
+  /// target angle in units of π/2
+  int quarter_turns = 4;
+  /// Σ corner angles − Σ field rotations before rounding (radians); a multiple of π/2 up to round-off
+  double raw_angle = 0.;
+  /// Σ of the input metric's corner angles
+  double input_angle = 0.;
+};
+
+/// \ingroup PkgPennerParameterizationField
+/// The angle part of the holonomy signature read from a cross field (paper §3, §6, eq. 10-11).
+struct Holonomy_signature
+{
+  std::vector<Angle_target> targets;
+  /// per halfedge `h` with a face: the index in `targets` of the vertex or sector holding the corner
+  /// at `target(h)` in `face(h)`; -1 for border halfedges
+  std::vector<int> target_of_corner;
+  /// largest distance of a raw angle to its multiple of π/2, before rounding (radians)
+  double max_rounding_error = 0.;
+  /// human-readable record of every change the guards made to the field's period jumps
+  std::vector<std::string> corrections;
+  /// targets whose minimum angle could not be reached
+  std::size_t unresolved = 0;
+
+  /// the smallest allowed value of a target in quarter turns: π at interior vertices (no π/2 cones,
+  /// appendix B(3)), π/2 for sectors (no zero sector), π at the end of a dangling feature edge
+  static int minimum_quarter_turns(const Angle_target& t)
+  {
+    if (!t.is_sector || t.is_dangling_end) return 2;
+    return 1;
+  }
+};
+
+/// \ingroup PkgPennerParameterizationField
+/// reads cone and sector angles from `field`, then
+/// enforces the minimum angles of `Holonomy_signature::minimum_quarter_turns` by moving quarter turns
+/// across edges from the neighbouring target with the largest surplus, updating the period jumps and
+/// rotations of `field` accordingly so that the field and the signature stay consistent.
+///
+/// A target is Θ̂ = Σ α − Σ ω over its corners and the edges between them, with ω the field's rotation
+/// when crossing counter-clockwise around the vertex: parallel transport around a vertex turns by its
+/// curvature 2π − Σ α, so the metric in which the field is parallel has angle Σ α − Σ ω there. Θ̂ is
+/// a multiple of π/2 up to round-off (`max_rounding_error`) and is rounded to it.
+template <class Point, class EdgeIsFeatureMap>
+Holonomy_signature compute_holonomy_signature(const CGAL::Surface_mesh<Point>& mesh, EdgeIsFeatureMap is_feature,
+                                              Cross_field<Point>& field, int max_corrections = 100000)
+{
+  using Mesh = CGAL::Surface_mesh<Point>;
+  using Halfedge_index = typename Mesh::Halfedge_index;
+  Holonomy_signature signature;
+  signature.target_of_corner.assign(mesh.num_halfedges(), -1);
+  const double quarter = CGAL_PI / 2;
+  auto cut = [&](Halfedge_index h) { return internal::is_cut_edge(mesh, is_feature, mesh.edge(h)); };
+
+  for (auto v : mesh.vertices()) {
+    std::vector<Halfedge_index> incoming;
+    std::size_t cut_edges = 0;
+    for (Halfedge_index h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
+      incoming.push_back(h);
+      if (cut(h)) ++cut_edges;
+    }
+    if (cut_edges == 0) {
+      Angle_target t;
+      t.vertex = std::size_t(v);
+      t.first_halfedge = std::size_t(incoming.front());
+      for (Halfedge_index h : incoming) {
+        t.input_angle += field.corner_angle[std::size_t(h)];
+        t.raw_angle += field.corner_angle[std::size_t(h)] - field.rotation_across(mesh, h);
+        signature.target_of_corner[std::size_t(h)] = int(signature.targets.size());
+      }
+      signature.targets.push_back(t);
+      continue;
+    }
+    for (Halfedge_index h : incoming) {
+      if (!cut(h) || mesh.is_border(h)) continue;
+      Angle_target t;
+      t.vertex = std::size_t(v);
+      t.first_halfedge = std::size_t(h);
+      t.is_sector = true;
+      t.is_dangling_end = cut_edges == 1;
+      // Clockwise through the sector: from face(g) across edge(next(g)) into face(opp(next(g))).
+      for (Halfedge_index g = h;;) {
+        t.input_angle += field.corner_angle[std::size_t(g)];
+        t.raw_angle += field.corner_angle[std::size_t(g)];
+        signature.target_of_corner[std::size_t(g)] = int(signature.targets.size());
+        if (cut(mesh.next(g))) break;
+        const Halfedge_index crossing = mesh.opposite(mesh.next(g)); // counter-clockwise: face(crossing) -> face(g)
+        t.raw_angle -= field.rotation_across(mesh, crossing);
+        g = crossing;
+      }
+      signature.targets.push_back(t);
+    }
+  }
+  for (Angle_target& t : signature.targets) {
+    t.quarter_turns = int(std::lround(t.raw_angle / quarter));
+    signature.max_rounding_error = (std::max)(signature.max_rounding_error, std::abs(t.raw_angle - t.quarter_turns * quarter));
+  }
+
+  // Guards: a target below its minimum takes quarter turns from a neighbour across a non-cut edge.
+  // Changing the period jump of edge e by ±1 moves π/2 between the targets at its two ends.
+  auto surplus = [&](const Angle_target& t) { return t.quarter_turns - Holonomy_signature::minimum_quarter_turns(t); };
+  int corrections = 0;
+  for (std::size_t i = 0; i < signature.targets.size(); ++i) {
+    while (surplus(signature.targets[i]) < 0 && corrections < max_corrections) {
+      // Candidate edges: the non-cut edges at the target's corners; h_v has the target's vertex as target.
+      Halfedge_index best;
+      int best_surplus = 0;
+      for (Halfedge_index h : CGAL::halfedges_around_target(typename Mesh::Vertex_index(signature.targets[i].vertex), mesh)) {
+        if (cut(h) || signature.target_of_corner[std::size_t(h)] != int(i)) continue;
+        // The corner at source(h) in face(opp h) belongs to the target at the other end of edge(h).
+        const int neighbour = signature.target_of_corner[std::size_t(mesh.opposite(h))];
+        if (neighbour < 0 || neighbour == int(i)) continue;
+        const int s = surplus(signature.targets[neighbour]);
+        if (s > best_surplus) {
+          best_surplus = s;
+          best = h;
+        }
+      }
+      if (best == Halfedge_index()) break;
+      const Halfedge_index o = mesh.opposite(best);
+      const int neighbour = signature.target_of_corner[std::size_t(o)];
+      // Crossing edge(best) from face(best) to face(o) is counter-clockwise around target(best);
+      // lowering that rotation by π/2 raises this target (Θ̂ = Σα − Σω) and lowers the neighbour's.
+      const std::size_t e = std::size_t(mesh.edge(best));
+      const int sign = internal::is_canonical_halfedge(mesh, best) ? -1 : 1;
+      field.period_jump[e] += sign;
+      field.rotation[e] += sign * quarter;
+      signature.targets[i].quarter_turns += 1;
+      signature.targets[i].raw_angle += quarter;
+      signature.targets[neighbour].quarter_turns -= 1;
+      signature.targets[neighbour].raw_angle -= quarter;
+      signature.corrections.push_back("moved π/2 from vertex " + std::to_string(signature.targets[neighbour].vertex) +
+                                      " to vertex " + std::to_string(signature.targets[i].vertex) +
+                                      " across edge " + std::to_string(e));
+      ++corrections;
+    }
+  }
+  for (const Angle_target& t : signature.targets)
+    if (surplus(t) < 0) ++signature.unresolved;
+  return signature;
+}
+
+} // namespace Penner_parameterization
+} // namespace CGAL
+
+#endif // CGAL_PENNER_PARAMETERIZATION_FIELD_COMPUTE_HOLONOMY_SIGNATURE_H
