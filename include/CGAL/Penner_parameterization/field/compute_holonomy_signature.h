@@ -64,6 +64,33 @@ struct Holonomy_signature
 };
 
 /// \ingroup PkgPennerParameterizationField
+/// moves π/2 of target angle across the non-cut edge of `h`, from the target holding the corners at
+/// `source(h)` to the one holding the corners at `target(h)`, by changing the edge's period jump; the
+/// field and the signature stay consistent, and the change is recorded in `signature.corrections`.
+template <class Point>
+void move_quarter_turn(const CGAL::Surface_mesh<Point>& mesh, Cross_field<Point>& field, Holonomy_signature& signature,
+                       typename CGAL::Surface_mesh<Point>::Halfedge_index h)
+{
+  const double quarter = CGAL_PI / 2;
+  const int to = signature.target_of_corner[std::size_t(h)];
+  const int from = signature.target_of_corner[std::size_t(mesh.opposite(h))];
+  CGAL_precondition(to >= 0 && from >= 0 && to != from);
+  // Crossing edge(h) from face(h) to face(opp h) is counter-clockwise around target(h); lowering that
+  // rotation by π/2 raises the target there (Θ̂ = Σα − Σω) and lowers the one at the other end.
+  const std::size_t e = std::size_t(mesh.edge(h));
+  const int sign = internal::is_canonical_halfedge(mesh, h) ? -1 : 1;
+  field.period_jump[e] += sign;
+  field.rotation[e] += sign * quarter;
+  signature.targets[to].quarter_turns += 1;
+  signature.targets[to].raw_angle += quarter;
+  signature.targets[from].quarter_turns -= 1;
+  signature.targets[from].raw_angle -= quarter;
+  signature.corrections.push_back("moved pi/2 from vertex " + std::to_string(signature.targets[from].vertex) +
+                                  " to vertex " + std::to_string(signature.targets[to].vertex) + " across edge " +
+                                  std::to_string(e));
+}
+
+/// \ingroup PkgPennerParameterizationField
 /// reads cone and sector angles from `field`, then
 /// enforces the minimum angles of `Holonomy_signature::minimum_quarter_turns` by moving quarter turns
 /// across edges from the neighbouring target with the largest surplus, updating the period jumps and
@@ -149,21 +176,7 @@ Holonomy_signature compute_holonomy_signature(const CGAL::Surface_mesh<Point>& m
         }
       }
       if (best == Halfedge_index()) break;
-      const Halfedge_index o = mesh.opposite(best);
-      const int neighbour = signature.target_of_corner[std::size_t(o)];
-      // Crossing edge(best) from face(best) to face(o) is counter-clockwise around target(best);
-      // lowering that rotation by π/2 raises this target (Θ̂ = Σα − Σω) and lowers the neighbour's.
-      const std::size_t e = std::size_t(mesh.edge(best));
-      const int sign = internal::is_canonical_halfedge(mesh, best) ? -1 : 1;
-      field.period_jump[e] += sign;
-      field.rotation[e] += sign * quarter;
-      signature.targets[i].quarter_turns += 1;
-      signature.targets[i].raw_angle += quarter;
-      signature.targets[neighbour].quarter_turns -= 1;
-      signature.targets[neighbour].raw_angle -= quarter;
-      signature.corrections.push_back("moved π/2 from vertex " + std::to_string(signature.targets[neighbour].vertex) +
-                                      " to vertex " + std::to_string(signature.targets[i].vertex) +
-                                      " across edge " + std::to_string(e));
+      move_quarter_turn(mesh, field, signature, best);
       ++corrections;
     }
   }

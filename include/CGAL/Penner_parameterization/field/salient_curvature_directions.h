@@ -93,14 +93,16 @@ std::vector<Soft_direction> salient_curvature_directions(const CGAL::Surface_mes
 
   for (auto f : mesh.faces()) {
     const Halfedge_index reference = internal::face_reference_halfedge(mesh, is_feature, f);
-    // Average the vertex directions as a line field (doubled angles) in the face's frame.
+    // Average the vertex directions as crosses (angles times four) in the face's frame: the jet fit's
+    // normal orientation is arbitrary, so its "maximal" direction may be the minimal one of a
+    // neighbour, which is the same cross.
     const Halfedge_index r = reference;
     const Point& p0 = mesh.point(mesh.source(r));
     const Vector x = mesh.point(mesh.target(r)) - p0;
     const Vector normal = CGAL::cross_product(x, mesh.point(mesh.target(mesh.next(r))) - p0);
     const Vector y = CGAL::cross_product(normal, x);
     const double xl = std::sqrt(CGAL::to_double(x.squared_length())), yl = std::sqrt(CGAL::to_double(y.squared_length()));
-    std::complex<double> line(0., 0.);
+    std::complex<double> line(0., 0.); // sum of the vertex crosses
     double mean = 0., anisotropy = 0.;
     bool valid = true;
     for (Halfedge_index h : CGAL::halfedges_around_face(r, mesh)) {
@@ -108,14 +110,14 @@ std::vector<Soft_direction> salient_curvature_directions(const CGAL::Surface_mes
       if (!std::isfinite(k1[v])) { valid = false; break; }
       const Vector& d = max_direction[v];
       const double a = std::atan2(CGAL::to_double(d * y) / yl, CGAL::to_double(d * x) / xl);
-      line += std::polar(1., 2 * a);
+      line += std::polar(1., 4 * a);
       const double a1 = std::abs(k1[v]), a2 = std::abs(k2[v]);
       mean += (a1 + a2) / 6.;
       anisotropy += (std::max(a1, a2) > 0. ? std::abs(a1 - a2) / std::max(a1, a2) : 0.) / 3.;
     }
     // Vertices that disagree on the direction give a short average: not a salient direction.
     if (!valid || std::abs(line) < 1.5 || mean < min_mean || anisotropy < options.min_anisotropy) continue;
-    result.push_back({std::size_t(f), std::arg(line) / 2, options.weight});
+    result.push_back({std::size_t(f), std::arg(line) / 4, options.weight});
   }
   return result;
 }
