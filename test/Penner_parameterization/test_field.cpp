@@ -138,7 +138,8 @@ TEST(Field, AdjacentThreeFiveTorusPairIsRemoved)
   EXPECT_EQ(corrections.tori, 1u);
   EXPECT_EQ(corrections.cone_pairs_removed, 1u);
   EXPECT_TRUE(cone_histogram(signature).empty());
-  EXPECT_TRUE(std::all_of(field.period_jump.begin(), field.period_jump.end(), [](int p) { return p == p; }));
+  // The corrected field and signature agree: reading the signature again from the field gives it.
+  EXPECT_TRUE(cone_histogram(PP::compute_holonomy_signature(mesh, No_features(), field)).empty());
 }
 
 TEST(Field, DistantThreeFiveTorusPairGetsTwoMorePairs)
@@ -164,6 +165,7 @@ TEST(Field, DistantThreeFiveTorusPairGetsTwoMorePairs)
   EXPECT_EQ(corrections.cone_pairs_added, 1u);
   EXPECT_EQ(cone_histogram(signature), (std::map<int, int>{{3, 3}, {5, 3}}));
   EXPECT_NEAR(total_curvature(signature), 0., 1e-12);
+  EXPECT_EQ(cone_histogram(PP::compute_holonomy_signature(mesh, No_features(), field)), cone_histogram(signature));
 }
 
 TEST(Field, ConeFreeTorusIsReported)
@@ -195,4 +197,85 @@ TEST(Field, SalientCurvatureDirectionsOnAnisotropicSurface)
   }
   std::cout << soft.size() << " salient faces, worst deviation " << worst << " rad\n";
   EXPECT_LT(worst, 0.2);
+}
+
+#include <CGAL/Penner_parameterization/field/cross_field_file.h>
+#include <CGAL/Penner_parameterization/field/prescribed_cones.h>
+
+#include <fstream>
+#include <sstream>
+
+TEST(Field, WrittenAndReadFieldGivesTheSameSignature)
+{
+  const Mesh mesh = load("meshes/elephant.off");
+  PP::Cross_field<Mesh::Point> field = PP::compute_cross_field(mesh, No_features());
+  const PP::Holonomy_signature signature = PP::compute_holonomy_signature(mesh, No_features(), field);
+  std::stringstream file;
+  PP::write_cross_field(file, mesh, field);
+  PP::Cross_field<Mesh::Point> read = PP::read_cross_field(file, mesh, No_features());
+  EXPECT_EQ(read.period_jump, field.period_jump);
+  EXPECT_EQ(read.theta, field.theta);
+  const PP::Holonomy_signature again = PP::compute_holonomy_signature(mesh, No_features(), read);
+  ASSERT_EQ(again.targets.size(), signature.targets.size());
+  for (std::size_t i = 0; i < again.targets.size(); ++i)
+    EXPECT_EQ(again.targets[i].quarter_turns, signature.targets[i].quarter_turns) << i;
+  EXPECT_LT(again.max_rounding_error, 1e-9);
+}
+
+TEST(Field, FieldFileForAnotherMeshIsRejected)
+{
+  const Mesh elephant = load("meshes/elephant.off"), sphere = load("meshes/sphere.off");
+  std::stringstream file;
+  PP::write_cross_field(file, sphere, PP::compute_cross_field(sphere, No_features()));
+  EXPECT_THROW(PP::read_cross_field(file, elephant, No_features()), PP::Input_error);
+  std::stringstream garbage("not a field");
+  EXPECT_THROW(PP::read_cross_field(garbage, elephant, No_features()), PP::Input_error);
+}
+
+namespace {
+std::string write_cones(const std::string& name, const std::vector<double>& angles)
+{
+  const std::string path = ::testing::TempDir() + "penner_cones_" + name;
+  std::ofstream out(path);
+  out << "# target angles\n";
+  out.precision(17);
+  for (double a : angles) out << a << "\n";
+  return path;
+}
+} // namespace
+
+TEST(Field, PrescribedConesFollowGaussBonnet)
+{
+  const Mesh mesh = load("meshes/sphere.off"); // 162 vertices
+  std::vector<double> angles(mesh.number_of_vertices(), 2 * CGAL_PI);
+  for (int i = 0; i < 8; ++i) angles[std::size_t(i) * 20] = 3 * CGAL_PI / 2;
+  const std::vector<double> read = PP::read_cone_angles(write_cones("good.txt", angles), mesh.number_of_vertices());
+  const PP::Holonomy_signature signature = PP::prescribed_signature(mesh, read);
+  EXPECT_EQ(cone_histogram(signature), (std::map<int, int>{{3, 8}}));
+  EXPECT_NEAR(total_curvature(signature), 4 * CGAL_PI, 1e-12);
+
+  angles[1] = 3 * CGAL_PI / 2; // a ninth cone breaks Gauss–Bonnet
+  try {
+    PP::prescribed_signature(mesh, PP::read_cone_angles(write_cones("bad.txt", angles), mesh.number_of_vertices()));
+    FAIL() << "a Gauss-Bonnet violation was accepted";
+  } catch (const PP::Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("Gauss-Bonnet"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Field, BadConeFilesAreRejected)
+{
+  const std::size_t n = 4;
+  EXPECT_THROW(PP::read_cone_angles(write_cones("short.txt", {CGAL_PI, CGAL_PI}), n), PP::Input_error);
+  EXPECT_THROW(PP::read_cone_angles(write_cones("notquarter.txt", {1., CGAL_PI, CGAL_PI, CGAL_PI}), n), PP::Input_error);
+  EXPECT_THROW(PP::read_cone_angles(write_cones("zero.txt", {0., CGAL_PI, CGAL_PI, CGAL_PI}), n), PP::Input_error);
+  const std::string path = ::testing::TempDir() + "penner_cones_text.txt";
+  std::ofstream(path) << "3.14159265358979\nabc\n";
+  try {
+    PP::read_cone_angles(path, 2);
+    FAIL();
+  } catch (const PP::Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(PP::read_cone_angles(::testing::TempDir() + "no_such_cones.txt", n), PP::Input_error);
 }

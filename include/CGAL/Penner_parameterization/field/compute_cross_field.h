@@ -95,6 +95,40 @@ face_reference_halfedge(const CGAL::Surface_mesh<Point>& mesh, EdgeIsFeatureMap 
 } // namespace internal
 
 /// \ingroup PkgPennerParameterizationField
+/// sets up the frames of a cross field without solving for it: reference halfedges (a face's feature
+/// or boundary edge if it has one), constrained flags, corner angles and the Levi-Civita transport of
+/// frame angles across every interior edge; θ, period jumps and rotations are zero.
+template <class Point, class EdgeIsFeatureMap>
+Cross_field<Point> compute_field_frames(const CGAL::Surface_mesh<Point>& mesh, EdgeIsFeatureMap is_feature)
+{
+  using Halfedge_index = typename CGAL::Surface_mesh<Point>::Halfedge_index;
+  Cross_field<Point> field;
+  const std::size_t nf = mesh.num_faces(), ne = mesh.num_edges();
+  field.corner_angle = internal::corner_angles_at_target(mesh);
+  field.reference.assign(nf, Halfedge_index());
+  field.theta.assign(nf, 0.);
+  field.constrained.assign(nf, 0);
+  field.transport.assign(ne, 0.);
+  field.period_jump.assign(ne, 0);
+  field.rotation.assign(ne, 0.);
+  for (auto f : mesh.faces()) {
+    const Halfedge_index reference = internal::face_reference_halfedge(mesh, is_feature, f);
+    field.reference[std::size_t(f)] = reference;
+    field.constrained[std::size_t(f)] = internal::is_cut_edge(mesh, is_feature, mesh.edge(reference));
+  }
+  // Transport across each interior edge: the shared edge has angle a_f in f's frame (direction of h)
+  // and a_g + π in g's frame (opp h points the other way); a vector keeps its angle to the edge.
+  for (auto e : mesh.edges()) {
+    if (mesh.is_border(e)) continue;
+    const Halfedge_index h = mesh.halfedge(e), o = mesh.opposite(h);
+    const double a_f = internal::direction_in_face(mesh, field.corner_angle, field.reference[std::size_t(mesh.face(h))], h);
+    const double a_g = internal::direction_in_face(mesh, field.corner_angle, field.reference[std::size_t(mesh.face(o))], o) + CGAL_PI;
+    field.transport[std::size_t(e)] = internal::wrap_angle(a_g - a_f);
+  }
+  return field;
+}
+
+/// \ingroup PkgPennerParameterizationField
 /// computes a smooth cross field on `mesh` that is aligned with every feature edge and every
 /// boundary edge on the faces next to them (those faces take that edge as reference and θ = 0),
 /// and that softly follows `options.soft_directions` elsewhere.
@@ -115,24 +149,8 @@ Cross_field<Point> compute_cross_field(const CGAL::Surface_mesh<Point>& mesh, Ed
   using Halfedge_index = typename Mesh::Halfedge_index;
   using Complex = std::complex<double>;
 
-  Cross_field<Point> field;
+  Cross_field<Point> field = compute_field_frames(mesh, is_feature);
   const std::size_t nf = mesh.num_faces(), ne = mesh.num_edges();
-  field.corner_angle = internal::corner_angles_at_target(mesh);
-  field.reference.assign(nf, Halfedge_index());
-  field.theta.assign(nf, 0.);
-  field.constrained.assign(nf, 0);
-  field.transport.assign(ne, 0.);
-  field.period_jump.assign(ne, 0);
-  field.rotation.assign(ne, 0.);
-
-  for (auto f : mesh.faces()) {
-    const Halfedge_index reference = internal::face_reference_halfedge(mesh, is_feature, f);
-    field.reference[std::size_t(f)] = reference;
-    field.constrained[std::size_t(f)] = internal::is_cut_edge(mesh, is_feature, mesh.edge(reference));
-  }
-
-  // Transport across each interior edge: the shared edge has angle a_f in f's frame (direction of h)
-  // and a_g + π in g's frame (opp h points the other way); a vector keeps its angle to the edge.
   std::vector<double> weight(ne, 0.);
   auto area = [&](typename Mesh::Face_index f) {
     const Halfedge_index h = mesh.halfedge(f);
@@ -143,12 +161,9 @@ Cross_field<Point> compute_cross_field(const CGAL::Surface_mesh<Point>& mesh, Ed
   };
   for (auto e : mesh.edges()) {
     if (mesh.is_border(e)) continue;
-    const Halfedge_index h = mesh.halfedge(e), o = mesh.opposite(h);
-    const double a_f = internal::direction_in_face(mesh, field.corner_angle, field.reference[std::size_t(mesh.face(h))], h);
-    const double a_g = internal::direction_in_face(mesh, field.corner_angle, field.reference[std::size_t(mesh.face(o))], o) + CGAL_PI;
-    field.transport[std::size_t(e)] = internal::wrap_angle(a_g - a_f);
+    const Halfedge_index h = mesh.halfedge(e);
     const double length2 = CGAL::to_double(CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h))));
-    weight[std::size_t(e)] = length2 / (area(mesh.face(h)) + area(mesh.face(o)));
+    weight[std::size_t(e)] = length2 / (area(mesh.face(h)) + area(mesh.face(mesh.opposite(h))));
   }
 
   // Unknowns: free faces. Fixed faces have z = 1 (θ = 0 along their reference edge).
