@@ -663,6 +663,7 @@ private:
         set_type(hji, first_sheet);
         if (!reverse) pair_reflection(hji, hmj);
         else pair_reflection(hij, hki);
+        copy_from = Connectivity::edge(m_reflection[hij]);
         break;
       case 123314: // quad next to a t-triangle
         set_type(hij, first_sheet);
@@ -674,6 +675,7 @@ private:
         set_type(hji, second_sheet);
         if (!reverse) pair_reflection(hki, hij);
         else pair_reflection(hmj, hji);
+        copy_from = Connectivity::edge(m_reflection[hij]);
         break;
       case 111143: // sheet edge next to a quad
         set_type_and_reflection(hij, virtual_diagonal, hij);
@@ -710,6 +712,7 @@ private:
         // the mirror is read on the unflipped quad: prev(opp(hmj)) (resp. prev(opp(hki)))
         if (!reverse) pair_reflection(hji, m_connectivity.prev(hmj ^ 1));
         else pair_reflection(hij, m_connectivity.prev(hki ^ 1));
+        copy_from = Connectivity::edge(m_reflection[hij]);
         break;
       }
       case 314423: case 324413: // switch of a virtual diagonal: no relabelling
@@ -726,6 +729,10 @@ private:
       if (reverse)
         for (int s = 0; s < number_of_slots; ++s) slots[s] = 7 - slots[s];
     }
+    // A new edge whose mirror already exists (the sheet-one copy of a 1-1 flip, or the second edge of
+    // a pair re-paired by hand) takes the mirror's coordinate: equal in exact arithmetic, and copying
+    // makes lambda(R e) == lambda(e) hold bitwise, for Euclidean flips too.
+    if (copy_from == e) copy_from = -1;
     atomic_flip(hij, tag == 1, copy_from, kind, true, change_begin);
     ++stats.flips;
     for (int s = 0; s < number_of_slots; ++s) {
