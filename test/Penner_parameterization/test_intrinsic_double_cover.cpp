@@ -166,6 +166,17 @@ TEST(IntrinsicDoubleCover, SymmetricDelaunayOfRandomSymmetricMetrics)
       std::size_t sigma_vertices = 0;
       EXPECT_LE(sigma_half_sum_defect(t, sigma_vertices), 1e-12);
       EXPECT_GT(sigma_vertices, 0u);
+      // Gauss-Bonnet on every component of M^d
+      {
+        int nc = 0;
+        const std::vector<int> component = face_components(t, nc);
+        const std::vector<int> chi = euler_characteristics(t, component, nc);
+        const std::vector<double> sums = t.vertex_angle_sums();
+        std::vector<double> curvature(nc, 0.);
+        for (int v = 0; v < t.number_of_vertices(); ++v)
+          curvature[component[t.connectivity().face(t.connectivity().vertex_halfedge(v))]] += 2. * pi - sums[v];
+        for (int k = 0; k < nc; ++k) EXPECT_NEAR(curvature[k], 2. * pi * chi[k], 1e-8);
+      }
       for (int h = 0; h < t.number_of_halfedges(); ++h) {
         if (t.halfedge_type(h) == PP::crossing_symmetry) ++crossing;
         if (t.halfedge_type(h) == PP::virtual_diagonal) ++virtual_diagonals;

@@ -21,6 +21,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -76,13 +77,21 @@ int main(int argc, char** argv)
   const PP::Delaunay_result plain = t.make_delaunay();
   const double plain_seconds = seconds_since(start);
 
-  // the measured evaluation: reset to M0, flip to Del(M, lambda), accumulate D
-  start = Clock::now();
-  t.reset(x, true);
+  // the measured evaluation: reset to M0, flip to Del(M, lambda), accumulate D. A Newton loop runs
+  // it once per step on the same object, so buffers are reused: the first run also pays the page
+  // faults of fresh memory, the best of the repeats is the steady state.
   PP::Delaunay_options options;
   options.need_jacobian = true;
-  const PP::Delaunay_result r = t.make_delaunay(options);
-  const double delaunay_seconds = seconds_since(start);
+  PP::Delaunay_result r;
+  double first_delaunay_seconds = 0., delaunay_seconds = 1e300;
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    start = Clock::now();
+    t.reset(x, true);
+    r = t.make_delaunay(options);
+    const double s = seconds_since(start);
+    if (repeat == 0) first_delaunay_seconds = s;
+    delaunay_seconds = std::min(delaunay_seconds, s);
+  }
   if (!r.success) {
     std::fprintf(stderr, "Delaunay flips failed\n");
     return EXIT_FAILURE;
@@ -132,14 +141,14 @@ int main(int argc, char** argv)
   std::printf("{\"benchmark\":\"intrinsic_delaunay\",\"mesh\":\"%s\",\"vertices\":%d,\"faces\":%d,\"edges\":%d,"
               "\"perturbation\":%g,\"seed\":%u,\"construction_seconds\":%.6f,\"construction_flips\":%zu,"
               "\"flips\":%zu,\"delaunay_tests\":%zu,\"delaunay_with_jacobian_seconds\":%.6f,"
-              "\"flips_per_second\":%.0f,\"delaunay_without_jacobian_seconds\":%.6f,"
+              "\"flips_per_second\":%.0f,\"first_delaunay_with_jacobian_seconds\":%.6f,\"delaunay_without_jacobian_seconds\":%.6f,"
               "\"flips_per_second_without_jacobian\":%.0f,\"flip_jacobian_nonzeros\":%zu,"
               "\"angle_jacobian_seconds\":%.6f,\"angle_jacobian_nonzeros\":%ld,\"factorization\":\"%s\","
               "\"factorization_matrix_size\":%d,\"factorization_seconds\":%.6f,"
               "\"ratio_delaunay_over_factorization\":%.4f,\"peak_rss_mb\":%.1f}\n",
               name.c_str(), nv, t.number_of_faces(), t.number_of_edges(), amplitude, seed, construction_seconds,
               t.construction_flips(), r.flips, r.delaunay_tests, delaunay_seconds,
-              static_cast<double>(r.flips) / delaunay_seconds, plain_seconds,
+              static_cast<double>(r.flips) / delaunay_seconds, first_delaunay_seconds, plain_seconds,
               static_cast<double>(plain.flips) / plain_seconds, jacobian_nonzeros, angle_jacobian_seconds,
               static_cast<long>(angle_jacobian.nonZeros()), solver_name, nv, factorization_seconds,
               delaunay_seconds / factorization_seconds, peak_rss_megabytes());
