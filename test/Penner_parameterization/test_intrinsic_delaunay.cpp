@@ -178,3 +178,21 @@ TEST(IntrinsicDelaunay, RecordedSequenceReplaysOnTheSameCoordinates)
   for (int e = 0; e < t.number_of_edges(); ++e) EXPECT_EQ(t.lambda(e), u.lambda(e));
   for (int h = 0; h < t.number_of_halfedges(); ++h) EXPECT_EQ(t.connectivity().next(h), u.connectivity().next(h));
 }
+
+TEST(IntrinsicDelaunay, FlipObserverSeesEveryFlipBeforeIt)
+{
+  const Mesh tm = load_mesh("sphere.off");
+  Triangulation t(tm);
+  t.reset(perturbed(t, 1.0, 2));
+  std::size_t calls = 0;
+  bool before_flip = true;
+  t.set_flip_observer([&](int h, bool clockwise) {
+    ++calls;
+    // called before the flip is applied and recorded
+    before_flip = before_flip && !clockwise && t.flip_sequence().flips.size() + 1 == calls && h >= 0;
+  });
+  const PP::Delaunay_result r = t.make_delaunay();
+  EXPECT_EQ(calls, r.flips);
+  EXPECT_TRUE(before_flip);
+  t.set_flip_observer(nullptr);
+}

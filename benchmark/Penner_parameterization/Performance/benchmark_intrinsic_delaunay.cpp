@@ -98,9 +98,16 @@ int main(int argc, char** argv)
   }
   const std::size_t jacobian_nonzeros = t.flip_jacobian_rows().number_of_nonzeros();
 
-  start = Clock::now();
-  const Eigen::SparseMatrix<double> angle_jacobian = t.corner_angle_jacobian();
-  const double angle_jacobian_seconds = seconds_since(start);
+  // d alpha / d lambda0 = (d alpha / d lambda~) D, refilled in place as in a Newton loop
+  Eigen::SparseMatrix<double, Eigen::RowMajor> angle_jacobian;
+  double first_angle_jacobian_seconds = 0., angle_jacobian_seconds = 1e300;
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    start = Clock::now();
+    t.corner_angle_jacobian(angle_jacobian);
+    const double s = seconds_since(start);
+    if (repeat == 0) first_angle_jacobian_seconds = s;
+    angle_jacobian_seconds = std::min(angle_jacobian_seconds, s);
+  }
 
   // cotangent Laplacian of the Delaunay metric (non-negative weights), plus a small diagonal shift
   std::vector<double> angle, cot;
@@ -143,13 +150,13 @@ int main(int argc, char** argv)
               "\"flips\":%zu,\"delaunay_tests\":%zu,\"delaunay_with_jacobian_seconds\":%.6f,"
               "\"flips_per_second\":%.0f,\"first_delaunay_with_jacobian_seconds\":%.6f,\"delaunay_without_jacobian_seconds\":%.6f,"
               "\"flips_per_second_without_jacobian\":%.0f,\"flip_jacobian_nonzeros\":%zu,"
-              "\"angle_jacobian_seconds\":%.6f,\"angle_jacobian_nonzeros\":%ld,\"factorization\":\"%s\","
+              "\"angle_jacobian_seconds\":%.6f,\"first_angle_jacobian_seconds\":%.6f,\"angle_jacobian_nonzeros\":%ld,\"factorization\":\"%s\","
               "\"factorization_matrix_size\":%d,\"factorization_seconds\":%.6f,"
               "\"ratio_delaunay_over_factorization\":%.4f,\"peak_rss_mb\":%.1f}\n",
               name.c_str(), nv, t.number_of_faces(), t.number_of_edges(), amplitude, seed, construction_seconds,
               t.construction_flips(), r.flips, r.delaunay_tests, delaunay_seconds,
               static_cast<double>(r.flips) / delaunay_seconds, first_delaunay_seconds, plain_seconds,
-              static_cast<double>(plain.flips) / plain_seconds, jacobian_nonzeros, angle_jacobian_seconds,
+              static_cast<double>(plain.flips) / plain_seconds, jacobian_nonzeros, angle_jacobian_seconds, first_angle_jacobian_seconds,
               static_cast<long>(angle_jacobian.nonZeros()), solver_name, nv, factorization_seconds,
               delaunay_seconds / factorization_seconds, peak_rss_megabytes());
   return EXIT_SUCCESS;

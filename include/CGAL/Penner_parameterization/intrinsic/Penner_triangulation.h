@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -263,6 +264,12 @@ public:
   /// the flips done since the last `reset()`
   const Flip_sequence& flip_sequence() const { return m_sequence; }
 
+  /// called before every atomic flip (Delaunay, replay, undo) with the flipped halfedge and the
+  /// direction, on the unflipped connectivity: the hook for data that must follow the flips, such as
+  /// dual loops, which are updated before the mesh flip with stable halfedge ids (notes 4).
+  using Flip_observer = std::function<void(Index halfedge, bool clockwise)>;
+  void set_flip_observer(Flip_observer observer) { m_observer = std::move(observer); }
+
   /// undoes the recorded flips in reverse order with Ptolemy flips, restoring types and reflection;
   /// the sequence is emptied. (With Euclidean flips recorded, this yields the Penner coordinates of
   /// the Euclidean metric, notes 2.1.)
@@ -405,12 +412,15 @@ public:
 
   /// d alpha / d lambda0 = (d alpha / d lambda~) D, number_of_halfedges() x number_of_coordinates(),
   /// chained through the flip Jacobian row by row (never densified). Needs the Jacobian tracked.
-  Eigen::SparseMatrix<double> corner_angle_jacobian() const
+  /// This overload fills a row-major matrix in place, reusing its storage from one Newton step to the
+  /// next.
+  void corner_angle_jacobian(Eigen::SparseMatrix<double, Eigen::RowMajor>& m) const
   {
     const internal::Sparse_row_matrix& d = flip_jacobian_rows();
-    std::vector<double> angle, cot;
+    std::vector<double>& angle = m_angle_scratch;
+    std::vector<double>& cot = m_cotangent_scratch;
     corner_angles(angle, &cot);
-    Eigen::SparseMatrix<double, Eigen::RowMajor> m(number_of_halfedges(), m_number_of_coordinates);
+    m.resize(number_of_halfedges(), m_number_of_coordinates);
     m.reserve(static_cast<Eigen::Index>(3 * d.number_of_nonzeros() + 3 * number_of_halfedges()));
     // the scatter accumulator lives in the row matrix; it is scratch space, not state
     internal::Sparse_row_matrix& scratch = const_cast<internal::Sparse_row_matrix&>(d);
@@ -427,6 +437,13 @@ public:
       }
     }
     m.finalize();
+  }
+
+  /// d alpha / d lambda0 as a column-major matrix (see the row-major overload)
+  Eigen::SparseMatrix<double> corner_angle_jacobian() const
+  {
+    Eigen::SparseMatrix<double, Eigen::RowMajor> m;
+    corner_angle_jacobian(m);
     return Eigen::SparseMatrix<double>(m);
   }
 
@@ -560,6 +577,7 @@ private:
         m_jacobian.set_linear_combination(e, source, weight, 5);
       }
     }
+    if (m_observer) m_observer(h, clockwise);
     if (clockwise) m_connectivity.flip_cw(h);
     else m_connectivity.flip_ccw(h);
     m_lambda[e] = new_lambda;
@@ -852,6 +870,9 @@ private:
   std::size_t m_queue_head = 0, m_queue_tail = 0;
   Delaunay_result m_construction_result;
   std::size_t m_construction_flips = 0;
+  // scratch of the const Jacobian assembly (not thread safe, like the accumulator of m_jacobian)
+  mutable std::vector<double> m_angle_scratch, m_cotangent_scratch;
+  Flip_observer m_observer;
 };
 
 } // namespace Penner_parameterization
