@@ -269,3 +269,65 @@ TEST(IntrinsicDoubleCover, RestrictionToTheSourceMesh)
   t.reset(x);
   for (int e = 0; e < t.number_of_edges(); ++e) EXPECT_EQ(t.lambda(e), per_source_edge[t.source_edge(e)]);
 }
+
+TEST(IntrinsicDoubleCover, FlipOrderDoesNotChangeTheSymmetricDelaunayMetric)
+{
+  const Mesh tm = load_mesh("mushroom.off");
+  Triangulation a(tm), b(tm);
+  const Eigen::VectorXd x = perturbed(a, 1.5, 8);
+  a.reset(x);
+  b.reset(x);
+  PP::Delaunay_options ob;
+  ob.shuffle_seed = 99;
+  ASSERT_TRUE(a.make_delaunay().success);
+  ASSERT_TRUE(b.make_delaunay(ob).success);
+  std::vector<double> la = a.lambdas(), lb = b.lambdas();
+  std::sort(la.begin(), la.end());
+  std::sort(lb.begin(), lb.end());
+  double err = 0.;
+  for (std::size_t i = 0; i < la.size(); ++i) err = std::max(err, std::abs(la[i] - lb[i]));
+  EXPECT_LE(err, 1e-10);
+  const std::vector<double> sa = a.vertex_angle_sums(), sb = b.vertex_angle_sums();
+  for (std::size_t v = 0; v < sa.size(); ++v) EXPECT_NEAR(sa[v], sb[v], 1e-10);
+}
+
+TEST(IntrinsicDoubleCover, FlippingASymmetryLineEdgeCreatesACrossingEdge)
+{
+  const Mesh tm = load_mesh("nefertiti.off");
+  Triangulation t(tm);
+  int sigma = -1;
+  for (int e = 0; e < t.number_of_edges() && sigma < 0; ++e)
+    if (t.is_symmetry_line_edge(e)) sigma = e;
+  ASSERT_GE(sigma, 0);
+  const std::vector<double> before = t.lambdas();
+  ASSERT_TRUE(t.flip_symmetric(sigma));
+  EXPECT_EQ(t.check_reflection_structure(), "");
+  EXPECT_EQ(t.halfedge_type(2 * sigma), PP::crossing_symmetry);
+  EXPECT_EQ(t.reflection(2 * sigma), 2 * sigma);
+  // the crossing edge joins a vertex to its mirror
+  const auto& c = t.connectivity();
+  EXPECT_EQ(c.target(2 * sigma), t.vertex_reflection(c.source(2 * sigma)));
+  // flipping it back makes it a Sigma edge again
+  ASSERT_TRUE(t.flip_symmetric(sigma));
+  EXPECT_EQ(t.check_reflection_structure(), "");
+  EXPECT_TRUE(t.is_symmetry_line_edge(sigma));
+  EXPECT_NEAR(t.lambda(sigma), before[sigma], 1e-12);
+  // a sheet-one edge is flipped together with its mirror
+  int interior = -1;
+  for (int e = 0; e < t.number_of_edges() && interior < 0; ++e)
+    if (t.halfedge_type(2 * e) == PP::first_sheet && t.halfedge_type(2 * e + 1) == PP::first_sheet) {
+      const int a = c.target(2 * e), b = c.source(2 * e);
+      if (!t.is_symmetry_line_vertex(a) && !t.is_symmetry_line_vertex(b) &&
+          !t.is_symmetry_line_vertex(c.target(c.next(2 * e))) && !t.is_symmetry_line_vertex(c.target(c.next(2 * e + 1))))
+        interior = e;
+    }
+  ASSERT_GE(interior, 0);
+  const std::size_t flips_before = t.flip_sequence().flips.size();
+  ASSERT_TRUE(t.flip_symmetric(interior));
+  EXPECT_EQ(t.flip_sequence().flips.size(), flips_before + 2);
+  EXPECT_EQ(t.check_reflection_structure(), "");
+  EXPECT_EQ(t.lambda(interior), t.lambda(t.reflection(2 * interior) / 2));
+  t.undo_flips();
+  for (int e = 0; e < t.number_of_edges(); ++e) EXPECT_NEAR(t.lambda(e), before[e], 1e-12);
+  EXPECT_EQ(t.check_reflection_structure(), "");
+}
