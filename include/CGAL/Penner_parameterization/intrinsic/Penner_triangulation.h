@@ -30,8 +30,8 @@ namespace CGAL {
 namespace Penner_parameterization {
 
 /// \ingroup PkgPennerParameterizationIntrinsic
-/// Types of the halfedges of a symmetric double cover (algorithm notes 1.2). A closed input uses
-/// `closed` everywhere.
+/// Types of the halfedges of a symmetric double cover (algorithm notes 1.2), as returned by
+/// `Penner_triangulation::halfedge_type()`. A closed input uses `closed_halfedge` everywhere.
 enum Halfedge_type : char {
   closed_halfedge = 0,     ///< closed mesh, no reflection
   first_sheet = 1,         ///< in the first copy M^c; R maps it to a `second_sheet` halfedge
@@ -249,7 +249,8 @@ public:
   /// counter-clockwise Ptolemy flip of the edge of `h` (closed meshes; use `flip_symmetric` on a
   /// double cover). Returns false, and changes nothing, when both sides are the same face.
   bool flip_ccw(Index h) { return atomic_flip(h, false, -1, Flip_kind::ptolemy, true); }
-  /// clockwise Ptolemy flip, the inverse of `flip_ccw(h)`
+  /// clockwise Ptolemy flip, the inverse of `flip_ccw(h)`; one Ptolemy update (a cw flip creates the
+  /// same diagonal as a ccw flip, and eq. (8) is an involution), three ccw connectivity flips
   bool flip_cw(Index h) { return atomic_flip(h, true, -1, Flip_kind::ptolemy, true); }
 
   /// symmetric Ptolemy flip of edge `e` of a double cover: `e`, its mirror and the follow-up flips of
