@@ -1,0 +1,125 @@
+// Copyright (c) 2026 The CGAL Penner_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PENNER_PARAMETERIZATION_FEATURES_COMPUTE_FEATURE_STRUCTURE_H
+#define CGAL_PENNER_PARAMETERIZATION_FEATURES_COMPUTE_FEATURE_STRUCTURE_H
+
+#include <CGAL/Penner_parameterization/features/compute_hard_feature_forest.h>
+#include <CGAL/Penner_parameterization/features/detect_features.h>
+#include <CGAL/Penner_parameterization/features/feature_property_maps.h>
+#include <CGAL/Penner_parameterization/features/mark_sector_starts.h>
+#include <CGAL/Penner_parameterization/features/read_feature_edges.h>
+#include <CGAL/Penner_parameterization/features/refine_feature_mesh.h>
+#include <CGAL/Penner_parameterization/input/Input_error.h>
+#include <CGAL/Penner_parameterization/internal/features/feature_graph.h>
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/assertions.h>
+
+#include <cstddef>
+#include <string>
+
+namespace CGAL {
+namespace Penner_parameterization {
+
+/// \ingroup PkgPennerParameterizationFeatures
+/// Where the feature edges come from.
+enum class Feature_source
+{
+  automatic, ///< dihedral-angle detection and appendix-B clean-up (`detect_features()`)
+  none,      ///< no features: a plain seamless parameterization
+  file       ///< an edge list read by `read_feature_edges()`, taken as given
+};
+
+/// \ingroup PkgPennerParameterizationFeatures
+/// Options of `compute_feature_structure()`.
+struct Feature_options
+{
+  Feature_source source = Feature_source::automatic;
+  /// `automatic` only: an edge is sharp when the angle between its face normals exceeds this, in degrees
+  double angle_degrees = 60.;
+  /// `file` only: path of the feature-edge list
+  std::string feature_file{};
+};
+
+/// \ingroup PkgPennerParameterizationFeatures
+/// What `compute_feature_structure()` found and did. Edge counts are of the final, refined mesh
+/// unless stated otherwise.
+struct Feature_report
+{
+  std::size_t detected = 0;           ///< edges found by the detector or read from the file
+  std::size_t after_cleanup = 0;      ///< edges left after clean-up (equal to `detected` for a file)
+  std::size_t feature_edges = 0;      ///< feature edges after refinement (loop splits add edges)
+  std::size_t hard = 0;               ///< hard feature edges
+  std::size_t soft = 0;               ///< `feature_edges - hard`
+  std::size_t feature_components = 0; ///< connected components of the feature graph
+  std::size_t cut_components = 0;     ///< connected components of the feature-cut mesh
+  std::size_t sectors = 0;            ///< sectors of feature vertices (marked sector starts)
+  std::size_t refinement_vertices_added = 0; ///< all vertices added: the three counts below
+  std::size_t corner_faces_split = 0;        ///< faces with two or three feature edges split 1->3
+  std::size_t interior_faces_split = 0;      ///< faces split to give a cut component an interior vertex
+  std::size_t loop_edges_split = 0;          ///< feature edges split to give a cut boundary loop a hard edge
+};
+
+/// \ingroup PkgPennerParameterizationFeatures
+/// runs the features stage on `mesh`, in place:
+/// 1. dihedral defects into `edge_dihedral_defect_map(mesh)` (`compute_dihedral_defects()`);
+/// 2. feature edges into `get(CGAL::edge_is_feature, mesh)` from `options.source`;
+/// 3. refinement: at most one feature edge per face, an interior vertex per cut component
+///    (`refine_feature_mesh()`);
+/// 4. hard edges into `edge_is_hard_map(mesh)`: maximum spanning forest, and a hard edge on every cut
+///    boundary loop that holds features (`compute_hard_feature_forest()`);
+/// 5. sector starts into `halfedge_is_sector_start_map(mesh)` (`mark_sector_starts()`).
+/// The surface does not move; vertices are only added. Build the cut mesh afterwards with
+/// `build_feature_cut_mesh()`.
+/// \pre `mesh` is a valid triangle mesh without garbage.
+/// \throws Input_error for a bad angle, a missing or unreadable feature file, or a bad feature line;
+///         the mesh is then unchanged apart from the dihedral-defect property.
+template <typename P>
+Feature_report compute_feature_structure(CGAL::Surface_mesh<P>& mesh, const Feature_options& options)
+{
+  CGAL_precondition(!mesh.has_garbage());
+  const std::size_t vertices_before = mesh.number_of_vertices();
+  Feature_report report;
+
+  compute_dihedral_defects(mesh);
+  auto is_feature = edge_is_feature_map(mesh);
+  switch (options.source) {
+  case Feature_source::automatic: {
+    const Feature_detection_counts counts = detect_features(mesh, options.angle_degrees);
+    report.detected = counts.detected;
+    report.after_cleanup = counts.after_cleanup;
+    break;
+  }
+  case Feature_source::none:
+    for (SM_Edge_index e : mesh.edges()) put(is_feature, e, false);
+    break;
+  case Feature_source::file:
+    if (options.feature_file.empty()) throw Input_error("feature source is a file, but no feature file was given");
+    report.detected = report.after_cleanup = read_feature_edges(options.feature_file, mesh);
+    break;
+  }
+
+  const Feature_refinement_counts refinement = refine_feature_mesh(mesh);
+  report.corner_faces_split = refinement.corner_faces_split;
+  report.interior_faces_split = refinement.interior_faces_split;
+
+  const Hard_forest_counts forest = compute_hard_feature_forest(mesh);
+  report.loop_edges_split = forest.loop_splits;
+  report.hard = forest.hard_edges;
+
+  report.sectors = mark_sector_starts(mesh);
+
+  for (SM_Edge_index e : mesh.edges())
+    if (get(is_feature, e)) ++report.feature_edges;
+  report.soft = report.feature_edges - report.hard;
+  report.feature_components = internal::feature_graph_components(mesh, is_feature).number_of_components;
+  report.cut_components = internal::cut_face_components(mesh, is_feature).number_of_components;
+  report.refinement_vertices_added = mesh.number_of_vertices() - vertices_before;
+  return report;
+}
+
+} // namespace Penner_parameterization
+} // namespace CGAL
+
+#endif // CGAL_PENNER_PARAMETERIZATION_FEATURES_COMPUTE_FEATURE_STRUCTURE_H
