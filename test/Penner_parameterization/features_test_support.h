@@ -73,6 +73,23 @@ inline std::size_t count_features(Mesh& mesh)
   return n;
 }
 
+/// the report fields that describe the final mesh, counted from its property maps, for tests that run
+/// the stage's steps one by one.
+inline PP::Feature_report measure_feature_report(Mesh& mesh)
+{
+  PP::Feature_report report;
+  auto is_feature = PP::edge_is_feature_map(mesh);
+  for (Mesh::Edge_index e : mesh.edges()) {
+    report.feature_edges += get(is_feature, e) ? 1 : 0;
+    report.hard += get(PP::edge_is_hard_map(mesh), e) ? 1 : 0;
+  }
+  report.soft = report.feature_edges - report.hard;
+  report.feature_components = PP::internal::feature_graph_components(mesh, is_feature).number_of_components;
+  report.cut_components = PP::internal::cut_face_components(mesh, is_feature).number_of_components;
+  for (Mesh::Halfedge_index h : mesh.halfedges()) report.sectors += get(PP::halfedge_is_sector_start_map(mesh), h) ? 1 : 0;
+  return report;
+}
+
 /// Everything the later stages rely on after `compute_feature_structure()`, checked from scratch.
 inline void expect_feature_structure_invariants(Mesh& mesh, const PP::Feature_report& report)
 {
