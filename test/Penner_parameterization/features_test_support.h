@@ -159,6 +159,27 @@ inline void expect_feature_structure_invariants(Mesh& mesh, const PP::Feature_re
   }
   for (const PP::Cut_boundary_loop& loop : cut.boundary_loops) EXPECT_TRUE(loop.has_hard_edge || !loop.has_feature_edge);
 
+  // Walking clockwise from each sector start, as documented, covers every corner of every feature
+  // vertex exactly once and stops at a feature or boundary edge.
+  std::vector<int> corner_visits(mesh.number_of_halfedges(), 0);
+  for (Mesh::Halfedge_index h : mesh.halfedges()) {
+    if (!get(is_start, h)) continue;
+    EXPECT_FALSE(mesh.is_border(h));
+    EXPECT_TRUE(get(is_feature, mesh.edge(h)) || mesh.is_border(mesh.edge(h)));
+    Mesh::Halfedge_index c = h;
+    for (std::size_t steps = 0;; ++steps) {
+      ++corner_visits[c];
+      const Mesh::Edge_index side = mesh.edge(mesh.next(c));
+      if (get(is_feature, side) || mesh.is_border(side) || steps > mesh.number_of_halfedges()) break;
+      c = mesh.opposite(mesh.next(c));
+    }
+  }
+  for (Mesh::Halfedge_index h : mesh.halfedges()) {
+    if (mesh.is_border(h)) continue;
+    const bool at_feature_vertex = components.vertex_component[mesh.target(h)] != PP::internal::no_label;
+    EXPECT_EQ(corner_visits[h], at_feature_vertex ? 1 : 0) << "corner " << h;
+  }
+
   std::size_t sectors = 0, sector_vertices = 0;
   for (Mesh::Halfedge_index h : mesh.halfedges()) sectors += get(is_start, h) ? 1 : 0;
   for (Mesh::Vertex_index v : mesh.vertices()) sector_vertices += components.vertex_component[v] != PP::internal::no_label ? 1 : 0;

@@ -6,6 +6,7 @@
 #include <CGAL/Penner_parameterization/features/detect_features.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Simple_cartesian.h>
 
 #include <cmath>
 
@@ -83,6 +84,19 @@ TEST(FeaturesCube, CutMeshIsSixDisks)
     EXPECT_GE(loop.halfedges.size(), 4u);
   }
   (void)report;
+}
+
+TEST(FeaturesCube, WorksForAnotherPointType)
+{
+  using Other_point = CGAL::Simple_cartesian<double>::Point_3;
+  const Mesh input = load_data_mesh("meshes/cube.off");
+  CGAL::Surface_mesh<Other_point> mesh;
+  CGAL::copy_face_graph(input, mesh, CGAL::parameters::default_values(),
+                        CGAL::parameters::vertex_point_map(get(CGAL::vertex_point, mesh)));
+  const PP::Feature_report report = PP::compute_feature_structure(mesh, PP::Feature_options());
+  EXPECT_EQ(report.detected, 12u);
+  EXPECT_EQ(report.cut_components, 6u);
+  EXPECT_EQ(PP::build_feature_cut_mesh(mesh).number_of_components, 6u);
 }
 
 } // namespace
