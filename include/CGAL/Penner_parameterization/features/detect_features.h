@@ -53,11 +53,8 @@ std::size_t clean_up_features(CGAL::Surface_mesh<P>& mesh, std::size_t max_small
 {
   auto is_feature = edge_is_feature_map(mesh);
   std::vector<SM_Face_index> fully_tagged;
-  for (SM_Face_index f : mesh.faces()) {
-    bool all = true;
-    for (SM_Halfedge_index h : halfedges_around_face(mesh.halfedge(f), mesh)) all = all && get(is_feature, mesh.edge(h));
-    if (all) fully_tagged.push_back(f);
-  }
+  for (SM_Face_index f : mesh.faces())
+    if (internal::number_of_feature_edges(mesh, is_feature, f) == 3) fully_tagged.push_back(f);
   for (SM_Face_index f : fully_tagged)
     for (SM_Halfedge_index h : halfedges_around_face(mesh.halfedge(f), mesh)) put(is_feature, mesh.edge(h), false);
 
@@ -76,7 +73,8 @@ std::size_t clean_up_features(CGAL::Surface_mesh<P>& mesh, std::size_t max_small
 
 /// \ingroup PkgPennerParameterizationFeatures
 /// tags as features (in `get(CGAL::edge_is_feature, mesh)`, whose previous content is discarded) the
-/// edges whose dihedral angle defect, the angle between the two face normals, exceeds `angle_degrees`,
+/// edges whose dihedral angle defect, the angle between the two face normals, exceeds `angle_degrees`
+/// (CGAL's test counts an exact tie as sharp),
 /// using `CGAL::Polygon_mesh_processing::detect_sharp_edges`; boundary edges are never features. Then
 /// runs `clean_up_features()`.
 /// \throws Input_error if `angle_degrees` is not in (0, 180].

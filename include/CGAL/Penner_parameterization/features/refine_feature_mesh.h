@@ -43,11 +43,8 @@ Feature_refinement_counts refine_feature_mesh(CGAL::Surface_mesh<P>& mesh)
   auto is_feature = edge_is_feature_map(mesh);
 
   std::vector<SM_Face_index> corner_faces;
-  for (SM_Face_index f : mesh.faces()) {
-    int tagged = 0;
-    for (SM_Halfedge_index h : halfedges_around_face(mesh.halfedge(f), mesh)) tagged += get(is_feature, mesh.edge(h)) ? 1 : 0;
-    if (tagged >= 2) corner_faces.push_back(f);
-  }
+  for (SM_Face_index f : mesh.faces())
+    if (internal::number_of_feature_edges(mesh, is_feature, f) >= 2) corner_faces.push_back(f);
   for (SM_Face_index f : corner_faces) internal::split_face_at_centroid(mesh, f);
   counts.corner_faces_split = corner_faces.size();
 

@@ -51,6 +51,15 @@ bool is_cut_edge(const CGAL::Surface_mesh<P>& mesh, const FeatureMap& is_feature
   return get(is_feature, e) || mesh.is_border(e);
 }
 
+/// returns how many edges of face `f` are features.
+template <typename P, typename FeatureMap>
+int number_of_feature_edges(const CGAL::Surface_mesh<P>& mesh, const FeatureMap& is_feature, SM_Face_index f)
+{
+  int n = 0;
+  for (SM_Halfedge_index h : halfedges_around_face(mesh.halfedge(f), mesh)) n += get(is_feature, mesh.edge(h)) ? 1 : 0;
+  return n;
+}
+
 /// is `true` if `v` touches a feature edge.
 template <typename P, typename FeatureMap>
 bool is_feature_vertex(const CGAL::Surface_mesh<P>& mesh, const FeatureMap& is_feature, SM_Vertex_index v)
