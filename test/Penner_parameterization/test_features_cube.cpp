@@ -22,6 +22,8 @@ TEST(FeaturesCube, DetectsTwelveFeatureEdges)
   EXPECT_EQ(counts.detected, 12u);
   EXPECT_EQ(counts.after_cleanup, 12u);
   EXPECT_EQ(count_features(mesh), 12u);
+  // The cut mesh finds CGAL's feature map on a const mesh by this name.
+  EXPECT_TRUE((mesh.property_map<Mesh::Edge_index, bool>(PP::Feature_property_names::feature).second));
   // The face diagonals are flat, the cube edges right angles.
   PP::compute_dihedral_defects(mesh);
   for (Mesh::Edge_index e : mesh.edges()) {

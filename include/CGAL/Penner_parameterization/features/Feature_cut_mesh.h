@@ -101,7 +101,7 @@ Feature_cut_mesh<P> build_feature_cut_mesh(const CGAL::Surface_mesh<P>& mesh)
   CGAL_precondition(!mesh.has_garbage());
   using Mesh = CGAL::Surface_mesh<P>;
   bool has_features = false, has_hard = false;
-  const auto feature_map = internal::find_feature_property<SM_Edge_index, bool>(mesh, "e:is_feature", has_features);
+  const auto feature_map = internal::find_feature_property<SM_Edge_index, bool>(mesh, Feature_property_names::feature, has_features);
   const auto hard_map = internal::find_feature_property<SM_Edge_index, bool>(mesh, Feature_property_names::hard, has_hard);
   const auto is_feature = [&](SM_Edge_index e) { return has_features && get(feature_map, e); };
   const auto is_hard = [&](SM_Edge_index e) { return has_hard && get(hard_map, e); };

@@ -6,7 +6,6 @@
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/properties_Surface_mesh_features.h>
-#include <CGAL/assertions.h>
 
 namespace CGAL {
 namespace Penner_parameterization {
@@ -17,6 +16,9 @@ namespace Penner_parameterization {
 /// The feature flag itself is CGAL's internal property `get(CGAL::edge_is_feature, mesh)`.
 struct Feature_property_names
 {
+  /// edge -> `bool`: the feature flag, under the name CGAL's `get(CGAL::edge_is_feature, mesh)` uses
+  /// (needed to look the map up on a const mesh, where CGAL's accessor cannot create it).
+  static constexpr const char* feature = "e:is_feature";
   /// edge -> `bool`: the feature edge is a hard constraint (an edge of the spanning forest).
   static constexpr const char* hard = "e:penner_hard";
   /// edge -> `double`: angle between the two face normals, in radians; 0 on boundary edges.
