@@ -185,6 +185,76 @@ INSTANTIATE_TEST_SUITE_P(Meshes, Loops_random_flips,
                            return name.substr(0, name.find('.'));
                          });
 
+// A cw flip updated in one step gives the same loops as three ccw flips, and undoes a ccw flip.
+TEST(Loops_flips, ClockwiseFlipEqualsThreeCounterClockwise)
+{
+  Connectivity c1 = connectivity_of(load_mesh("meshes/eight.off"));
+  Connectivity c2 = c1;
+  const PP::Homology_basis basis = PP::compute_homology_basis(c1);
+  Dual_loop_set loops1(c1.number_of_halfedges()), loops2(c2.number_of_halfedges());
+  PP::add_loops(loops1, c1, basis.loops);
+  PP::add_loops(loops2, c2, basis.loops);
+  std::mt19937 rng(99);
+  std::uniform_int_distribution<int> pick(0, c1.number_of_halfedges() - 1);
+  auto same_loops = [&]() {
+    for (int l = 0; l < loops1.number_of_loops(); ++l) {
+      const std::vector<Dual_segment> s1 = loops1.segments(l), s2 = loops2.segments(l);
+      if (s1.size() != s2.size()) return false;
+      std::size_t shift = 0;
+      while (shift < s2.size() && !(s2[shift] == s1[0])) ++shift;
+      if (shift == s2.size()) return false;
+      for (std::size_t k = 0; k < s1.size(); ++k)
+        if (!(s2[(k + shift) % s2.size()] == s1[k])) return false;
+    }
+    return true;
+  };
+  for (int k = 0; k < 2000; ++k) {
+    const int h = pick(rng);
+    if (!PP::flip_cw(c1, loops1, h)) continue;
+    for (int j = 0; j < 3; ++j) ASSERT_TRUE(PP::flip_ccw(c2, loops2, h));
+    ASSERT_TRUE(same_loops()) << "flip " << k;
+  }
+  EXPECT_EQ(loops1.check_validity(c1), "");
+  // undo: ccw then cw is the identity
+  const std::vector<Dual_segment> before = loops1.segments(0);
+  const int h = loops1.segment(loops1.first_segment(0)).halfedge_out;
+  ASSERT_TRUE(PP::flip_ccw(c1, loops1, h));
+  ASSERT_TRUE(PP::flip_cw(c1, loops1, h));
+  EXPECT_EQ(loops1.size(0), static_cast<int>(before.size()));
+  EXPECT_EQ(loops1.check_validity(c1), "");
+}
+
+// replay_flips on a recorded sequence (records with `halfedge` and `clockwise`) gives the loops of the
+// flips done one by one.
+TEST(Loops_flips, ReplayRecordedFlips)
+{
+  struct Record
+  {
+    int halfedge = -1;
+    bool clockwise = false;
+  };
+  const Connectivity initial = connectivity_of(load_mesh("meshes/helmet.off"));
+  const PP::Homology_basis basis = PP::compute_homology_basis(initial);
+  Connectivity live = initial;
+  Dual_loop_set live_loops(live.number_of_halfedges());
+  PP::add_loops(live_loops, live, basis.loops);
+  std::vector<Record> records;
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> pick(0, live.number_of_halfedges() - 1);
+  std::bernoulli_distribution cw(0.3);
+  for (int k = 0; k < 3000; ++k) {
+    const Record r{pick(rng), cw(rng)};
+    if (r.clockwise ? PP::flip_cw(live, live_loops, r.halfedge) : PP::flip_ccw(live, live_loops, r.halfedge))
+      records.push_back(r);
+  }
+  Connectivity replayed = initial;
+  Dual_loop_set loops(replayed.number_of_halfedges());
+  PP::add_loops(loops, replayed, basis.loops);
+  ASSERT_TRUE(loops.replay_flips(replayed, records));
+  ASSERT_EQ(loops.check_validity(replayed), "");
+  for (int l = 0; l < loops.number_of_loops(); ++l) EXPECT_EQ(loops.segments(l), live_loops.segments(l));
+}
+
 // A flip away from every loop touches no segment.
 TEST(Loops_flips, FlipAwayFromLoopsChangesNothing)
 {

@@ -49,7 +49,9 @@ inline bool operator==(const Dual_segment& a, const Dual_segment& b)
 ///
 /// `update_before_flip_ccw(c, h)` must be called with the connectivity as it is *before*
 /// `c.flip_ccw(h)`: the update reads the old quad, and relies on the flip keeping the halfedge ids of
-/// the flipped edge and of the four quad sides. `flip_ccw(c, loops, h)` does both in the right order.
+/// the flipped edge and of the four quad sides. `flip_ccw(c, loops, h)` does both in the right order;
+/// `update_before_flip_cw`, `flip_cw` and `replay_flips` (for a recorded flip sequence) are the same for
+/// clockwise flips and sequences.
 class Dual_loop_set
 {
 public:
@@ -212,62 +214,31 @@ public:
   /// segment if both sides lie in the same new triangle and two segments across the new diagonal
   /// otherwise. This covers the split, flip and combine cases of the reference in one rule.
   /// Throws `std::logic_error` if a loop inside the quad is not a valid dual path.
-  void update_before_flip_ccw(const Connectivity& c, Index h)
+  void update_before_flip_ccw(const Connectivity& c, Index h) { update_before_flip(c, h, false); }
+
+  /// the same for the clockwise flip `c.flip_cw(h)` (the inverse of the ccw flip, equal to three ccw
+  /// flips), in one step: the new faces are then `(h, d, a)` and `(o, b, cc)`.
+  void update_before_flip_cw(const Connectivity& c, Index h) { update_before_flip(c, h, true); }
+
+  /// updates the loops along a recorded flip sequence, replaying it on `c` (which must be the
+  /// connectivity the sequence started from): each record `r` has members `r.halfedge` and
+  /// `r.clockwise`, as the flip records of the Penner triangulation do. Returns false at the first flip
+  /// `c` refuses, leaving the loops consistent with `c`.
+  template <typename FlipRecordRange>
+  bool replay_flips(Connectivity& c, const FlipRecordRange& flips)
   {
-    const Index o = Connectivity::opposite(h);
-    if (c.face(h) == c.face(o)) return;
-    const Index a = c.next(h), b = c.next(a), cc = c.next(o), d = c.next(cc);
-
-    m_runs.clear();
-    const Index sides[4] = {a, b, cc, d};
-    for (int k = 0; k < 4; ++k) {
-      const Index x = sides[k];
-      const Index old_diagonal = (k < 2) ? h : o;  // the diagonal halfedge in the old face of x
-      const Index y0 = (k == 0) ? b : (k == 1) ? a : (k == 2) ? d : cc;  // the other side of that face
-      for (Index s = m_first_entering[x]; s != null; s = m_next_entering[s]) {
-        Run run{s, null, x, m_out[s]};
-        if (run.exit == old_diagonal) {
-          run.second = m_next[s];
-          const Index y = m_out[run.second];
-          const bool other_face_side = (k < 2) ? (y == cc || y == d) : (y == a || y == b);
-          if (m_in[run.second] != Connectivity::opposite(old_diagonal) || !other_face_side)
-            throw std::logic_error("Dual_loop_set: invalid dual loop across flipped edge " +
-                                   std::to_string(Connectivity::edge(h)));
-          run.exit = y;
-        } else if (run.exit != y0) {
-          throw std::logic_error("Dual_loop_set: invalid dual loop in a face of flipped edge " +
-                                 std::to_string(Connectivity::edge(h)));
-        }
-        m_runs.push_back(run);
-      }
-    }
-
-    for (const Run& run : m_runs) {
-      // New faces: (h, b, cc) and (o, d, a).
-      const bool entry_in_first = (run.entry == b || run.entry == cc);
-      const bool exit_in_first = (run.exit == b || run.exit == cc);
-      if (entry_in_first == exit_in_first) {
-        m_out[run.first] = run.exit;
-        if (run.second != null) erase_segment(run.second);
+    for (const auto& record : flips) {
+      const Index h = static_cast<Index>(record.halfedge);
+      if (c.face(h) == c.face(Connectivity::opposite(h))) return false;
+      if (record.clockwise) {
+        update_before_flip_cw(c, h);
+        c.flip_cw(h);
       } else {
-        const Index new_diagonal = entry_in_first ? h : o;
-        m_out[run.first] = new_diagonal;
-        const Index entering = Connectivity::opposite(new_diagonal);
-        Index t = run.second;
-        if (t == null) {
-          t = allocate_segment(m_loop[run.first], entering, run.exit);
-          link_after(run.first, t);
-          ++m_loop_size[m_loop[t]];
-        } else {
-          if (m_in[t] != entering) {
-            unlink_entering(t);
-            m_in[t] = entering;
-            link_entering(t);
-          }
-          m_out[t] = run.exit;
-        }
+        update_before_flip_ccw(c, h);
+        c.flip_ccw(h);
       }
     }
+    return true;
   }
 
   /// checks every loop against `c` and the internal indices; returns an empty string when valid,
@@ -308,6 +279,65 @@ public:
   }
 
 private:
+  void update_before_flip(const Connectivity& c, Index h, bool clockwise)
+  {
+    const Index o = Connectivity::opposite(h);
+    if (c.face(h) == c.face(o)) return;
+    const Index a = c.next(h), b = c.next(a), cc = c.next(o), d = c.next(cc);
+
+    m_runs.clear();
+    const Index sides[4] = {a, b, cc, d};
+    for (int k = 0; k < 4; ++k) {
+      const Index x = sides[k];
+      const Index old_diagonal = (k < 2) ? h : o;  // the diagonal halfedge in the old face of x
+      const Index y0 = (k == 0) ? b : (k == 1) ? a : (k == 2) ? d : cc;  // the other side of that face
+      for (Index s = m_first_entering[x]; s != null; s = m_next_entering[s]) {
+        Run run{s, null, x, m_out[s]};
+        if (run.exit == old_diagonal) {
+          run.second = m_next[s];
+          const Index y = m_out[run.second];
+          const bool other_face_side = (k < 2) ? (y == cc || y == d) : (y == a || y == b);
+          if (m_in[run.second] != Connectivity::opposite(old_diagonal) || !other_face_side)
+            throw std::logic_error("Dual_loop_set: invalid dual loop across flipped edge " +
+                                   std::to_string(Connectivity::edge(h)));
+          run.exit = y;
+        } else if (run.exit != y0) {
+          throw std::logic_error("Dual_loop_set: invalid dual loop in a face of flipped edge " +
+                                 std::to_string(Connectivity::edge(h)));
+        }
+        m_runs.push_back(run);
+      }
+    }
+
+    for (const Run& run : m_runs) {
+      // The sides in the new face of h: ccw (h, b, cc), cw (h, d, a); the others are in the face of o.
+      const Index first0 = clockwise ? d : b, first1 = clockwise ? a : cc;
+      const bool entry_in_first = (run.entry == first0 || run.entry == first1);
+      const bool exit_in_first = (run.exit == first0 || run.exit == first1);
+      if (entry_in_first == exit_in_first) {
+        m_out[run.first] = run.exit;
+        if (run.second != null) erase_segment(run.second);
+      } else {
+        const Index new_diagonal = entry_in_first ? h : o;
+        m_out[run.first] = new_diagonal;
+        const Index entering = Connectivity::opposite(new_diagonal);
+        Index t = run.second;
+        if (t == null) {
+          t = allocate_segment(m_loop[run.first], entering, run.exit);
+          link_after(run.first, t);
+          ++m_loop_size[m_loop[t]];
+        } else {
+          if (m_in[t] != entering) {
+            unlink_entering(t);
+            m_in[t] = entering;
+            link_entering(t);
+          }
+          m_out[t] = run.exit;
+        }
+      }
+    }
+  }
+
   struct Run
   {
     Index first = null;   // segment entering the quad
@@ -404,6 +434,16 @@ inline bool flip_ccw(internal::Halfedge_connectivity& c, Dual_loop_set& loops, i
   if (c.face(h) == c.face(internal::Halfedge_connectivity::opposite(h))) return false;
   loops.update_before_flip_ccw(c, h);
   return c.flip_ccw(h);
+}
+
+/// \ingroup PkgPennerParameterizationIntrinsic
+/// flips `edge(h)` clockwise in `c` (the inverse of `flip_ccw`) and updates `loops` in one step.
+/// Returns false, changing nothing, if the connectivity refuses the flip.
+inline bool flip_cw(internal::Halfedge_connectivity& c, Dual_loop_set& loops, int h)
+{
+  if (c.face(h) == c.face(internal::Halfedge_connectivity::opposite(h))) return false;
+  loops.update_before_flip_cw(c, h);
+  return c.flip_cw(h);
 }
 
 } // namespace Penner_parameterization
