@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <ostream>
 #include <random>
 #include <string>
@@ -99,6 +100,22 @@ TEST_P(Loops_homology_basis, WeightedShortestPathBasisIsABasis)
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.5, 1.5);
   for (double& w : weights) w *= u(rng);
+  const PP::Homology_basis basis = PP::compute_homology_basis(c, weights);
+  ASSERT_EQ(basis.loops.size(), static_cast<std::size_t>(2 * GetParam().genus));
+  Dual_loop_set loops(c.number_of_halfedges());
+  PP::add_loops(loops, c, basis.loops);
+  EXPECT_EQ(loops.check_validity(c), "");
+  EXPECT_EQ(z2_homology_rank(c, loops, all_loops(loops)), 2 * GetParam().genus);
+}
+
+// With the circumcentre dual lengths of the mesh metric (the reference's default weighting).
+TEST_P(Loops_homology_basis, CircumcentreWeightedBasisIsABasis)
+{
+  const Triangle_soup soup = load_mesh(GetParam().file);
+  const Connectivity c = connectivity_of(soup);
+  const std::vector<double> lengths = edge_lengths(c, soup);
+  const std::vector<double> weights = PP::dual_edge_lengths(c, lengths, corner_angles(c, lengths));
+  for (double w : weights) ASSERT_TRUE(w >= 0. && std::isfinite(w));
   const PP::Homology_basis basis = PP::compute_homology_basis(c, weights);
   ASSERT_EQ(basis.loops.size(), static_cast<std::size_t>(2 * GetParam().genus));
   Dual_loop_set loops(c.number_of_halfedges());

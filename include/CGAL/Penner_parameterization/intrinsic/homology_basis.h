@@ -8,6 +8,7 @@
 #include <CGAL/Penner_parameterization/intrinsic/internal/Halfedge_connectivity.h>
 #include <CGAL/Penner_parameterization/intrinsic/internal/dual_spanning_forest.h>
 
+#include <cmath>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -32,6 +33,30 @@ struct Homology_basis
 inline bool is_symmetry_line_halfedge(const std::vector<int>& reflection, int h)
 {
   return internal::Halfedge_connectivity::opposite(h) == reflection[static_cast<std::size_t>(h)];
+}
+
+/// \ingroup PkgPennerParameterizationIntrinsic
+/// returns the dual edge lengths of a metric, for the `dual_edge_weights` of the basis constructions:
+/// per edge `e`, the distance between the circumcentres of its two triangles,
+/// `|(cot alpha + cot beta) / 2| * l_e`, with `alpha`, `beta` the corner angles opposite `e` and `l_e`
+/// its length. `edge_lengths` has one entry per edge and `corner_angles` one per halfedge (the angle
+/// opposite `h`). A cotangent of a degenerate corner is clamped to +-1e10, as in the reference.
+inline std::vector<double> dual_edge_lengths(const internal::Halfedge_connectivity& c,
+                                             const std::vector<double>& edge_lengths,
+                                             const std::vector<double>& corner_angles)
+{
+  auto cotangent = [](double angle) {
+    const double s = std::sin(angle);
+    if (std::abs(s) * 1e10 <= std::abs(std::cos(angle))) return std::cos(angle) >= 0. ? 1e10 : -1e10;
+    return std::cos(angle) / s;
+  };
+  std::vector<double> lengths(static_cast<std::size_t>(c.number_of_edges()));
+  for (int e = 0; e < c.number_of_edges(); ++e) {
+    const double cot_sum = cotangent(corner_angles[static_cast<std::size_t>(2 * e)]) +
+                           cotangent(corner_angles[static_cast<std::size_t>(2 * e + 1)]);
+    lengths[static_cast<std::size_t>(e)] = std::abs(0.5 * cot_sum * edge_lengths[static_cast<std::size_t>(e)]);
+  }
+  return lengths;
 }
 
 namespace internal {
