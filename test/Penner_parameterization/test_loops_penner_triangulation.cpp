@@ -200,4 +200,44 @@ TEST(Loops_penner_triangulation, DoubleCoverLoopsStaySymmetricForPerturbedCoordi
   }
 }
 
+// The loops can follow the flips live through the triangulation's flip observer (called before every
+// atomic flip on the unflipped connectivity), with the same result as replaying the sequence.
+TEST(Loops_penner_triangulation, FlipObserverKeepsLoopsInStep)
+{
+  const Mesh torus = penner_test::load_mesh("pipe.off");
+  const Mesh tm = penner_test::with_holes(torus, separated_faces(torus, 3));
+  PP::Penner_triangulation t(tm);
+  const Connectivity initial = t.connectivity();
+  std::vector<int> sheet(initial.number_of_faces());
+  for (int f = 0; f < initial.number_of_faces(); ++f) sheet[f] = t.is_initial_first_sheet_face(f) ? 0 : 1;
+  const PP::Feature_component_loops features = PP::compute_feature_component_loops(initial, t.reflection_map(), sheet);
+  const PP::Homology_basis basis = PP::compute_sheet_homology_basis(initial, t.reflection_map(), sheet);
+
+  for (unsigned seed : {4u, 5u}) {
+    SCOPED_TRACE(seed);
+    t.reset(penner_test::perturbed(t, 0.5, seed));
+    Dual_loop_set live(initial.number_of_halfedges());
+    PP::add_loops(live, t.connectivity(), basis.loops);
+    PP::add_loops(live, t.connectivity(), features.loops);
+    t.set_flip_observer([&](int h, bool clockwise) { live.update_before_flip(t.connectivity(), h, clockwise); });
+    ASSERT_TRUE(t.make_delaunay().success);
+    t.set_flip_observer(nullptr);
+    ASSERT_EQ(live.check_validity(t.connectivity()), "");
+
+    Connectivity c = initial;
+    Dual_loop_set replayed(c.number_of_halfedges());
+    PP::add_loops(replayed, c, basis.loops);
+    PP::add_loops(replayed, c, features.loops);
+    ASSERT_TRUE(replayed.replay_flips(c, t.flip_sequence().flips));
+    for (int l = 0; l < live.number_of_loops(); ++l) EXPECT_EQ(live.segments(l), replayed.segments(l));
+
+    // and the constraint matrix of the Delaunay connectivity evaluates the loops' holonomy
+    std::vector<double> angles;
+    t.corner_angles(angles);
+    const Eigen::SparseMatrix<double> C = PP::holonomy_constraint_matrix(t.connectivity(), live);
+    const Eigen::Map<const Eigen::VectorXd> alpha(angles.data(), static_cast<Eigen::Index>(angles.size()));
+    EXPECT_LT((C * alpha - PP::holonomy_constraint_values(t.connectivity(), live, angles)).norm(), 1e-10);
+  }
+}
+
 } // namespace

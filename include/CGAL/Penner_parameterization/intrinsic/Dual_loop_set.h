@@ -220,65 +220,9 @@ public:
   /// flips), in one step: the new faces are then `(h, d, a)` and `(o, b, cc)`.
   void update_before_flip_cw(const Connectivity& c, Index h) { update_before_flip(c, h, true); }
 
-  /// updates the loops along a recorded flip sequence, replaying it on `c` (which must be the
-  /// connectivity the sequence started from): each record `r` has members `r.halfedge` and
-  /// `r.clockwise`, as the flip records of the Penner triangulation do. Returns false at the first flip
-  /// `c` refuses, leaving the loops consistent with `c`.
-  template <typename FlipRecordRange>
-  bool replay_flips(Connectivity& c, const FlipRecordRange& flips)
-  {
-    for (const auto& record : flips) {
-      const Index h = static_cast<Index>(record.halfedge);
-      if (c.face(h) == c.face(Connectivity::opposite(h))) return false;
-      if (record.clockwise) {
-        update_before_flip_cw(c, h);
-        c.flip_cw(h);
-      } else {
-        update_before_flip_ccw(c, h);
-        c.flip_ccw(h);
-      }
-    }
-    return true;
-  }
-
-  /// checks every loop against `c` and the internal indices; returns an empty string when valid,
-  /// otherwise the first problem found.
-  std::string check_validity(const Connectivity& c) const
-  {
-    if (c.number_of_halfedges() != number_of_halfedges()) return "connectivity size differs";
-    const Index total = static_cast<Index>(m_in.size());
-    Index live = 0;
-    for (Index loop = 0; loop < number_of_loops(); ++loop) {
-      const Index head = m_loop_head[loop];
-      if (head < 0 || head >= total || m_loop[head] != loop) return "bad head of loop " + std::to_string(loop);
-      Index s = head, count = 0;
-      do {
-        if (m_loop[s] != loop) return "segment " + std::to_string(s) + " not in loop " + std::to_string(loop);
-        if (m_prev[m_next[s]] != s) return "broken links at segment " + std::to_string(s);
-        const std::string problem = check_segment(c, segment(s), segment(m_next[s]));
-        if (!problem.empty()) return "loop " + std::to_string(loop) + ": segment " + problem;
-        s = m_next[s];
-        if (++count > total) return "loop " + std::to_string(loop) + " does not close";
-      } while (s != head);
-      if (count != m_loop_size[loop]) return "wrong size of loop " + std::to_string(loop);
-      live += count;
-    }
-    if (live != number_of_segments()) return "segments outside every loop";
-    Index indexed = 0;
-    for (Index h = 0; h < number_of_halfedges(); ++h) {
-      Index previous = null;
-      for (Index s = m_first_entering[h]; s != null; s = m_next_entering[s]) {
-        if (m_in[s] != h || m_loop[s] == null) return "crossing index wrong at halfedge " + std::to_string(h);
-        if (m_prev_entering[s] != previous) return "crossing list broken at halfedge " + std::to_string(h);
-        previous = s;
-        if (++indexed > live) return "crossing lists do not end";
-      }
-    }
-    if (indexed != live) return "crossing index misses segments";
-    return std::string();
-  }
-
-private:
+  /// `update_before_flip_cw(c, h)` if `clockwise`, else `update_before_flip_ccw(c, h)`: the shape of a
+  /// flip observer, e.g. `Penner_triangulation::set_flip_observer`, which calls it on the unflipped
+  /// connectivity before every atomic flip.
   void update_before_flip(const Connectivity& c, Index h, bool clockwise)
   {
     const Index o = Connectivity::opposite(h);
@@ -338,6 +282,65 @@ private:
     }
   }
 
+  /// updates the loops along a recorded flip sequence, replaying it on `c` (which must be the
+  /// connectivity the sequence started from): each record `r` has members `r.halfedge` and
+  /// `r.clockwise`, as the flip records of the Penner triangulation do. Returns false at the first flip
+  /// `c` refuses, leaving the loops consistent with `c`.
+  template <typename FlipRecordRange>
+  bool replay_flips(Connectivity& c, const FlipRecordRange& flips)
+  {
+    for (const auto& record : flips) {
+      const Index h = static_cast<Index>(record.halfedge);
+      if (c.face(h) == c.face(Connectivity::opposite(h))) return false;
+      if (record.clockwise) {
+        update_before_flip_cw(c, h);
+        c.flip_cw(h);
+      } else {
+        update_before_flip_ccw(c, h);
+        c.flip_ccw(h);
+      }
+    }
+    return true;
+  }
+
+  /// checks every loop against `c` and the internal indices; returns an empty string when valid,
+  /// otherwise the first problem found.
+  std::string check_validity(const Connectivity& c) const
+  {
+    if (c.number_of_halfedges() != number_of_halfedges()) return "connectivity size differs";
+    const Index total = static_cast<Index>(m_in.size());
+    Index live = 0;
+    for (Index loop = 0; loop < number_of_loops(); ++loop) {
+      const Index head = m_loop_head[loop];
+      if (head < 0 || head >= total || m_loop[head] != loop) return "bad head of loop " + std::to_string(loop);
+      Index s = head, count = 0;
+      do {
+        if (m_loop[s] != loop) return "segment " + std::to_string(s) + " not in loop " + std::to_string(loop);
+        if (m_prev[m_next[s]] != s) return "broken links at segment " + std::to_string(s);
+        const std::string problem = check_segment(c, segment(s), segment(m_next[s]));
+        if (!problem.empty()) return "loop " + std::to_string(loop) + ": segment " + problem;
+        s = m_next[s];
+        if (++count > total) return "loop " + std::to_string(loop) + " does not close";
+      } while (s != head);
+      if (count != m_loop_size[loop]) return "wrong size of loop " + std::to_string(loop);
+      live += count;
+    }
+    if (live != number_of_segments()) return "segments outside every loop";
+    Index indexed = 0;
+    for (Index h = 0; h < number_of_halfedges(); ++h) {
+      Index previous = null;
+      for (Index s = m_first_entering[h]; s != null; s = m_next_entering[s]) {
+        if (m_in[s] != h || m_loop[s] == null) return "crossing index wrong at halfedge " + std::to_string(h);
+        if (m_prev_entering[s] != previous) return "crossing list broken at halfedge " + std::to_string(h);
+        previous = s;
+        if (++indexed > live) return "crossing lists do not end";
+      }
+    }
+    if (indexed != live) return "crossing index misses segments";
+    return std::string();
+  }
+
+private:
   struct Run
   {
     Index first = null;   // segment entering the quad
