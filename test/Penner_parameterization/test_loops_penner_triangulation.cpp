@@ -14,6 +14,7 @@
 #include <CGAL/Penner_parameterization/intrinsic/holonomy.h>
 #include <CGAL/Penner_parameterization/intrinsic/homology_basis.h>
 
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -238,6 +239,100 @@ TEST(Loops_penner_triangulation, FlipObserverKeepsLoopsInStep)
     const Eigen::Map<const Eigen::VectorXd> alpha(angles.data(), static_cast<Eigen::Index>(angles.size()));
     EXPECT_LT((C * alpha - PP::holonomy_constraint_values(t.connectivity(), live, angles)).norm(), 1e-10);
   }
+}
+
+// Rows of the angle system of one symmetric double cover: one per independent vertex (a vertex and its
+// mirror share a row), less the dropped vertex, then the loops. Returns the vertex row map.
+std::vector<int> independent_vertex_rows(const PP::Penner_triangulation& t, int& number_of_rows)
+{
+  const int nv = t.number_of_vertices();
+  std::vector<int> rows(nv, -1);
+  number_of_rows = 0;
+  int dropped = -1;
+  for (int v = 0; v < nv; ++v) {
+    const int rep = std::min(v, t.vertex_reflection(v));
+    if (rep != v) continue;
+    // drop the first vertex off the symmetry line (Gauss-Bonnet makes one row redundant)
+    if (dropped < 0 && !t.is_symmetry_line_vertex(v)) { dropped = v; continue; }
+    rows[v] = number_of_rows++;
+  }
+  for (int v = 0; v < nv; ++v) rows[v] = rows[std::min(v, t.vertex_reflection(v))];
+  return rows;
+}
+
+int numerical_rank(const Eigen::MatrixXd& m)
+{
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(m);
+  qr.setThreshold(1e-9);
+  return static_cast<int>(qr.rank());
+}
+
+// The Jacobian of the angle system in Penner coordinates, J = C * d alpha / d lambda0, has full row rank
+// with the loops of this package (V - 1 vertex rows, 2g sheet loops, N_b - 1 feature-component loops),
+// which Newton's (J J^T) solve needs (notes 12, item 6); adding the mirrored sheet loops (the "4g
+// instead of 2g" mistake) makes it rank deficient.
+TEST(Loops_penner_triangulation, ConstraintJacobianHasFullRowRank)
+{
+  const Mesh torus = penner_test::load_mesh("pipe.off");
+  const Mesh tm = penner_test::with_holes(torus, separated_faces(torus, 3));
+  PP::Penner_triangulation t(tm);
+  const Connectivity initial = t.connectivity();
+  const std::vector<int> reflection = t.reflection_map();
+  std::vector<int> sheet(initial.number_of_faces());
+  for (int f = 0; f < initial.number_of_faces(); ++f) sheet[f] = t.is_initial_first_sheet_face(f) ? 0 : 1;
+  const PP::Homology_basis basis = PP::compute_sheet_homology_basis(initial, reflection, sheet);
+  const PP::Feature_component_loops features = PP::compute_feature_component_loops(initial, reflection, sheet);
+  Dual_loop_set loops(initial.number_of_halfedges());
+  PP::add_loops(loops, initial, basis.loops);
+  PP::add_loops(loops, initial, features.loops);
+  for (const auto& loop : basis.loops) {
+    std::vector<int> mirrored;
+    for (int h : loop) mirrored.push_back(reflection[h]);
+    loops.add_loop(initial, mirrored);
+  }
+  ASSERT_EQ(loops.number_of_loops(), 6);
+
+  t.reset(t.initial_coordinates(), true);
+  t.set_flip_observer([&](int h, bool clockwise) { loops.update_before_flip(t.connectivity(), h, clockwise); });
+  PP::Delaunay_options options;
+  options.need_jacobian = true;
+  ASSERT_TRUE(t.make_delaunay(options).success);
+  t.set_flip_observer(nullptr);
+  ASSERT_EQ(loops.check_validity(t.connectivity()), "");
+
+  int n_rows = 0;
+  const std::vector<int> rows = independent_vertex_rows(t, n_rows);
+  const Eigen::SparseMatrix<double> C = PP::holonomy_constraint_matrix(t.connectivity(), loops, rows, n_rows);
+  const Eigen::MatrixXd J = Eigen::MatrixXd(C * t.corner_angle_jacobian());
+  ASSERT_EQ(J.rows(), n_rows + 6);
+  const int without_mirrors = n_rows + 4;
+  EXPECT_EQ(numerical_rank(J.topRows(without_mirrors)), without_mirrors);
+  EXPECT_EQ(numerical_rank(J), without_mirrors);
+}
+
+TEST(Loops_penner_triangulation, ClosedConstraintJacobianHasFullRowRank)
+{
+  const Mesh tm = penner_test::load_mesh("eight.off");
+  PP::Penner_triangulation t(tm);
+  Dual_loop_set loops(t.number_of_halfedges());
+  PP::add_loops(loops, t.connectivity(), PP::compute_homology_basis(t.connectivity()).loops);
+  ASSERT_EQ(loops.number_of_loops(), 4);
+  t.reset(t.initial_coordinates(), true);
+  t.set_flip_observer([&](int h, bool clockwise) { loops.update_before_flip(t.connectivity(), h, clockwise); });
+  PP::Delaunay_options options;
+  options.need_jacobian = true;
+  ASSERT_TRUE(t.make_delaunay(options).success);
+  t.set_flip_observer(nullptr);
+  // all vertices but the last, then the loops
+  std::vector<int> rows(t.number_of_vertices());
+  for (int v = 0; v < t.number_of_vertices(); ++v) rows[v] = v + 1 < t.number_of_vertices() ? v : -1;
+  const int n_rows = t.number_of_vertices() - 1;
+  const Eigen::SparseMatrix<double> C = PP::holonomy_constraint_matrix(t.connectivity(), loops, rows, n_rows);
+  const Eigen::MatrixXd J = Eigen::MatrixXd(C * t.corner_angle_jacobian());
+  EXPECT_EQ(numerical_rank(J), n_rows + 4);
+  // with the dropped vertex back, one row is redundant (Gauss-Bonnet)
+  const Eigen::MatrixXd Jall = Eigen::MatrixXd(PP::holonomy_constraint_matrix(t.connectivity(), loops) * t.corner_angle_jacobian());
+  EXPECT_EQ(numerical_rank(Jall), n_rows + 4);
 }
 
 } // namespace
