@@ -260,6 +260,20 @@ std::vector<int> independent_vertex_rows(const PP::Penner_triangulation& t, int&
   return rows;
 }
 
+// A dual loop in sheet 0 parallel to a boundary loop (given by its boundary halfedges in order): around
+// each boundary vertex it crosses the interior edges between the two boundary edges, turning clockwise
+// inside sheet 0 as the boundary walk does.
+std::vector<int> boundary_parallel_loop(const Connectivity& c, const std::vector<int>& boundary)
+{
+  std::vector<int> entries;
+  for (std::size_t i = 0; i < boundary.size(); ++i) {
+    const int next_boundary = boundary[(i + 1) % boundary.size()];
+    for (int h = c.next(boundary[i]); h != next_boundary; h = c.next(Connectivity::opposite(h)))
+      entries.push_back(Connectivity::opposite(h));
+  }
+  return entries;
+}
+
 int numerical_rank(const Eigen::MatrixXd& m)
 {
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(m);
@@ -270,7 +284,7 @@ int numerical_rank(const Eigen::MatrixXd& m)
 // The Jacobian of the angle system in Penner coordinates, J = C * d alpha / d lambda0, has full row rank
 // with the loops of this package (V - 1 vertex rows, 2g sheet loops, N_b - 1 feature-component loops),
 // which Newton's (J J^T) solve needs (notes 12, item 6); adding the mirrored sheet loops (the "4g
-// instead of 2g" mistake) makes it rank deficient.
+// instead of 2g" mistake) or boundary-following loops makes it rank deficient.
 TEST(Loops_penner_triangulation, ConstraintJacobianHasFullRowRank)
 {
   const Mesh torus = penner_test::load_mesh("pipe.off");
@@ -291,6 +305,8 @@ TEST(Loops_penner_triangulation, ConstraintJacobianHasFullRowRank)
     loops.add_loop(initial, mirrored);
   }
   ASSERT_EQ(loops.number_of_loops(), 6);
+  for (const auto& boundary : features.boundary_loops) loops.add_loop(initial, boundary_parallel_loop(initial, boundary));
+  ASSERT_EQ(loops.number_of_loops(), 9);
 
   t.reset(t.initial_coordinates(), true);
   t.set_flip_observer([&](int h, bool clockwise) { loops.update_before_flip(t.connectivity(), h, clockwise); });
@@ -304,10 +320,15 @@ TEST(Loops_penner_triangulation, ConstraintJacobianHasFullRowRank)
   const std::vector<int> rows = independent_vertex_rows(t, n_rows);
   const Eigen::SparseMatrix<double> C = PP::holonomy_constraint_matrix(t.connectivity(), loops, rows, n_rows);
   const Eigen::MatrixXd J = Eigen::MatrixXd(C * t.corner_angle_jacobian());
-  ASSERT_EQ(J.rows(), n_rows + 6);
-  const int without_mirrors = n_rows + 4;
-  EXPECT_EQ(numerical_rank(J.topRows(without_mirrors)), without_mirrors);
-  EXPECT_EQ(numerical_rank(J), without_mirrors);
+  ASSERT_EQ(J.rows(), n_rows + 9);
+  const int basis_rows = n_rows + 4;
+  EXPECT_EQ(numerical_rank(J.topRows(basis_rows)), basis_rows);
+  // the mirrored sheet loops and the boundary-parallel loops (whose holonomy the symmetry-line vertex
+  // angles fix) add nothing
+  EXPECT_EQ(numerical_rank(J.topRows(n_rows + 6)), basis_rows);
+  EXPECT_EQ(numerical_rank(J), basis_rows);
+  // while each boundary-parallel loop alone is a genuine (non-zero) row
+  for (int l = 6; l < 9; ++l) EXPECT_GT(J.row(n_rows + l).norm(), 1e-6);
 }
 
 TEST(Loops_penner_triangulation, ClosedConstraintJacobianHasFullRowRank)
