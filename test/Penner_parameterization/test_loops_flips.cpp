@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <ostream>
 #include <random>
 #include <string>
@@ -272,6 +273,44 @@ TEST(Loops_flips, FlipAwayFromLoopsChangesNothing)
   ASSERT_TRUE(PP::flip_ccw(c, loops, h));
   for (int l = 0; l < loops.number_of_loops(); ++l) EXPECT_EQ(loops.segments(l), before[l]);
   EXPECT_EQ(loops.check_validity(c), "");
+}
+
+// The 7-vertex (Csaszar) torus: every flip quickly creates self-adjacent faces, multi-edges, loops and
+// low-valence vertices, the degenerate cases an intrinsic triangulation must survive. The loops are
+// checked after every flip. (Random flips act on so small a torus like a random walk in its mapping
+// class group, so the loops grow exponentially: a few hundred flips already give over a thousand
+// segments.)
+TEST(Loops_flips, MinimalTorusDegenerateFlips)
+{
+  std::vector<std::array<int, 3>> faces;
+  for (int i = 0; i < 7; ++i) {
+    faces.push_back({i, (i + 1) % 7, (i + 3) % 7});
+    faces.push_back({i, (i + 3) % 7, (i + 2) % 7});
+  }
+  Connectivity c(faces, 7);
+  ASSERT_EQ(c.check_validity(), "");
+  ASSERT_EQ(genus_of_connected(c), 1);
+  const PP::Homology_basis basis = PP::compute_homology_basis(c);
+  ASSERT_EQ(basis.loops.size(), 2u);
+  Dual_loop_set loops(c.number_of_halfedges());
+  PP::add_loops(loops, c, basis.loops);
+  for (int v = 0; v < 7; ++v) loops.add_loop(c, vertex_loop(c, v));
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> pick(0, c.number_of_halfedges() - 1);
+  std::bernoulli_distribution clockwise(0.5);
+  int done = 0;
+  for (int k = 0; k < 400; ++k) {
+    const int h = pick(rng);
+    if (!(clockwise(rng) ? PP::flip_cw(c, loops, h) : PP::flip_ccw(c, loops, h))) continue;
+    ++done;
+    ASSERT_EQ(loops.check_validity(c), "") << "flip " << k;
+  }
+  EXPECT_GE(done, 300);
+  RecordProperty("segments", loops.number_of_segments());
+  ASSERT_EQ(c.check_validity(), "");
+  EXPECT_EQ(z2_homology_rank(c, loops, {0, 1}), 2);
+  for (int v = 0; v < 7; ++v)
+    EXPECT_EQ(dense(PP::loop_holonomy_gradient(c, loops, 2 + v)), vertex_row(c, v)) << "vertex " << v;
 }
 
 } // namespace
