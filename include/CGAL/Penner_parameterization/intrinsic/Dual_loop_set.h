@@ -51,7 +51,11 @@ inline bool operator==(const Dual_segment& a, const Dual_segment& b)
 /// `c.flip_ccw(h)`: the update reads the old quad, and relies on the flip keeping the halfedge ids of
 /// the flipped edge and of the four quad sides. `flip_ccw(c, loops, h)` does both in the right order;
 /// `update_before_flip_cw`, `flip_cw` and `replay_flips` (for a recorded flip sequence) are the same for
-/// clockwise flips and sequences.
+/// clockwise flips and sequences, and `update_before_flip(c, h, clockwise)` fits a flip observer.
+///
+/// The set is a value: copy it to keep the loops of the initial connectivity, and assign the copy back
+/// when the triangulation is reset to that connectivity (each Newton evaluation restarts from there).
+/// `check_validity` verifies every invariant and is meant for tests and debugging.
 class Dual_loop_set
 {
 public:
@@ -84,7 +88,9 @@ public:
   Index number_of_segments() const { return static_cast<Index>(m_in.size() - m_free.size()); }
 
   /// adds the loop entering faces through `entry_halfedges` (see the class comment) and returns its
-  /// index. Throws `std::invalid_argument` if the sequence is not a closed dual path of `c`.
+  /// index; the loop's first segment is the one entering through `entry_halfedges[0]`.
+  /// Throws `std::invalid_argument` if the sequence is not a closed dual path of `c`: a segment that
+  /// leaves its face, enters and leaves through the same halfedge, or a halfedge out of range.
   Index add_loop(const Connectivity& c, const std::vector<Index>& entry_halfedges)
   {
     const std::size_t n = entry_halfedges.size();

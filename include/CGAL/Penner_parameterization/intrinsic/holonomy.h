@@ -15,6 +15,12 @@
 #include <utility>
 #include <vector>
 
+// Holonomy angles of dual loops (paper eq. 2) and the linear angle-constraint matrix C (eq. 3) over the
+// per-halfedge corner angles. Both are linear in the angles, so the derivative of a loop's holonomy is
+// its row of +-1 entries; chained with d alpha / d lambda of the intrinsic triangulation it gives the
+// loop rows of the Newton Jacobian. Everything here reads the *current* connectivity, so it is
+// evaluated after the loops have followed the flips.
+
 namespace CGAL {
 namespace Penner_parameterization {
 
@@ -45,7 +51,10 @@ inline Holonomy_term holonomy_term(const internal::Halfedge_connectivity& c, con
 
 /// \ingroup PkgPennerParameterizationIntrinsic
 /// returns the holonomy angle (paper eq. 2) of `loop` for the per-halfedge corner angles
-/// `corner_angles` (see `Holonomy_term`).
+/// `corner_angles` (see `Holonomy_term`): the sum of the signed corner angles the loop turns around.
+/// Under flips that keep the metric (Euclidean flips) and the loop's homotopy class in the punctured
+/// surface, this value is exactly invariant, not only modulo 2 pi.
+/// \pre `corner_angles.size() == c.number_of_halfedges()` and `loops` lives on `c`
 inline double loop_holonomy(const internal::Halfedge_connectivity& c, const Dual_loop_set& loops, int loop,
                             const std::vector<double>& corner_angles)
 {
@@ -90,6 +99,10 @@ inline Eigen::SparseVector<double> loop_holonomy_gradient(const internal::Halfed
 /// a row (the symmetric double cover sums a vertex and its mirror into one row). When it is empty, vertex
 /// `v` gets row `v`. `number_of_vertex_rows` is then ignored; otherwise it is the number of vertex rows.
 /// Loop `i` is row `number_of_vertex_rows + i`. Rebuild the matrix after flips: its pattern changes.
+///
+/// The targets of the constraints (Theta-hat and kappa-hat) and the dropped vertex per component are
+/// the caller's; with `vertex_rows` the same function assembles the full double-cover system, where a
+/// vertex and its mirror share one row and symmetry-line vertices count their doubled angle.
 inline Eigen::SparseMatrix<double> holonomy_constraint_matrix(const internal::Halfedge_connectivity& c,
                                                               const Dual_loop_set& loops,
                                                               const std::vector<int>& vertex_rows = {},

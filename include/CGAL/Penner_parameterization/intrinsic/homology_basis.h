@@ -14,6 +14,11 @@
 #include <string>
 #include <vector>
 
+// The loops of the holonomy constraints (paper eqs. 2, 11, 12): a homology basis of a closed
+// triangulation, and for a symmetric double cover the basis of the original sheet plus the loops that
+// join the boundary loops of the cut mesh across the symmetry line. All are built once on the initial
+// connectivity and then follow the flips in a `Dual_loop_set`.
+
 namespace CGAL {
 namespace Penner_parameterization {
 
@@ -113,6 +118,15 @@ inline Homology_basis tree_cotree_basis(const Halfedge_connectivity& c, const st
 /// BFS tree; the circumcentre distance of the reference is a good choice with a metric). The primal
 /// cotree is a maximum spanning tree for the lengths of the loops the edges would close, which makes
 /// the basis the greedy shortest one of Erickson and Whittlesey for that root.
+///
+/// Why these loops are a basis: the handle edges are the 2g edges in neither tree; the cycle that the
+/// cotree closes through handle `j` meets loop `i` exactly when `i == j` (loop `i` crosses only tree
+/// edges and handle `i`), so the Z2 intersection matrix of the loops with these cycles is the identity.
+///
+/// \param c a closed triangulation, possibly with several components
+/// \param dual_edge_weights empty, or one non-negative length per edge
+/// \return the loops as entry halfedges with their handle halfedges, in increasing handle edge order
+/// \throws std::invalid_argument if `dual_edge_weights` has the wrong size or a negative entry
 inline Homology_basis compute_homology_basis(const internal::Halfedge_connectivity& c,
                                              const std::vector<double>& dual_edge_weights = {})
 {
@@ -124,7 +138,10 @@ inline Homology_basis compute_homology_basis(const internal::Halfedge_connectivi
 /// \ingroup PkgPennerParameterizationIntrinsic
 /// computes a homology basis of the original sheet of a symmetric double cover: 2g dual loops per
 /// connected component of the cut mesh of genus g (not the 4g of the double; the mirrored loops follow
-/// by symmetry), none of them crossing the symmetry line.
+/// by symmetry), none of them crossing the symmetry line. Together with their mirror images and the
+/// feature-component loops they are independent in the homology of the double; the remaining classes
+/// (loops parallel to the boundary) are fixed by the symmetry-line vertex angles and must not be added,
+/// or the constraint system becomes singular.
 ///
 /// `reflection` is the reflection map R on halfedges, `face_sheet` the sheet per face (0 for the
 /// original, 1 for the mirrored copy), both as at the construction of the double cover: an edge is on
@@ -132,6 +149,11 @@ inline Homology_basis compute_homology_basis(const internal::Halfedge_connectivi
 /// the symmetry line; the cotree takes the symmetry-line edges first, so that it contains all of every
 /// boundary loop but one edge, which absorbs the boundary cycles and leaves exactly 2g handles.
 /// `dual_edge_weights` is as in `compute_homology_basis`.
+///
+/// \param c the double cover, in its initial connectivity (before any flip)
+/// \param reflection R, one entry per halfedge, an involution
+/// \param face_sheet 0 or 1 per face
+/// \throws std::invalid_argument if the arguments have the wrong sizes or R is not an involution
 inline Homology_basis compute_sheet_homology_basis(const internal::Halfedge_connectivity& c,
                                                    const std::vector<int>& reflection,
                                                    const std::vector<int>& face_sheet,
@@ -210,6 +232,14 @@ inline const char* to_string(Feature_component_loops::Status status)
 /// Pass the relaxed feature halfedges so that the loops end on hard features. If a boundary loop that
 /// needs a handle (one in a component with at least two boundary loops) has no admissible edge, the
 /// result has status `no_admissible_handle`, names the loop and holds no loops.
+///
+/// \param c the double cover, in its initial connectivity (before any flip)
+/// \param reflection R, one entry per halfedge, an involution
+/// \param face_sheet 0 or 1 per face
+/// \param avoided_halfedges empty, or one flag per halfedge
+/// \param dual_edge_weights empty, or one non-negative length per edge (see `compute_homology_basis`)
+/// \throws std::invalid_argument on arguments of the wrong size, a reflection that is not an
+///         involution, or a symmetry line that does not form closed boundary loops
 inline Feature_component_loops compute_feature_component_loops(const internal::Halfedge_connectivity& c,
                                                                const std::vector<int>& reflection,
                                                                const std::vector<int>& face_sheet,
