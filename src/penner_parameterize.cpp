@@ -9,6 +9,15 @@
 #include <CGAL/Penner_parameterization/input/Input_error.h>
 #include <CGAL/Penner_parameterization/input/mesh_statistics.h>
 #include <CGAL/Penner_parameterization/input/read_triangle_mesh.h>
+#include <CGAL/Penner_parameterization/features/Feature_cut_mesh.h>
+#include <CGAL/Penner_parameterization/features/compute_feature_structure.h>
+#include <CGAL/Penner_parameterization/features/feature_property_maps.h>
+#include <CGAL/Penner_parameterization/field/compute_cross_field.h>
+#include <CGAL/Penner_parameterization/field/compute_holonomy_signature.h>
+#include <CGAL/Penner_parameterization/field/correct_infeasible_signature.h>
+#include <CGAL/Penner_parameterization/field/cross_field_file.h>
+#include <CGAL/Penner_parameterization/field/prescribed_cones.h>
+#include <CGAL/Penner_parameterization/field/salient_curvature_directions.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -16,7 +25,9 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -33,9 +44,10 @@ const char* const usage_text =
   "Usage: penner_parameterize [INPUT] [options]\n"
   "\n"
   "Computes a feature-aligned seamless parameterization in Penner coordinates.\n"
-  "This version runs the input and features stages: it reads and validates the mesh, detects and\n"
-  "cleans the feature edges, refines the mesh so every face touches at most one feature edge, and\n"
-  "chooses the hard feature edges. It writes the refined mesh; no parameterization is computed yet.\n"
+  "This version runs the input, features and field stages: it reads and validates the mesh, detects\n"
+  "and cleans the feature edges, refines the mesh so every face touches at most one feature edge,\n"
+  "chooses the hard feature edges, computes a feature-aligned cross field and reads the target cone\n"
+  "and sector angles from it. It writes the refined mesh; no parameterization is computed yet.\n"
   "\n"
   "  INPUT                  mesh file (.off, .obj, .ply, .stl); default: CGAL's meshes/fandisk.off\n"
   "  -o, --output FILE.obj  write the refined mesh with the feature edges as 'l' lines\n"
@@ -43,6 +55,10 @@ const char* const usage_text =
   "  --features MODE        auto (default): sharp edges, cleaned up; none: no features;\n"
   "                         FILE: one edge a line as two 0-based vertex indices\n"
   "  --feature-angle DEG    dihedral angle defect above which an edge is sharp (default 60)\n"
+  "  --cones FILE           target angle per input vertex (radians, one a line) instead of a field;\n"
+  "                         needs --features none\n"
+  "  --write-field FILE     write the cross field, to repeat a run with --read-field\n"
+  "  --read-field FILE      read the cross field instead of computing it (same mesh and features)\n"
   "  --report FILE.json     write a JSON report (counts, timings, status)\n"
   "  -q, --quiet            print errors only\n"
   "  -h, --help             show this help\n"
@@ -56,6 +72,9 @@ struct Options
   std::string features = "auto";
   double feature_angle = 60.;
   std::string report;
+  std::string cones;
+  std::string write_field;
+  std::string read_field;
   bool quiet = false;
 };
 
@@ -86,6 +105,12 @@ Options parse_arguments(int argc, char** argv, bool& help)
       options.feature_angle = std::strtod(value.c_str(), &end);
       if (end == value.c_str() || *end != '\0' || !(options.feature_angle >= 0.) || !(options.feature_angle <= 180.))
         throw Usage_error("--feature-angle expects a number of degrees in [0, 180], got '" + value + "'");
+    } else if (arg == "--cones") {
+      options.cones = value_of(i);
+    } else if (arg == "--write-field") {
+      options.write_field = value_of(i);
+    } else if (arg == "--read-field") {
+      options.read_field = value_of(i);
     } else if (arg == "--report") {
       options.report = value_of(i);
     } else if (arg == "-q" || arg == "--quiet") {
@@ -99,6 +124,10 @@ Options parse_arguments(int argc, char** argv, bool& help)
     }
   }
   if (options.input.empty()) options.input = CGAL::data_file_path("meshes/fandisk.off");
+  if (!options.cones.empty() && options.features != "none")
+    throw Usage_error("--cones prescribes the angles of a mesh without features: add --features none");
+  if (!options.cones.empty() && !options.read_field.empty())
+    throw Usage_error("--cones and --read-field both set the targets: give one of them");
   return options;
 }
 
@@ -123,6 +152,101 @@ Json statistics_to_json(const PP::Mesh_statistics& stats)
   j["genus"] = genus;
   j["boundary_loops"] = loops;
   return j;
+}
+
+Json features_to_json(const PP::Feature_report& f)
+{
+  Json j = Json::object();
+  j["detected"] = f.detected;
+  j["after_cleanup"] = f.after_cleanup;
+  j["feature_edges"] = f.feature_edges;
+  j["hard"] = f.hard;
+  j["soft"] = f.soft;
+  j["feature_components"] = f.feature_components;
+  j["cut_components"] = f.cut_components;
+  j["sectors"] = f.sectors;
+  j["refinement_vertices_added"] = f.refinement_vertices_added;
+  return j;
+}
+
+Json signature_to_json(const PP::Holonomy_signature& signature, const PP::Signature_corrections& corrections,
+                       const PP::Feature_cut_mesh<Mesh::Point>& cut)
+{
+  std::map<int, std::size_t> cones, sectors;
+  for (const PP::Angle_target& t : signature.targets) {
+    if (t.is_sector) ++sectors[t.quarter_turns];
+    else if (t.quarter_turns != 4) ++cones[t.quarter_turns];
+  }
+  auto histogram = [](const std::map<int, std::size_t>& h) {
+    Json j = Json::object();
+    for (const auto& entry : h) j[std::to_string(entry.first) + "pi/2"] = entry.second;
+    return j;
+  };
+  std::size_t total_cones = 0, total_sectors = 0;
+  for (const auto& entry : cones) total_cones += entry.second;
+  for (const auto& entry : sectors) total_sectors += entry.second;
+  // Loop counts from the topology of the regions bounded by features (paper section 6): 2g holonomy
+  // loops per region, and one loop between boundary loops but the first.
+  std::size_t loops = 0, component_loops = 0;
+  for (const PP::Cut_component& c : cut.components) {
+    loops += std::size_t(2 * c.genus);
+    if (c.number_of_boundary_loops > 1) component_loops += c.number_of_boundary_loops - 1;
+  }
+  Json j = Json::object();
+  j["cones"] = total_cones;
+  j["cone_angles"] = histogram(cones);
+  j["feature_sectors"] = total_sectors;
+  j["sector_angles"] = histogram(sectors);
+  j["loops"] = loops;
+  j["component_loops"] = component_loops;
+  j["max_rounding_error"] = signature.max_rounding_error;
+  Json list = Json::array();
+  for (const std::string& m : signature.corrections) list.push_back(m);
+  for (const std::string& m : corrections.messages) list.push_back(m);
+  j["corrections"] = list;
+  return j;
+}
+
+void print_signature(const PP::Holonomy_signature& signature, const PP::Signature_corrections& corrections)
+{
+  std::map<int, std::size_t> cones;
+  std::size_t sectors = 0;
+  for (const PP::Angle_target& t : signature.targets) {
+    if (t.is_sector) ++sectors;
+    else if (t.quarter_turns != 4) ++cones[t.quarter_turns];
+  }
+  std::cout << "field: cones";
+  if (cones.empty()) std::cout << " none";
+  for (const auto& entry : cones) std::cout << " " << entry.second << " x " << entry.first << "pi/2";
+  std::cout << "; " << sectors << " feature sectors; " << signature.corrections.size() + corrections.messages.size()
+            << " correction(s)\n";
+}
+
+// OBJ: vertices, triangles, then the feature edges as polylines, hard ones first.
+void write_refined_mesh(std::ostream& out, Mesh& mesh)
+{
+  out << "# refined mesh written by penner_parameterize\n";
+  std::vector<std::size_t> index(mesh.num_vertices());
+  std::size_t next = 1;
+  out.precision(17);
+  for (Mesh::Vertex_index v : mesh.vertices()) {
+    index[std::size_t(v)] = next++;
+    const Mesh::Point& p = mesh.point(v);
+    out << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
+  }
+  for (Mesh::Face_index f : mesh.faces()) {
+    out << "f";
+    for (Mesh::Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) out << " " << index[std::size_t(v)];
+    out << "\n";
+  }
+  const auto is_feature = PP::edge_is_feature_map(mesh);
+  const auto is_hard = PP::edge_is_hard_map(mesh);
+  for (bool hard : {true, false}) {
+    out << (hard ? "# hard feature edges\n" : "# soft feature edges\n");
+    for (Mesh::Edge_index e : mesh.edges())
+      if (get(is_feature, e) && get(is_hard, e) == hard)
+        out << "l " << index[std::size_t(mesh.vertex(e, 0))] << " " << index[std::size_t(mesh.vertex(e, 1))] << "\n";
+  }
 }
 
 void write_report(const std::string& path, const Json& report)
@@ -170,7 +294,66 @@ int main(int argc, char** argv)
                   << stats.components[c].boundary_loops << " boundary loop(s)\n";
       for (const std::string& message : notices.messages) std::cout << "  notice: " << message << "\n";
     }
-    report["status"] = "input_only";
+
+    // Features: detection or file, refinement, hard forest, sectors (all in mesh property maps).
+    stage_start = std::chrono::steady_clock::now();
+    PP::Feature_options feature_options;
+    feature_options.angle_degrees = options.feature_angle;
+    if (options.features == "auto") {
+      feature_options.source = PP::Feature_source::automatic;
+    } else if (options.features == "none") {
+      feature_options.source = PP::Feature_source::none;
+    } else {
+      feature_options.source = PP::Feature_source::file;
+      feature_options.feature_file = options.features;
+    }
+    const PP::Feature_report features = PP::compute_feature_structure(mesh, feature_options);
+    timings["features"] = seconds_since(stage_start);
+    report["features"] = features_to_json(features);
+    if (!options.quiet)
+      std::cout << "features: " << features.feature_edges << " feature edges (" << features.hard << " hard, "
+                << features.soft << " soft) in " << features.feature_components << " curve component(s); "
+                << features.cut_components << " region(s); " << features.refinement_vertices_added
+                << " vertices added by refinement\n";
+
+    // Field: the targets of the solve.
+    stage_start = std::chrono::steady_clock::now();
+    const auto is_feature = PP::edge_is_feature_map(mesh);
+    PP::Cross_field<Mesh::Point> field;
+    PP::Holonomy_signature signature;
+    PP::Signature_corrections corrections;
+    if (!options.cones.empty()) {
+      signature = PP::prescribed_signature(mesh, PP::read_cone_angles(options.cones, stats.vertices));
+    } else {
+      if (!options.read_field.empty()) {
+        std::ifstream in(options.read_field);
+        if (!in) throw PP::Input_error("cannot open field file '" + options.read_field + "'");
+        field = PP::read_cross_field(in, mesh, is_feature);
+      } else {
+        PP::Cross_field_options field_options;
+        field_options.soft_directions = PP::salient_curvature_directions(mesh, is_feature);
+        field = PP::compute_cross_field(mesh, is_feature, field_options);
+      }
+      signature = PP::compute_holonomy_signature(mesh, is_feature, field);
+      corrections = PP::correct_infeasible_signatures(mesh, is_feature, field, signature);
+      if (!options.write_field.empty())
+        PP::IO::write_file_atomically(options.write_field,
+                                      [&](std::ostream& out) { PP::write_cross_field(out, mesh, field); });
+    }
+    timings["field"] = seconds_since(stage_start);
+    report["field"] = signature_to_json(signature, corrections, PP::build_feature_cut_mesh(mesh));
+    if (signature.unresolved > 0)
+      throw std::runtime_error(std::to_string(signature.unresolved) +
+                               " cone or sector targets stay below their minimum angle");
+    if (!options.quiet) print_signature(signature, corrections);
+
+    if (!options.output.empty()) {
+      PP::IO::write_file_atomically(options.output, [&](std::ostream& out) { write_refined_mesh(out, mesh); });
+      if (!options.quiet) std::cout << "output: refined mesh written to " << options.output << "\n";
+    }
+    report["status"] = "targets_only";
+    report["parameterization"] = "not computed: the solver and layout stages are not implemented yet";
+    if (!options.quiet) std::cout << "no parameterization was computed (solver and layout stages not implemented yet)\n";
   } catch (const PP::Input_error& e) {
     std::cerr << "penner_parameterize: error: " << e.what() << "\n";
     report["status"] = "failed";
