@@ -119,3 +119,106 @@ TEST(Tool, ReportsInputCounts)
   EXPECT_NE(json.find("\"genus\": [2]"), std::string::npos) << json;
   EXPECT_NE(json.find("\"total\""), std::string::npos) << json;
 }
+
+namespace {
+
+// Reads a top-level integer member of a section of the report, e.g. ("features", "hard").
+long json_integer(const std::string& json, const std::string& section, const std::string& key)
+{
+  const std::size_t start = json.find("\"" + section + "\": {");
+  if (start == std::string::npos) return -1;
+  const std::size_t end = json.find("\n  }", start); // the section's closing brace (2-space indent)
+  const std::size_t at = json.find("\"" + key + "\": ", start);
+  if (at == std::string::npos || at > end) return -1;
+  return std::stol(json.substr(at + key.size() + 4));
+}
+
+struct Obj_counts
+{
+  std::size_t vertices = 0, faces = 0, hard = 0, soft = 0;
+};
+
+Obj_counts count_obj(const std::string& path)
+{
+  std::ifstream in(path);
+  Obj_counts counts;
+  std::string line;
+  bool in_soft = false;
+  while (std::getline(in, line)) {
+    if (line == "# hard feature edges") in_soft = false;
+    if (line == "# soft feature edges") in_soft = true;
+    if (line.rfind("v ", 0) == 0) ++counts.vertices;
+    if (line.rfind("f ", 0) == 0) ++counts.faces;
+    if (line.rfind("l ", 0) == 0) ++(in_soft ? counts.soft : counts.hard);
+  }
+  return counts;
+}
+
+} // namespace
+
+TEST(Tool, WritesRefinedMeshWithFeatureLinesAndConsistentReport)
+{
+  for (const char* name : {"cube", "joint", "part", "blade"}) {
+    const std::string output = temp_path(std::string(name) + ".obj"), report = temp_path(std::string(name) + ".json");
+    const Tool_run run = run_tool("'" + CGAL::data_file_path(std::string("meshes/") + name + ".off") + "' -q -o '" + output +
+                                  "' --report '" + report + "'");
+    ASSERT_EQ(run.status, 0) << name << ": " << run.err;
+    const std::string json = read_all(report);
+    const Obj_counts obj = count_obj(output);
+    const long hard = json_integer(json, "features", "hard"), soft = json_integer(json, "features", "soft");
+    EXPECT_EQ(long(obj.hard), hard) << name;
+    EXPECT_EQ(long(obj.soft), soft) << name;
+    EXPECT_EQ(hard + soft, json_integer(json, "features", "feature_edges")) << name;
+    EXPECT_EQ(long(obj.vertices), json_integer(json, "input", "vertices") + json_integer(json, "features", "refinement_vertices_added")) << name;
+    EXPECT_GE(long(obj.faces), json_integer(json, "input", "faces")) << name;
+    EXPECT_NE(json.find("\"status\": \"targets_only\""), std::string::npos) << json;
+  }
+}
+
+TEST(Tool, CubeTargets)
+{
+  const std::string report = temp_path("cube.json");
+  ASSERT_EQ(run_tool("'" + CGAL::data_file_path("meshes/cube.off") + "' -q --report '" + report + "'").status, 0);
+  const std::string json = read_all(report);
+  EXPECT_EQ(json_integer(json, "features", "feature_edges"), 12);
+  EXPECT_EQ(json_integer(json, "field", "cones"), 0) << "the cube's corners are sectors, not interior cones";
+  EXPECT_EQ(json_integer(json, "field", "feature_sectors"), 24);
+  EXPECT_NE(json.find("\"1pi/2\": 24"), std::string::npos) << json; // every sector is π/2
+}
+
+TEST(Tool, FeatureFileErrorsExitWithStatus2)
+{
+  const std::string mesh = CGAL::data_file_path("meshes/cube.off");
+  const std::string bad = write_temp("features.txt", "0 1\n0 x\n");
+  const std::string output = temp_path("never.obj");
+  std::remove(output.c_str());
+  const Tool_run run = run_tool("'" + mesh + "' --features '" + bad + "' -o '" + output + "'");
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find("line 2"), std::string::npos) << run.err;
+  EXPECT_FALSE(exists(output));
+}
+
+TEST(Tool, FieldFileRepeatsTheRun)
+{
+  const std::string mesh = CGAL::data_file_path("meshes/joint.off");
+  const std::string field = temp_path("joint.field"), first = temp_path("first.json"), second = temp_path("second.json");
+  ASSERT_EQ(run_tool("'" + mesh + "' -q --write-field '" + field + "' --report '" + first + "'").status, 0);
+  ASSERT_EQ(run_tool("'" + mesh + "' -q --read-field '" + field + "' --report '" + second + "'").status, 0);
+  auto field_section = [](const std::string& json) {
+    const std::size_t start = json.find("\"field\"");
+    return json.substr(start, json.find('}', json.find("\"sector_angles\"", start) + 1) - start);
+  };
+  EXPECT_EQ(field_section(read_all(first)), field_section(read_all(second)));
+  // A field written for another mesh is refused.
+  const Tool_run run = run_tool("'" + CGAL::data_file_path("meshes/part.off") + "' -q --read-field '" + field + "'");
+  EXPECT_EQ(run.status, 2) << run.err;
+}
+
+TEST(Tool, ConesFileNeedsNoFeatures)
+{
+  EXPECT_EQ(run_tool("--cones cones.txt").status, 1);
+  const std::string cones = write_temp("cones.txt", "1.5707963267948966\n");
+  const Tool_run run = run_tool("'" + CGAL::data_file_path("meshes/tetrahedron.off") + "' --features none --cones '" + cones + "'");
+  EXPECT_EQ(run.status, 2) << "4 vertices, 1 angle";
+  EXPECT_NE(run.err.find("1 angles for 4 vertices"), std::string::npos) << run.err;
+}
