@@ -279,3 +279,90 @@ TEST(Field, BadConeFilesAreRejected)
   }
   EXPECT_THROW(PP::read_cone_angles(::testing::TempDir() + "no_such_cones.txt", n), PP::Input_error);
 }
+
+#include <CGAL/Penner_parameterization/features/compute_feature_structure.h>
+#include <CGAL/Penner_parameterization/features/feature_property_maps.h>
+
+namespace {
+struct Cad_result
+{
+  PP::Holonomy_signature signature;
+  PP::Gauss_bonnet_check gauss_bonnet;
+  std::size_t cut_components = 0;
+  double max_alignment_error = 0.;
+};
+
+Cad_result cad_signature(const std::string& name)
+{
+  Mesh mesh = load(name);
+  const PP::Feature_report features = PP::compute_feature_structure(mesh, PP::Feature_options());
+  const auto is_feature = PP::edge_is_feature_map(mesh);
+  PP::Cross_field_options options;
+  options.soft_directions = PP::salient_curvature_directions(mesh, is_feature);
+  PP::Cross_field<Mesh::Point> field = PP::compute_cross_field(mesh, is_feature, options);
+  Cad_result result;
+  result.signature = PP::compute_holonomy_signature(mesh, is_feature, field);
+  result.gauss_bonnet = PP::check_gauss_bonnet(mesh, is_feature, result.signature);
+  result.cut_components = features.cut_components;
+  // Alignment measured in 3D, independently of the frames: the cross of a face next to a feature edge
+  // contains the edge's direction.
+  for (auto f : mesh.faces()) {
+    if (!field.constrained[std::size_t(f)]) continue;
+    for (auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+      if (!get(is_feature, mesh.edge(h)) && !mesh.is_border(mesh.edge(h))) continue;
+      const auto r = field.reference[std::size_t(f)];
+      const auto p0 = mesh.point(mesh.source(r));
+      const auto x = mesh.point(mesh.target(r)) - p0;
+      const auto n = CGAL::cross_product(x, mesh.point(mesh.target(mesh.next(r))) - p0);
+      const auto y = CGAL::cross_product(n, x);
+      const double t = field.theta[std::size_t(f)];
+      const auto d = x / std::sqrt(x.squared_length()) * std::cos(t) + y / std::sqrt(y.squared_length()) * std::sin(t);
+      const auto edge = mesh.point(mesh.target(h)) - mesh.point(mesh.source(h));
+      // |sin| and |cos| of the angle between d and the edge; the smaller is the distance to the cross.
+      const double c = std::abs(d * edge) / std::sqrt(edge.squared_length());
+      const double s = std::sqrt(CGAL::cross_product(d, edge).squared_length() / edge.squared_length());
+      result.max_alignment_error = std::max(result.max_alignment_error, std::min(c, s));
+    }
+  }
+  return result;
+}
+} // namespace
+
+TEST(Field, CubeCornersAreThreeQuarterSectors)
+{
+  const Cad_result cube = cad_signature("meshes/cube.off");
+  std::size_t sectors = 0;
+  for (const PP::Angle_target& t : cube.signature.targets) {
+    if (!t.is_sector) {
+      EXPECT_EQ(t.quarter_turns, 4) << "interior vertex " << t.vertex << " of the cube is a cone";
+      continue;
+    }
+    ++sectors;
+    EXPECT_EQ(t.quarter_turns, 1) << "sector at vertex " << t.vertex;
+  }
+  EXPECT_EQ(sectors, 24u); // 8 corners x 3 sectors, each π/2: a cube corner is a 3π/2 cone
+  EXPECT_EQ(cube.gauss_bonnet.violations, 0u);
+  EXPECT_EQ(cube.gauss_bonnet.components, 6u);
+  EXPECT_LT(cube.max_alignment_error, 1e-12);
+}
+
+TEST(Field, CadMeshesHaveValidSignatures)
+{
+  for (const char* name : {"meshes/fandisk.off", "meshes/anchor.off", "meshes/rotor.off", "meshes/joint.off",
+                           "meshes/blade.off"}) {
+    const Cad_result r = cad_signature(name);
+    EXPECT_LT(r.signature.max_rounding_error, 1e-9) << name;
+    EXPECT_EQ(r.signature.unresolved, 0u) << name;
+    EXPECT_EQ(r.gauss_bonnet.violations, 0u) << name;
+    EXPECT_EQ(r.gauss_bonnet.components, r.cut_components) << name;
+    EXPECT_LT(r.max_alignment_error, 1e-12) << name;
+    std::size_t cones = 0;
+    for (const PP::Angle_target& t : r.signature.targets) {
+      EXPECT_GE(t.quarter_turns, PP::Holonomy_signature::minimum_quarter_turns(t)) << name << " vertex " << t.vertex;
+      if (t.is_sector) EXPECT_GE(t.quarter_turns, 1) << name << ": zero sector at vertex " << t.vertex;
+      else EXPECT_NE(t.quarter_turns, 1) << name << ": pi/2 cone at vertex " << t.vertex;
+      cones += !t.is_sector && t.quarter_turns != 4;
+    }
+    std::cout << name << ": " << cones << " cones, " << r.signature.corrections.size() << " guard corrections\n";
+  }
+}

@@ -6,6 +6,9 @@
 
 #include "intrinsic_test_utilities.h"
 
+#include <CGAL/Penner_parameterization/features/Feature_cut_mesh.h>
+#include <CGAL/Penner_parameterization/features/compute_feature_structure.h>
+
 #include <algorithm>
 #include <cstdio>
 
@@ -29,6 +32,12 @@ std::vector<Case> meshes_with_boundary()
   cases.push_back({"fandisk-like cut of part.off", cut_along_sharp_edges(load_mesh("part.off"), 60.)});
   cases.push_back({"torus with two holes", with_holes(load_mesh("pipe.off"), {0, 150})});
   cases.push_back({"double torus with one hole", with_holes(load_mesh("eight.off"), {10})});
+  {
+    // The feature-cut fandisk of the features stage: 12 regions bounded by its sharp edges.
+    Mesh fandisk = load_mesh("fandisk.off");
+    PP::compute_feature_structure(fandisk, PP::Feature_options());
+    cases.push_back({"cut fandisk", PP::build_feature_cut_mesh(fandisk).mesh});
+  }
   return cases;
 }
 

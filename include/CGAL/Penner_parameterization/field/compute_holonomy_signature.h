@@ -185,6 +185,62 @@ Holonomy_signature compute_holonomy_signature(const CGAL::Surface_mesh<Point>& m
   return signature;
 }
 
+/// \ingroup PkgPennerParameterizationField
+/// Gauss–Bonnet on the regions bounded by features (the components of the feature-cut mesh).
+struct Gauss_bonnet_check
+{
+  std::size_t components = 0;
+  /// components whose targets do not add up to 2π χ
+  std::size_t violations = 0;
+  /// largest |Σ curvature − 2π χ| over the components, in quarter turns
+  long max_error_quarter_turns = 0;
+};
+
+/// \ingroup PkgPennerParameterizationField
+/// checks Gauss–Bonnet for the targets of every component of the feature-cut mesh:
+/// Σ (2π − Θ̂) over interior vertices + Σ (π − Θ̂) over sectors = 2π χ, where each sector is one
+/// boundary vertex of the cut mesh and each feature edge two boundary edges. Exact, in quarter turns.
+template <class Point, class EdgeIsFeatureMap>
+Gauss_bonnet_check check_gauss_bonnet(const CGAL::Surface_mesh<Point>& mesh, EdgeIsFeatureMap is_feature,
+                                      const Holonomy_signature& signature)
+{
+  // Union of the targets through their faces: a face's three corners lie in one cut component.
+  std::vector<int> parent(signature.targets.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
+  auto find = [&parent](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (auto f : mesh.faces()) {
+    const auto h = mesh.halfedge(f);
+    const int a = find(signature.target_of_corner[std::size_t(h)]);
+    for (auto g : {mesh.next(h), mesh.prev(h)}) parent[find(signature.target_of_corner[std::size_t(g)])] = a;
+  }
+  // Per component, 2χ = 2V − 2E + 2F in half edges: a non-cut edge is shared by two faces (½ each),
+  // a cut edge belongs to one face on this side (1).
+  std::vector<long> twice_euler(signature.targets.size(), 0), curvature(signature.targets.size(), 0);
+  for (std::size_t i = 0; i < signature.targets.size(); ++i) {
+    const Angle_target& t = signature.targets[i];
+    twice_euler[find(int(i))] += 2;
+    curvature[find(int(i))] += (t.is_sector ? 2 : 4) - t.quarter_turns;
+  }
+  for (auto f : mesh.faces()) {
+    const int c = find(signature.target_of_corner[std::size_t(mesh.halfedge(f))]);
+    twice_euler[c] += 2;
+    for (auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+      twice_euler[c] -= internal::is_cut_edge(mesh, is_feature, mesh.edge(h)) ? 2 : 1;
+  }
+  Gauss_bonnet_check check;
+  for (std::size_t i = 0; i < signature.targets.size(); ++i) {
+    if (find(int(i)) != int(i)) continue;
+    ++check.components;
+    const long error = std::abs(curvature[i] - 2 * twice_euler[i]);
+    if (error != 0) ++check.violations;
+    check.max_error_quarter_turns = (std::max)(check.max_error_quarter_turns, error);
+  }
+  return check;
+}
+
 } // namespace Penner_parameterization
 } // namespace CGAL
 
