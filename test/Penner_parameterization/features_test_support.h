@@ -184,11 +184,13 @@ inline void expect_feature_structure_invariants(Mesh& mesh, const PP::Feature_re
   for (Mesh::Halfedge_index h : mesh.halfedges()) sectors += get(is_start, h) ? 1 : 0;
   for (Mesh::Vertex_index v : mesh.vertices()) sector_vertices += components.vertex_component[v] != PP::internal::no_label ? 1 : 0;
   EXPECT_EQ(sectors, report.sectors);
-  // Each sector is one cut vertex; every other vertex is copied once.
-  EXPECT_EQ(cut.mesh.number_of_vertices(), mesh.number_of_vertices() - sector_vertices + sectors);
+  // Each sector is one cut vertex; every other vertex on a face is copied once (isolated vertices are not).
+  std::size_t isolated = 0;
+  for (Mesh::Vertex_index v : mesh.vertices()) isolated += mesh.is_isolated(v) ? 1 : 0;
+  EXPECT_EQ(cut.mesh.number_of_vertices(), mesh.number_of_vertices() - isolated - sector_vertices + sectors);
   EXPECT_EQ(cut.mesh.number_of_edges(), mesh.number_of_edges() + features);
   EXPECT_EQ(cut.mesh.number_of_faces(), mesh.number_of_faces());
-  const long chi = static_cast<long>(mesh.number_of_vertices()) - static_cast<long>(mesh.number_of_edges()) +
+  const long chi = static_cast<long>(mesh.number_of_vertices() - isolated) - static_cast<long>(mesh.number_of_edges()) +
                    static_cast<long>(mesh.number_of_faces());
   long chi_cut = 0;
   std::size_t loops = 0;

@@ -47,6 +47,20 @@ TEST(FeaturesBoundary, OpenCube)
   }
 }
 
+TEST(FeaturesBoundary, OpenCubeWithIsolatedVertex)
+{
+  // cube-ouvert.off: a cube without one side, plus a vertex on no face.
+  Mesh mesh = load_data_mesh("meshes/cube-ouvert.off");
+  ASSERT_EQ(mesh.number_of_vertices(), 9u);
+  const PP::Feature_report report = PP::compute_feature_structure(mesh, PP::Feature_options());
+  EXPECT_EQ(report.detected, 8u);
+  EXPECT_EQ(report.cut_components, 5u);
+  EXPECT_EQ(report.hard, 7u + report.loop_edges_split);
+  expect_feature_structure_invariants(mesh, report);
+  const PP::Feature_cut_mesh<Point> cut = PP::build_feature_cut_mesh(mesh);
+  for (Mesh::Vertex_index v : cut.mesh.vertices()) EXPECT_FALSE(cut.mesh.is_isolated(v));
+}
+
 TEST(FeaturesBoundary, FreeBoundaryLoopNeedsNoHardEdge)
 {
   // An interior feature path in a flat grid: the outer loop is made of boundary edges only and gets
@@ -147,6 +161,46 @@ TEST(FeaturesBoundary, IsolatedFeatureEdgeIsASlit)
   ASSERT_EQ(cut.components.size(), 1u);
   EXPECT_EQ(cut.components[0].number_of_boundary_loops, 2u); // the outer boundary and the slit
   EXPECT_EQ(cut.components[0].genus, 0);
+}
+
+} // namespace
+
+namespace {
+
+using namespace penner_features_test;
+
+// Real data with many components. Counts measured with the default options (CGAL 5.5 data set).
+TEST(FeaturesBoundary, BonesManyClosedComponents)
+{
+  Mesh mesh = load_data_mesh("meshes/bones.off");
+  const PP::Feature_report report = PP::compute_feature_structure(mesh, PP::Feature_options());
+  EXPECT_EQ(report.detected, 699u);
+  EXPECT_EQ(report.after_cleanup, 538u);
+  EXPECT_EQ(report.feature_edges, 538u);
+  EXPECT_EQ(report.hard, 512u);
+  EXPECT_EQ(report.feature_components, 43u);
+  EXPECT_EQ(report.cut_components, 52u);
+  EXPECT_EQ(report.corner_faces_split, 141u);
+  EXPECT_EQ(report.interior_faces_split, 0u);
+  EXPECT_EQ(report.loop_edges_split, 0u);
+  expect_feature_structure_invariants(mesh, report);
+}
+
+TEST(FeaturesBoundary, B9ManyComponentsWithBoundaryNeedsALoopSplit)
+{
+  Mesh mesh = load_data_mesh("meshes/b9_mesh.off");
+  const PP::Feature_report report = PP::compute_feature_structure(mesh, PP::Feature_options());
+  EXPECT_EQ(report.detected, 2307u);
+  EXPECT_EQ(report.after_cleanup, 1136u);
+  EXPECT_EQ(report.feature_edges, 1137u);
+  EXPECT_EQ(report.hard, 1084u);
+  EXPECT_EQ(report.feature_components, 120u);
+  EXPECT_EQ(report.cut_components, 262u);
+  EXPECT_EQ(report.corner_faces_split, 548u);
+  EXPECT_EQ(report.interior_faces_split, 44u);
+  EXPECT_EQ(report.loop_edges_split, 1u);
+  EXPECT_EQ(report.refinement_vertices_added, 548u + 44u + 1u);
+  expect_feature_structure_invariants(mesh, report);
 }
 
 } // namespace

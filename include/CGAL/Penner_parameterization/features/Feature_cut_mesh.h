@@ -45,7 +45,7 @@ struct Cut_component
 /// \ingroup PkgPennerParameterizationFeatures
 /// The feature-cut mesh M^c of the paper's section 6: the input mesh separated along all feature edges.
 /// Each feature edge becomes two boundary edges, each feature vertex one vertex per sector; faces keep
-/// their order and index. The ancestor maps are `Surface_mesh` properties of `mesh`, reached through
+/// their order and index. Vertices on no face have no copy. The ancestor maps are `Surface_mesh` properties of `mesh`, reached through
 /// the accessors (looked up by name, so a copy of the object stays consistent).
 template <typename P>
 struct Feature_cut_mesh
