@@ -1,0 +1,99 @@
+// Copyright (c) 2026 The CGAL Penner_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PENNER_PARAMETERIZATION_SOLVER_INTERNAL_MIN_NORM_STEP_H
+#define CGAL_PENNER_PARAMETERIZATION_SOLVER_INTERNAL_MIN_NORM_STEP_H
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
+
+#include <chrono>
+#include <vector>
+
+namespace CGAL {
+namespace Penner_parameterization {
+namespace internal {
+
+/// The minimum-norm Newton step d = -J^T (J J^T)^{-1} F (notes 8.1, B = identity): the smallest change
+/// of the reduced coordinates that solves the linearized constraints. J J^T is symmetric positive
+/// definite exactly when the rows of J are independent, which the constraint system guarantees, so a
+/// Cholesky factorization applies; a failure means a rank-deficient system and is reported.
+///
+/// The symbolic analysis (fill-reducing ordering, elimination tree, supernodes) depends only on the
+/// pattern of J J^T, which changes only when flips change the pattern of J; it is redone only then.
+class Min_norm_step
+{
+public:
+  using Sparse_matrix = Eigen::SparseMatrix<double>;
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+  using Solver = Eigen::CholmodSupernodalLLT<Sparse_matrix>;
+  static constexpr const char* solver_name = "cholmod";
+#else
+  using Solver = Eigen::SimplicialLDLT<Sparse_matrix>;
+  static constexpr const char* solver_name = "simplicial_ldlt";
+#endif
+
+  /// computes `step` for Jacobian `J` and residual `F`; returns false if the factorization or the
+  /// solve failed (the step is then undefined).
+  bool compute(const Sparse_matrix& J, const Eigen::VectorXd& F, Eigen::VectorXd& step)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    m_normal = J * Sparse_matrix(J.transpose());
+    m_normal.makeCompressed();
+    if (!same_pattern()) {
+      m_solver.analyzePattern(m_normal);
+      if (m_solver.info() != Eigen::Success) return finish(start, false);
+      ++m_analyses;
+      m_outer.assign(m_normal.outerIndexPtr(), m_normal.outerIndexPtr() + m_normal.outerSize() + 1);
+      m_inner.assign(m_normal.innerIndexPtr(), m_normal.innerIndexPtr() + m_normal.nonZeros());
+    }
+    m_solver.factorize(m_normal);
+    if (m_solver.info() != Eigen::Success) {
+      // a failed numeric factorization can leave the analysis unusable; redo it next time
+      m_outer.clear();
+      return finish(start, false);
+    }
+    m_mu = m_solver.solve(-F);
+    if (m_solver.info() != Eigen::Success || !m_mu.allFinite()) return finish(start, false);
+    step = J.transpose() * m_mu;
+    return finish(start, step.allFinite());
+  }
+
+  /// number of symbolic analyses done so far
+  std::size_t analyses() const { return m_analyses; }
+  /// seconds spent in the last `compute()` (normal matrix, factorization, solves)
+  double last_seconds() const { return m_last_seconds; }
+  const Sparse_matrix& normal_matrix() const { return m_normal; }
+
+private:
+  bool same_pattern() const
+  {
+    if (m_outer.empty() || m_outer.size() != static_cast<std::size_t>(m_normal.outerSize() + 1) ||
+        m_inner.size() != static_cast<std::size_t>(m_normal.nonZeros()))
+      return false;
+    return std::equal(m_outer.begin(), m_outer.end(), m_normal.outerIndexPtr()) &&
+           std::equal(m_inner.begin(), m_inner.end(), m_normal.innerIndexPtr());
+  }
+
+  bool finish(std::chrono::steady_clock::time_point start, bool ok)
+  {
+    m_last_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return ok;
+  }
+
+  Solver m_solver;
+  Sparse_matrix m_normal;
+  std::vector<int> m_outer, m_inner;
+  Eigen::VectorXd m_mu;
+  std::size_t m_analyses = 0;
+  double m_last_seconds = 0.;
+};
+
+} // namespace internal
+} // namespace Penner_parameterization
+} // namespace CGAL
+
+#endif // CGAL_PENNER_PARAMETERIZATION_SOLVER_INTERNAL_MIN_NORM_STEP_H

@@ -1,0 +1,288 @@
+// Copyright (c) 2026 The CGAL Penner_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PENNER_PARAMETERIZATION_SOLVER_SOLVE_SEAMLESS_METRIC_H
+#define CGAL_PENNER_PARAMETERIZATION_SOLVER_SOLVE_SEAMLESS_METRIC_H
+
+#include <CGAL/Penner_parameterization/intrinsic/Penner_triangulation.h>
+#include <CGAL/Penner_parameterization/solver/Metric_constraint_system.h>
+#include <CGAL/Penner_parameterization/solver/Metric_targets.h>
+#include <CGAL/Penner_parameterization/solver/internal/Min_norm_step.h>
+
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Penner_parameterization {
+
+/// \ingroup PkgPennerParameterizationSolver
+/// Options of `solve_seamless_metric()`; the defaults are those of the reference solver (notes 8, 11).
+struct Newton_options
+{
+  /// stop when max |F| is at most this (radians)
+  double error_tolerance = 1e-10;
+  /// cap on Newton iterations (each is one linear solve)
+  std::size_t max_iterations = 500;
+  /// cap on the running time in seconds (checked before each iteration)
+  double max_seconds = 1e9;
+  /// a step is first shortened until step_size * (max d - min d) <= this, so that one step cannot
+  /// change log lengths by more than this range (notes 8.1, `do_reduction`)
+  double max_step_range = 2.5;
+  /// below this step size the line search keeps only the descent-direction test (notes 8.1)
+  double norm_test_threshold = 1e-8;
+  /// the line search gives up below this step size
+  double min_step_size = 1e-16;
+  /// preprocessing of Capouellez and Zorin (2024): when the Delaunay mesh of the start has a face
+  /// with circumradius / inradius above this, the coordinates are interpolated toward the regular
+  /// (all zero) coordinates until it does not; 0 turns the preprocessing off
+  double max_circumradius_ratio = 1e3;
+  /// interpolation factor of one preprocessing step (lambda <- factor * lambda, then re-centred)
+  double interpolation_factor = 0.9;
+  /// cap on preprocessing steps
+  std::size_t max_interpolation_steps = 200;
+  /// prints one line per iteration to `std::cerr`
+  bool verbose = false;
+};
+
+/// \ingroup PkgPennerParameterizationSolver
+/// The record of one Newton iteration, for the log and the visitor.
+struct Newton_iteration_record
+{
+  std::size_t iteration = 0;  ///< 0 is the start point, k the point after the k-th step
+  double max_error = 0.;      ///< max |F|
+  double error_norm = 0.;     ///< ||F||_2
+  double step_size = 0.;      ///< accepted step size of the line search (0 at the start)
+  double step_norm = 0.;      ///< ||d||_2 of the Newton direction (before the step size)
+  std::size_t flips = 0;      ///< atomic flips from the initial connectivity to Del(M0, lambda)
+  std::size_t line_search_trials = 0; ///< evaluations of F in the line search
+  double min_angle = 0.;      ///< smallest corner angle of Del(M0, lambda)
+  double solve_seconds = 0.;  ///< seconds of the linear solve (J J^T, factorization, solves)
+  double seconds = 0.;        ///< seconds of the whole iteration
+};
+
+/// \ingroup PkgPennerParameterizationSolver
+/// The result of `solve_seamless_metric()`.
+struct Metric_result
+{
+  enum class Status
+  {
+    converged,             ///< max |F| <= error_tolerance
+    not_converged,         ///< an iteration or time cap was reached first
+    line_search_failed,    ///< no step size above the minimum decreased the error
+    stalled,               ///< the error did not change from one iteration to the next
+    linear_solver_failed,  ///< the factorization of J J^T or its solve failed (dependent rows?)
+    delaunay_failed,       ///< the Delaunay flips did not terminate
+    aborted_by_visitor,    ///< the visitor asked to stop
+    not_run                ///< not run yet
+  };
+
+  Status status = Status::not_run;
+  std::size_t newton_iterations = 0;   ///< Newton steps taken
+  std::size_t linear_solves = 0;       ///< factorizations of J J^T (one per Newton step)
+  std::size_t symbolic_analyses = 0;   ///< symbolic analyses (pattern changes)
+  std::size_t interpolation_steps = 0; ///< preprocessing steps toward the regular coordinates
+  std::size_t number_of_constraints = 0; ///< rows of F
+  std::size_t number_of_vertex_constraints = 0;
+  std::size_t number_of_loop_constraints = 0;
+  double initial_max_error = 0.;       ///< max |F| at the start (after preprocessing)
+  double max_error = 0.;               ///< max |F| of the final metric
+  double min_angle = 0.;               ///< smallest corner angle of the final Delaunay metric
+  std::size_t flips = 0;               ///< atomic flips of the final Delaunay metric
+  double seconds = 0.;                 ///< total time
+  double seconds_per_solve = 0.;       ///< mean time of one linear solve
+  const char* linear_solver = internal::Min_norm_step::solver_name;
+  Eigen::VectorXd lambda;              ///< the final reduced coordinates
+  std::vector<Newton_iteration_record> log; ///< one record per iteration, the start point first
+
+  bool ok() const { return status == Status::converged; }
+};
+
+/// \ingroup PkgPennerParameterizationSolver
+/// returns a short description of `status`.
+inline const char* to_string(Metric_result::Status status)
+{
+  switch (status) {
+  case Metric_result::Status::converged: return "converged";
+  case Metric_result::Status::not_converged: return "not_converged";
+  case Metric_result::Status::line_search_failed: return "line_search_failed";
+  case Metric_result::Status::stalled: return "stalled";
+  case Metric_result::Status::linear_solver_failed: return "linear_solver_failed";
+  case Metric_result::Status::delaunay_failed: return "delaunay_failed";
+  case Metric_result::Status::aborted_by_visitor: return "aborted_by_visitor";
+  case Metric_result::Status::not_run: return "not_run";
+  }
+  return "unknown status";
+}
+
+/// \ingroup PkgPennerParameterizationSolver
+/// called after every iteration with its record; returning false stops the solver
+/// (`Status::aborted_by_visitor`).
+using Newton_visitor = std::function<bool(const Newton_iteration_record&)>;
+
+namespace internal {
+
+/// the preprocessing of Capouellez and Zorin (2024, `regularize_metric`): while the Delaunay mesh of
+/// lambda has a face with R/r above the threshold, pull lambda toward 0 (the regular metric, all
+/// triangles equilateral in every Delaunay triangulation) by a factor, then add back the lost mean. The
+/// constant shift is a global scale, so it changes no angle and keeps the size of the input.
+inline std::size_t interpolate_toward_regular(Metric_constraint_system& system, Eigen::VectorXd& lambda,
+                                              const Newton_options& options)
+{
+  if (!(options.max_circumradius_ratio > 0.) || lambda.size() == 0) return 0;
+  const double mean = lambda.mean();
+  Eigen::VectorXd F;
+  std::size_t steps = 0;
+  while (steps < options.max_interpolation_steps) {
+    const Metric_evaluation e = system.evaluate(lambda, F);
+    if (e.max_circumradius_ratio <= options.max_circumradius_ratio) break;
+    lambda *= options.interpolation_factor;
+    lambda.array() += mean - lambda.mean();
+    ++steps;
+  }
+  return steps;
+}
+
+} // namespace internal
+
+/// \ingroup PkgPennerParameterizationSolver
+/// computes Penner coordinates of a metric satisfying the angle constraints `targets` (paper eq. 9,
+/// Capouellez and Zorin 2024): min-norm Newton steps d = -J^T (J J^T)^{-1} F from the current initial
+/// coordinates of `t`, with a backtracking line search on ||F||.
+///
+/// `start` gives the start coordinates (empty: `t.initial_coordinates()`). The triangulation is left in
+/// Del(M0, lambda) of the final coordinates, which `Metric_result::lambda` holds.
+/// Nothing is printed unless `options.verbose`.
+inline Metric_result solve_seamless_metric(Penner_triangulation& t, const Metric_targets& targets,
+                                           const Newton_options& options = Newton_options(),
+                                           const Newton_visitor& visitor = Newton_visitor(),
+                                           const Eigen::VectorXd& start = Eigen::VectorXd())
+{
+  using Clock = std::chrono::steady_clock;
+  using Status = Metric_result::Status;
+  const auto t0 = Clock::now();
+  auto seconds_since = [](Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); };
+
+  Metric_result result;
+  Metric_constraint_system system(t, targets);
+  result.number_of_constraints = static_cast<std::size_t>(system.number_of_rows());
+  result.number_of_vertex_constraints = static_cast<std::size_t>(system.number_of_vertex_rows());
+  result.number_of_loop_constraints = static_cast<std::size_t>(system.number_of_loop_rows());
+
+  Eigen::VectorXd lambda = start.size() == 0 ? Eigen::VectorXd(t.initial_coordinates()) : start;
+  CGAL_precondition(lambda.size() == t.number_of_coordinates());
+  result.interpolation_steps = internal::interpolate_toward_regular(system, lambda, options);
+
+  Eigen::VectorXd F, F_trial, d, Jd, lambda_trial;
+  Eigen::SparseMatrix<double> J;
+  internal::Min_norm_step step;
+  double solve_seconds = 0.;
+
+  auto iteration_start = Clock::now();
+  Metric_evaluation evaluation = system.evaluate(lambda, F, &J);
+  auto finish = [&](Status status) {
+    result.status = status;
+    result.lambda = lambda;
+    result.max_error = F.size() ? F.cwiseAbs().maxCoeff() : 0.;
+    result.min_angle = evaluation.min_angle;
+    result.flips = evaluation.flips;
+    result.symbolic_analyses = step.analyses();
+    result.seconds_per_solve = result.linear_solves ? solve_seconds / double(result.linear_solves) : 0.;
+    result.seconds = seconds_since(t0);
+    if (options.verbose)
+      std::cerr << "solve_seamless_metric: " << to_string(status) << " after " << result.newton_iterations
+                << " iterations, max error " << result.max_error << ", " << result.seconds << " s\n";
+    return result;
+  };
+  auto max_abs = [](const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.; };
+
+  Newton_iteration_record record;
+  record.max_error = max_abs(F);
+  record.error_norm = F.norm();
+  record.flips = evaluation.flips;
+  record.min_angle = evaluation.min_angle;
+  record.seconds = seconds_since(iteration_start);
+  result.initial_max_error = record.max_error;
+  result.log.push_back(record);
+  if (!evaluation.delaunay_succeeded) return finish(Status::delaunay_failed);
+  if (visitor && !visitor(record)) return finish(Status::aborted_by_visitor);
+  if (options.verbose)
+    std::cerr << "newton 0: max error " << record.max_error << ", flips " << record.flips << "\n";
+
+  double previous_max_error = std::numeric_limits<double>::quiet_NaN();
+  for (;;) {
+    const double max_error = max_abs(F);
+    if (max_error <= options.error_tolerance) return finish(Status::converged);
+    if (max_error == previous_max_error) return finish(Status::stalled);
+    if (result.newton_iterations >= options.max_iterations || seconds_since(t0) >= options.max_seconds)
+      return finish(Status::not_converged);
+    previous_max_error = max_error;
+    iteration_start = Clock::now();
+
+    ++result.linear_solves;
+    const bool solved = step.compute(J, F, d);
+    solve_seconds += step.last_seconds();
+    if (!solved) return finish(Status::linear_solver_failed);
+    Jd = J * d;
+
+    // backtracking on ||F|| (notes 8.1): accept when the squared norm does not grow and the new residual
+    // still points against the linearized change; once the step is tiny only the second test remains
+    double beta = 1.;
+    const double range = d.size() ? d.maxCoeff() - d.minCoeff() : 0.;
+    while (beta * range > options.max_step_range) beta *= 0.5;
+    const double norm_squared = F.squaredNorm();
+    std::size_t trials = 0;
+    bool accepted = false;
+    while (beta >= options.min_step_size) {
+      lambda_trial = lambda + beta * d;
+      ++trials;
+      evaluation = system.evaluate(lambda_trial, F_trial, nullptr, true);
+      if (!evaluation.delaunay_succeeded) return finish(Status::delaunay_failed);
+      const bool descent = F_trial.dot(Jd) <= 0.;
+      const bool decrease = beta <= options.norm_test_threshold || F_trial.squaredNorm() <= norm_squared;
+      if (F_trial.allFinite() && descent && decrease) { accepted = true; break; }
+      beta *= 0.5;
+    }
+    if (!accepted) {
+      // restore the triangulation to the current point
+      evaluation = system.evaluate(lambda, F);
+      return finish(Status::line_search_failed);
+    }
+    lambda.swap(lambda_trial);
+    F.swap(F_trial);
+    system.assemble_jacobian(J);
+    ++result.newton_iterations;
+
+    record = Newton_iteration_record();
+    record.iteration = result.newton_iterations;
+    record.max_error = max_abs(F);
+    record.error_norm = F.norm();
+    record.step_size = beta;
+    record.step_norm = d.norm();
+    record.flips = evaluation.flips;
+    record.line_search_trials = trials;
+    record.min_angle = evaluation.min_angle;
+    record.solve_seconds = step.last_seconds();
+    record.seconds = seconds_since(iteration_start);
+    result.log.push_back(record);
+    if (options.verbose)
+      std::cerr << "newton " << record.iteration << ": max error " << record.max_error << ", step " << beta
+                << ", flips " << record.flips << ", min angle " << record.min_angle << ", " << record.seconds
+                << " s\n";
+    if (visitor && !visitor(record)) return finish(Status::aborted_by_visitor);
+  }
+}
+
+} // namespace Penner_parameterization
+} // namespace CGAL
+
+#endif // CGAL_PENNER_PARAMETERIZATION_SOLVER_SOLVE_SEAMLESS_METRIC_H

@@ -1,0 +1,104 @@
+// Copyright (c) 2026 The CGAL Penner_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+// The seamless metric solver converges to 1e-10 on small closed meshes and a mesh with boundary, and
+// the final metric satisfies every vertex and loop constraint when measured independently.
+
+#include "solver_test_support.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace solver_test;
+
+struct Solver_run
+{
+  PP::Metric_result result;
+  Measured_errors measured;
+  Field_targets field;
+};
+
+Solver_run solve_with_field(const Mesh& mesh, Triangulation& t)
+{
+  Solver_run run;
+  run.field = field_targets(mesh, t);
+  EXPECT_LT(run.field.targets.max_loop_rounding_error, 1e-6);
+  run.result = PP::solve_seamless_metric(t, run.field.targets);
+  EXPECT_EQ(run.result.status, PP::Metric_result::Status::converged) << PP::to_string(run.result.status);
+  EXPECT_LE(run.result.max_error, 1e-10);
+  EXPECT_EQ(run.result.log.size(), run.result.newton_iterations + 1);
+  EXPECT_EQ(run.result.linear_solves, run.result.newton_iterations);
+  run.measured = measure_constraints(t, run.field.targets, run.result.lambda);
+  EXPECT_TRUE(run.measured.delaunay);
+  EXPECT_LT(run.measured.max_vertex_error, 1e-9);
+  EXPECT_LT(run.measured.max_loop_error, 1e-9);
+  ::testing::Test::RecordProperty("newton_iterations", static_cast<int>(run.result.newton_iterations));
+  ::testing::Test::RecordProperty("cones", static_cast<int>(number_of_cones(run.field.signature)));
+  return run;
+}
+
+TEST(Solver_convergence, Tetrahedron)
+{
+  const Mesh mesh = tetrahedron();
+  Triangulation t(mesh);
+  const Solver_run run = solve_with_field(mesh, t);
+  EXPECT_EQ(run.result.number_of_constraints, 3u); // four vertices, one dropped, genus 0
+}
+
+TEST(Solver_convergence, CubeWithFieldTargets)
+{
+  const Mesh mesh = penner_test::load_mesh("cube.off");
+  Triangulation t(mesh);
+  const Solver_run run = solve_with_field(mesh, t);
+  EXPECT_EQ(run.result.number_of_loop_constraints, 0u);
+  EXPECT_GT(number_of_cones(run.field.signature), 0u);
+}
+
+TEST(Solver_convergence, Sphere)
+{
+  const Mesh mesh = penner_test::load_mesh("sphere.off");
+  Triangulation t(mesh);
+  const Solver_run run = solve_with_field(mesh, t);
+  EXPECT_EQ(run.result.number_of_constraints, std::size_t(t.number_of_vertices() - 1));
+}
+
+// A torus without cones: the loop rows are dropped (appendix C), every vertex is flat, and the metric
+// found is a flat one close to the input's.
+TEST(Solver_convergence, ConeFreeTorusStaysFlatAndClose)
+{
+  const Mesh mesh = penner_test::load_mesh("pipe.off");
+  Triangulation t(mesh);
+  const Solver_run run = solve_with_field(mesh, t);
+  EXPECT_EQ(number_of_cones(run.field.signature), 0u);
+  EXPECT_EQ(run.field.corrections.cone_free_torus_faces.size(), 1u);
+  EXPECT_EQ(run.field.targets.dropped_torus_loops, 2u);
+  EXPECT_EQ(run.result.number_of_loop_constraints, 0u);
+  for (double a : run.field.targets.vertex_angles) EXPECT_NEAR(a, 2 * penner_test::pi, 1e-15);
+  const double change = (run.result.lambda - t.initial_coordinates()).norm();
+  const double relative = change / t.initial_coordinates().norm();
+  ::testing::Test::RecordProperty("lambda_change", std::to_string(change));
+  ::testing::Test::RecordProperty("lambda_relative_change", std::to_string(relative));
+  std::cout << "pipe.off: ||lambda - lambda0|| = " << change << " (relative " << relative << ")\n";
+  // the min-norm steps stay near the start: a flat metric exists within a small change of coordinates
+  EXPECT_LT(relative, 0.5);
+}
+
+TEST(Solver_convergence, DoubleTorus)
+{
+  const Mesh mesh = penner_test::load_mesh("eight.off");
+  Triangulation t(mesh);
+  const Solver_run run = solve_with_field(mesh, t);
+  EXPECT_EQ(run.result.number_of_loop_constraints, 4u);
+}
+
+TEST(Solver_convergence, MeshWithBoundary)
+{
+  const Mesh mesh = penner_test::load_mesh("nefertiti.off");
+  Triangulation t(mesh);
+  ASSERT_TRUE(t.is_double_cover());
+  const Solver_run run = solve_with_field(mesh, t);
+  EXPECT_EQ(run.result.number_of_loop_constraints, 0u); // a disk: no sheet loops, one boundary loop
+}
+
+} // namespace
