@@ -10,6 +10,7 @@
 #include <Eigen/CholmodSupport>
 #endif
 
+#include <algorithm>
 #include <chrono>
 #include <vector>
 
@@ -58,10 +59,16 @@ public:
     }
     m_mu = m_solver.solve(-F);
     if (m_solver.info() != Eigen::Success || !m_mu.allFinite()) return finish(start, false);
+    // A numerically singular J J^T (dependent rows) can factorize with tiny pivots and return a
+    // meaningless solution instead of failing; the residual of the normal equations exposes it.
+    m_residual = m_normal * m_mu + F;
+    if (!(m_residual.norm() <= m_residual_tolerance * (F.norm() + 1e-300))) return finish(start, false);
     step = J.transpose() * m_mu;
     return finish(start, step.allFinite());
   }
 
+  /// relative residual ||J J^T mu + F|| / ||F|| above which a solve counts as failed
+  void set_residual_tolerance(double tolerance) { m_residual_tolerance = tolerance; }
   /// number of symbolic analyses done so far
   std::size_t analyses() const { return m_analyses; }
   /// seconds spent in the last `compute()` (normal matrix, factorization, solves)
@@ -87,7 +94,8 @@ private:
   Solver m_solver;
   Sparse_matrix m_normal;
   std::vector<int> m_outer, m_inner;
-  Eigen::VectorXd m_mu;
+  Eigen::VectorXd m_mu, m_residual;
+  double m_residual_tolerance = 1e-6;
   std::size_t m_analyses = 0;
   double m_last_seconds = 0.;
 };
