@@ -74,20 +74,30 @@ int main(int argc, char** argv)
     for (const PP::Angle_target& a : signature.targets) cones += a.is_sector ? a.quarter_turns != 2 : a.quarter_turns != 4;
 
     const PP::Metric_result result = PP::solve_seamless_metric(t, targets);
-    double solve_seconds = 0., step_seconds = 0.;
+    double solve_seconds = 0., step_seconds = 0., product_seconds = 0., newton_factorization_seconds = 0.,
+           line_search_seconds = 0., assembly_seconds = 0.;
+    std::size_t trials = 0;
     for (std::size_t i = 1; i < result.log.size(); ++i) {
       solve_seconds += result.log[i].solve_seconds;
       step_seconds += result.log[i].seconds;
+      product_seconds += result.log[i].product_seconds;
+      newton_factorization_seconds += result.log[i].factorization_seconds;
+      line_search_seconds += result.log[i].line_search_seconds;
+      assembly_seconds += result.log[i].assembly_seconds;
+      trials += result.log[i].line_search_trials;
     }
     const double n = result.newton_iterations ? double(result.newton_iterations) : 1.;
 
     // one factorization of J J^T at the final metric, with the solver's own factorization class
     PP::Metric_constraint_system system(t, targets);
-    Eigen::VectorXd F;
-    Eigen::SparseMatrix<double> J;
-    system.evaluate(result.lambda, F, &J);
-    Eigen::SparseMatrix<double> normal = J * Eigen::SparseMatrix<double>(J.transpose());
-    normal.makeCompressed();
+    // (the lower triangle of J J^T as the solver forms it; the factorization reads only that triangle)
+    Eigen::VectorXd F, d;
+    Eigen::SparseMatrix<double, Eigen::RowMajor> J;
+    system.evaluate(result.lambda, F, nullptr, true);
+    system.assemble_jacobian(J);
+    PP::internal::Min_norm_step newton_step;
+    newton_step.compute(J, F, d);
+    const Eigen::SparseMatrix<double> normal = newton_step.normal_matrix();
     PP::internal::Min_norm_step::Solver solver;
     start = Clock::now();
     solver.analyzePattern(normal);
@@ -102,14 +112,17 @@ int main(int argc, char** argv)
                 "\"interpolation_steps\":%zu,\"flips\":%zu,\"min_angle\":%.3g,\"setup_seconds\":%.3f,"
                 "\"solve_seconds\":%.3f,\"total_seconds\":%.3f,\"seconds_per_step\":%.4f,"
                 "\"linear_solve_seconds_per_step\":%.4f,\"analysis_seconds\":%.4f,\"factorization_seconds\":%.4f,"
-                "\"step_over_factorization\":%.2f,\"factorized\":%s,\"linear_solver\":\"%s\"}\n",
+                "\"step_over_factorization\":%.2f,\"factorized\":%s,\"linear_solver\":\"%s\","
+                "\"per_step\":{\"product\":%.4f,\"factorization\":%.4f,\"line_search\":%.4f,\"trials\":%.2f,"
+                "\"assembly\":%.4f}}\n",
                 name.c_str(), std::size_t(mesh.num_faces()), t.is_double_cover() ? "true" : "false", cones,
                 result.number_of_constraints, result.number_of_loop_constraints, PP::to_string(result.status),
                 result.newton_iterations, result.linear_solves, result.max_error, result.interpolation_steps,
                 result.flips, result.min_angle, setup_seconds, result.seconds, setup_seconds + result.seconds,
                 step_seconds / n, solve_seconds / n, analysis_seconds, factorization_seconds,
                 factorization_seconds > 0. ? step_seconds / n / factorization_seconds : 0.,
-                factorized ? "true" : "false", result.linear_solver);
+                factorized ? "true" : "false", result.linear_solver, product_seconds / n,
+                newton_factorization_seconds / n, line_search_seconds / n, double(trials) / n, assembly_seconds / n);
     std::fflush(stdout);
     if (!result.ok() && exit_code == all_converged) exit_code = not_all_converged;
   }

@@ -170,10 +170,18 @@ public:
   /// the row-major angle Jacobian's storage is reused from call to call.
   void assemble_jacobian(Sparse_matrix& jacobian)
   {
-    const Sparse_matrix C =
-      holonomy_constraint_matrix(m_t->connectivity(), m_loops, m_vertex_rows, m_number_of_vertex_rows);
+    assemble_jacobian(m_row_major_jacobian);
+    jacobian = m_row_major_jacobian;
+  }
+
+  /// the same, row-major (the storage the Newton step uses)
+  void assemble_jacobian(Row_major_matrix& jacobian)
+  {
+    // both factors row-major: a mixed-storage sparse product converts one operand first, which cost
+    // as much as the product itself
+    m_constraint_matrix = holonomy_constraint_matrix(m_t->connectivity(), m_loops, m_vertex_rows, m_number_of_vertex_rows);
     m_t->corner_angle_jacobian(m_angle_jacobian);
-    jacobian = C * m_angle_jacobian;
+    jacobian = m_constraint_matrix * m_angle_jacobian;
   }
 
   /// the corner angles of the last evaluation (per halfedge, the corner opposite `h`)
@@ -216,7 +224,7 @@ private:
   std::vector<std::vector<Index>> m_loop_entries;
   Dual_loop_set m_loops;
   std::vector<double> m_angle, m_cotangent;
-  Row_major_matrix m_angle_jacobian;
+  Row_major_matrix m_angle_jacobian, m_constraint_matrix, m_row_major_jacobian;
 };
 
 } // namespace Penner_parameterization

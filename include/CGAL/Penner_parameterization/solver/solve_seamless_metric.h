@@ -67,6 +67,10 @@ struct Newton_iteration_record
   std::size_t line_search_trials = 0; ///< evaluations of F in the line search
   double min_angle = 0.;      ///< smallest corner angle of Del(M0, lambda)
   double solve_seconds = 0.;  ///< seconds of the linear solve (J J^T, factorization, solves)
+  double product_seconds = 0.;       ///< of which the product J J^T
+  double factorization_seconds = 0.; ///< of which the numeric factorization
+  double line_search_seconds = 0.;   ///< seconds of the line search (Delaunay flips, angles, F per trial)
+  double assembly_seconds = 0.;      ///< seconds of assembling J at the accepted point
   double seconds = 0.;        ///< seconds of the whole iteration
 };
 
@@ -183,12 +187,13 @@ inline Metric_result solve_seamless_metric(Penner_triangulation& t, const Metric
   result.interpolation_steps = internal::interpolate_toward_regular(system, lambda, options);
 
   Eigen::VectorXd F, F_trial, d, Jd, lambda_trial;
-  Eigen::SparseMatrix<double> J;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> J;
   internal::Min_norm_step step;
   double solve_seconds = 0.;
 
   auto iteration_start = Clock::now();
-  Metric_evaluation evaluation = system.evaluate(lambda, F, &J);
+  Metric_evaluation evaluation = system.evaluate(lambda, F, nullptr, true);
+  system.assemble_jacobian(J);
   auto finish = [&](Status status) {
     result.status = status;
     result.lambda = lambda;
@@ -236,6 +241,7 @@ inline Metric_result solve_seamless_metric(Penner_triangulation& t, const Metric
 
     // backtracking on ||F|| (notes 8.1): accept when the squared norm does not grow and the new residual
     // still points against the linearized change; once the step is tiny only the second test remains
+    const auto line_search_start = Clock::now();
     double beta = 1.;
     const double range = d.size() ? d.maxCoeff() - d.minCoeff() : 0.;
     while (beta * range > options.max_step_range) beta *= 0.5;
@@ -257,9 +263,12 @@ inline Metric_result solve_seamless_metric(Penner_triangulation& t, const Metric
       evaluation = system.evaluate(lambda, F);
       return finish(Status::line_search_failed);
     }
+    const double line_search_seconds = seconds_since(line_search_start);
     lambda.swap(lambda_trial);
     F.swap(F_trial);
+    const auto assembly_start = Clock::now();
     system.assemble_jacobian(J);
+    const double assembly_seconds = seconds_since(assembly_start);
     ++result.newton_iterations;
 
     record = Newton_iteration_record();
@@ -272,6 +281,10 @@ inline Metric_result solve_seamless_metric(Penner_triangulation& t, const Metric
     record.line_search_trials = trials;
     record.min_angle = evaluation.min_angle;
     record.solve_seconds = step.last_seconds();
+    record.product_seconds = step.last_product_seconds();
+    record.factorization_seconds = step.last_factorization_seconds();
+    record.line_search_seconds = line_search_seconds;
+    record.assembly_seconds = assembly_seconds;
     record.seconds = seconds_since(iteration_start);
     result.log.push_back(record);
     if (options.verbose)

@@ -37,13 +37,18 @@ public:
   static constexpr const char* solver_name = "simplicial_ldlt";
 #endif
 
+  using Row_major_matrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
   /// computes `step` for Jacobian `J` and residual `F`; returns false if the factorization or the
-  /// solve failed (the step is then undefined).
-  bool compute(const Sparse_matrix& J, const Eigen::VectorXd& F, Eigen::VectorXd& step)
+  /// solve failed, or if the solution does not solve the normal equations (the step is then undefined).
+  bool compute(const Row_major_matrix& J, const Eigen::VectorXd& F, Eigen::VectorXd& step)
   {
     const auto start = std::chrono::steady_clock::now();
-    m_normal = J * Sparse_matrix(J.transpose());
-    m_normal.makeCompressed();
+    m_columns = J;
+    assemble_lower_normal_matrix(J);
+    const auto product_end = std::chrono::steady_clock::now();
+    m_product_seconds = std::chrono::duration<double>(product_end - start).count();
+    m_factorization_seconds = 0.;
     if (!same_pattern()) {
       m_solver.analyzePattern(m_normal);
       if (m_solver.info() != Eigen::Success) return finish(start, false);
@@ -51,7 +56,9 @@ public:
       m_outer.assign(m_normal.outerIndexPtr(), m_normal.outerIndexPtr() + m_normal.outerSize() + 1);
       m_inner.assign(m_normal.innerIndexPtr(), m_normal.innerIndexPtr() + m_normal.nonZeros());
     }
+    const auto factorization_start = std::chrono::steady_clock::now();
     m_solver.factorize(m_normal);
+    m_factorization_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - factorization_start).count();
     if (m_solver.info() != Eigen::Success) {
       // a failed numeric factorization can leave the analysis unusable; redo it next time
       m_outer.clear();
@@ -61,7 +68,7 @@ public:
     if (m_solver.info() != Eigen::Success || !m_mu.allFinite()) return finish(start, false);
     // A numerically singular J J^T (dependent rows) can factorize with tiny pivots and return a
     // meaningless solution instead of failing; the residual of the normal equations exposes it.
-    m_residual = m_normal * m_mu + F;
+    m_residual = m_normal.selfadjointView<Eigen::Lower>() * m_mu + F;
     if (!(m_residual.norm() <= m_residual_tolerance * (F.norm() + 1e-300))) return finish(start, false);
     step = J.transpose() * m_mu;
     return finish(start, step.allFinite());
@@ -71,11 +78,57 @@ public:
   void set_residual_tolerance(double tolerance) { m_residual_tolerance = tolerance; }
   /// number of symbolic analyses done so far
   std::size_t analyses() const { return m_analyses; }
-  /// seconds spent in the last `compute()` (normal matrix, factorization, solves)
+  /// seconds spent in the last `compute()` (normal matrix, analysis, factorization, solves)
   double last_seconds() const { return m_last_seconds; }
+  /// seconds of the product J J^T in the last `compute()`
+  double last_product_seconds() const { return m_product_seconds; }
+  /// seconds of the numeric factorization in the last `compute()`
+  double last_factorization_seconds() const { return m_factorization_seconds; }
+  /// the lower triangle of J J^T of the last `compute()` (the solvers read only that triangle)
   const Sparse_matrix& normal_matrix() const { return m_normal; }
 
 private:
+  // The lower triangle of N = J J^T, column by column: N(i, j) = sum_k J(i, k) J(j, k) for i >= j, from
+  // row j of J (row-major) and the columns k of J (column-major copy), with a dense accumulator and an
+  // occupancy list (Gustavson). Only half of N is formed, and no general sparse product (which sorts
+  // and allocates per column) is needed.
+  void assemble_lower_normal_matrix(const Row_major_matrix& J)
+  {
+    const Eigen::Index m = J.rows();
+    m_accumulator.assign(static_cast<std::size_t>(m), 0.);
+    m_occupied.assign(static_cast<std::size_t>(m), 0);
+    m_normal_outer.assign(static_cast<std::size_t>(m) + 1, 0);
+    m_normal_inner.clear();
+    m_normal_values.clear();
+    std::vector<int>& list = m_list;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      list.clear();
+      for (Row_major_matrix::InnerIterator a(J, j); a; ++a) {
+        const Eigen::Index k = a.col();
+        const double v = a.value();
+        // columns of the column-major copy are sorted: skip the rows above j
+        const int* rows = m_columns.innerIndexPtr() + m_columns.outerIndexPtr()[k];
+        const double* values = m_columns.valuePtr() + m_columns.outerIndexPtr()[k];
+        const int count = m_columns.outerIndexPtr()[k + 1] - m_columns.outerIndexPtr()[k];
+        for (int p = static_cast<int>(std::lower_bound(rows, rows + count, static_cast<int>(j)) - rows); p < count; ++p) {
+          const int i = rows[p];
+          if (!m_occupied[i]) { m_occupied[i] = 1; list.push_back(i); }
+          m_accumulator[i] += v * values[p];
+        }
+      }
+      std::sort(list.begin(), list.end());
+      for (const int i : list) {
+        m_normal_inner.push_back(i);
+        m_normal_values.push_back(m_accumulator[i]);
+        m_accumulator[i] = 0.;
+        m_occupied[i] = 0;
+      }
+      m_normal_outer[j + 1] = static_cast<int>(m_normal_inner.size());
+    }
+    m_normal = Eigen::Map<const Sparse_matrix>(m, m, static_cast<Eigen::Index>(m_normal_inner.size()),
+                                               m_normal_outer.data(), m_normal_inner.data(), m_normal_values.data());
+  }
+
   bool same_pattern() const
   {
     if (m_outer.empty() || m_outer.size() != static_cast<std::size_t>(m_normal.outerSize() + 1) ||
@@ -92,12 +145,15 @@ private:
   }
 
   Solver m_solver;
-  Sparse_matrix m_normal;
+  Sparse_matrix m_normal, m_columns;
+  std::vector<int> m_normal_outer, m_normal_inner, m_list;
+  std::vector<double> m_normal_values, m_accumulator;
+  std::vector<char> m_occupied;
   std::vector<int> m_outer, m_inner;
   Eigen::VectorXd m_mu, m_residual;
   double m_residual_tolerance = 1e-6;
   std::size_t m_analyses = 0;
-  double m_last_seconds = 0.;
+  double m_last_seconds = 0., m_product_seconds = 0., m_factorization_seconds = 0.;
 };
 
 } // namespace internal
