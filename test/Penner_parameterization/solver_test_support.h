@@ -13,6 +13,7 @@
 #include <CGAL/Penner_parameterization/field/compute_cross_field.h>
 #include <CGAL/Penner_parameterization/field/compute_holonomy_signature.h>
 #include <CGAL/Penner_parameterization/field/correct_infeasible_signature.h>
+#include <CGAL/Penner_parameterization/field/prescribed_cones.h>
 #include <CGAL/Penner_parameterization/intrinsic/Dual_loop_set.h>
 #include <CGAL/Penner_parameterization/solver/compute_metric_targets.h>
 #include <CGAL/Penner_parameterization/solver/solve_seamless_metric.h>

@@ -102,3 +102,30 @@ TEST(Solver_convergence, MeshWithBoundary)
 }
 
 } // namespace
+
+namespace {
+
+// The cones-file path: vertex targets from prescribed cone angles, loop targets the multiples of pi/2
+// nearest to the input holonomy (no field).
+TEST(Solver_convergence, PrescribedConesWithoutField)
+{
+  const Mesh mesh = penner_test::load_mesh("eight.off");
+  Triangulation t(mesh);
+  const Field_targets ft = field_targets(mesh, t);
+  std::vector<double> cones(mesh.num_vertices(), 2 * penner_test::pi);
+  for (const PP::Angle_target& a : ft.signature.targets) cones[a.vertex] = a.quarter_turns * penner_test::pi / 2;
+  const PP::Holonomy_signature prescribed = PP::prescribed_signature(mesh, cones);
+  const PP::Metric_targets targets = PP::compute_metric_targets(t, mesh, prescribed);
+  ASSERT_EQ(targets.loops.size(), 4u);
+  for (double k : targets.loop_holonomies) {
+    const double quarters = k / (penner_test::pi / 2);
+    EXPECT_NEAR(quarters, std::round(quarters), 1e-12);
+  }
+  const PP::Metric_result result = PP::solve_seamless_metric(t, targets);
+  EXPECT_EQ(result.status, PP::Metric_result::Status::converged) << PP::to_string(result.status);
+  const Measured_errors m = measure_constraints(t, targets, result.lambda);
+  EXPECT_LT(m.max_vertex_error, 1e-9);
+  EXPECT_LT(m.max_loop_error, 1e-9);
+}
+
+} // namespace

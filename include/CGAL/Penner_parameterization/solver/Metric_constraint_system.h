@@ -177,11 +177,71 @@ public:
   /// the same, row-major (the storage the Newton step uses)
   void assemble_jacobian(Row_major_matrix& jacobian)
   {
-    // both factors row-major: a mixed-storage sparse product converts one operand first, which cost
-    // as much as the product itself
-    m_constraint_matrix = holonomy_constraint_matrix(m_t->connectivity(), m_loops, m_vertex_rows, m_number_of_vertex_rows);
-    m_t->corner_angle_jacobian(m_angle_jacobian);
-    jacobian = m_constraint_matrix * m_angle_jacobian;
+    // J = C dalpha/dlambda0 row by row, without forming C: a vertex row is the sum of the angle
+    // Jacobian rows of the corners at the vertex, a loop row the signed sum of the rows of the corners
+    // it turns around (holonomy_term). Scattering into a dense accumulator avoids the sorting and
+    // allocation of a general sparse product.
+    using C = internal::Halfedge_connectivity;
+    const Penner_triangulation& t = *m_t;
+    const C& c = t.connectivity();
+    t.corner_angle_jacobian(m_angle_jacobian);
+    const Index nh = t.number_of_halfedges(), rows = number_of_rows(), columns = number_of_columns();
+
+    // the terms (corner, sign) of every row, bucketed by row
+    m_term_start.assign(static_cast<std::size_t>(rows) + 1, 0);
+    for (Index h = 0; h < nh; ++h) {
+      const Index r = m_vertex_rows[c.target(c.next(h))];
+      if (r >= 0) ++m_term_start[r + 1];
+    }
+    for (Index l = 0; l < m_loops.number_of_loops(); ++l) m_term_start[m_number_of_vertex_rows + l + 1] += m_loops.size(l);
+    for (Index r = 0; r < rows; ++r) m_term_start[r + 1] += m_term_start[r];
+    m_term_corner.resize(static_cast<std::size_t>(m_term_start[rows]));
+    m_term_sign.resize(m_term_corner.size());
+    m_term_fill.assign(m_term_start.begin(), m_term_start.end() - 1);
+    for (Index h = 0; h < nh; ++h) {
+      const Index r = m_vertex_rows[c.target(c.next(h))];
+      if (r < 0) continue;
+      m_term_corner[m_term_fill[r]] = h;
+      m_term_sign[m_term_fill[r]++] = 1.;
+    }
+    for (Index l = 0; l < m_loops.number_of_loops(); ++l) {
+      const Index r = m_number_of_vertex_rows + l;
+      m_loops.for_each_segment(l, [&](const Dual_segment& segment) {
+        const Holonomy_term term = holonomy_term(c, segment);
+        m_term_corner[m_term_fill[r]] = term.corner;
+        m_term_sign[m_term_fill[r]++] = term.sign;
+      });
+    }
+
+    m_accumulator.assign(static_cast<std::size_t>(columns), 0.);
+    m_occupied.assign(static_cast<std::size_t>(columns), 0);
+    m_outer.assign(static_cast<std::size_t>(rows) + 1, 0);
+    m_inner.clear();
+    m_values.clear();
+    for (Index r = 0; r < rows; ++r) {
+      m_list.clear();
+      for (Index k = m_term_start[r]; k < m_term_start[r + 1]; ++k) {
+        const double sign = m_term_sign[k];
+        for (Row_major_matrix::InnerIterator a(m_angle_jacobian, m_term_corner[k]); a; ++a) {
+          const Index j = static_cast<Index>(a.col());
+          if (!m_occupied[j]) { m_occupied[j] = 1; m_list.push_back(j); }
+          m_accumulator[j] += sign * a.value();
+        }
+      }
+      std::sort(m_list.begin(), m_list.end());
+      for (const Index j : m_list) {
+        // exact cancellations (a loop passing a corner both ways) leave no entry
+        if (m_accumulator[j] != 0.) {
+          m_inner.push_back(j);
+          m_values.push_back(m_accumulator[j]);
+        }
+        m_accumulator[j] = 0.;
+        m_occupied[j] = 0;
+      }
+      m_outer[r + 1] = static_cast<Index>(m_inner.size());
+    }
+    jacobian = Eigen::Map<const Row_major_matrix>(rows, columns, static_cast<Eigen::Index>(m_inner.size()),
+                                                  m_outer.data(), m_inner.data(), m_values.data());
   }
 
   /// the corner angles of the last evaluation (per halfedge, the corner opposite `h`)
@@ -224,7 +284,11 @@ private:
   std::vector<std::vector<Index>> m_loop_entries;
   Dual_loop_set m_loops;
   std::vector<double> m_angle, m_cotangent;
-  Row_major_matrix m_angle_jacobian, m_constraint_matrix, m_row_major_jacobian;
+  Row_major_matrix m_angle_jacobian, m_row_major_jacobian;
+  // scratch of assemble_jacobian(), kept to reuse its storage across Newton steps
+  std::vector<Index> m_term_start, m_term_fill, m_term_corner, m_outer, m_inner, m_list;
+  std::vector<double> m_term_sign, m_accumulator, m_values;
+  std::vector<char> m_occupied;
 };
 
 } // namespace Penner_parameterization
