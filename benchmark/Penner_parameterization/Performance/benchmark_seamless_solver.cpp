@@ -4,7 +4,8 @@
 // Seamless metric solver over CGAL data meshes without features: cross field -> holonomy signature ->
 // targets -> min-norm Newton to max |F| <= 1e-10. Per mesh one JSON line: faces, cones, constraints,
 // iterations, linear solves, times, and the time of one Newton step over the time of one numeric
-// factorization of the same J J^T (the solver's own linear solver: CHOLMOD when available).
+// factorization of the same J J^T (the solver's own linear solver: CHOLMOD when available; best of
+// three), and over the mean time of the factorizations inside the Newton loop (same load conditions).
 //
 // usage: benchmark_seamless_solver [mesh ...]   (default: the CGAL data meshes of issue 5)
 // exit status: 0 when every mesh converged, 1 when one did not, 2 when one could not be read.
@@ -20,6 +21,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/property_maps.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -102,10 +104,15 @@ int main(int argc, char** argv)
     start = Clock::now();
     solver.analyzePattern(normal);
     const double analysis_seconds = seconds_since(start);
-    start = Clock::now();
-    solver.factorize(normal);
-    const double factorization_seconds = seconds_since(start);
-    const bool factorized = solver.info() == Eigen::Success;
+    // the machine may be shared: the best of three factorizations is the factorization's own cost
+    double factorization_seconds = 1e300;
+    bool factorized = true;
+    for (int repeat = 0; repeat < 3; ++repeat) {
+      start = Clock::now();
+      solver.factorize(normal);
+      factorization_seconds = (std::min)(factorization_seconds, seconds_since(start));
+      factorized = factorized && solver.info() == Eigen::Success;
+    }
 
     std::printf("{\"mesh\":\"%s\",\"faces\":%zu,\"double_cover\":%s,\"cones\":%zu,\"constraints\":%zu,"
                 "\"loops\":%zu,\"status\":\"%s\",\"iterations\":%zu,\"linear_solves\":%zu,\"max_error\":%.3g,"
@@ -114,7 +121,7 @@ int main(int argc, char** argv)
                 "\"linear_solve_seconds_per_step\":%.4f,\"analysis_seconds\":%.4f,\"factorization_seconds\":%.4f,"
                 "\"step_over_factorization\":%.2f,\"factorized\":%s,\"linear_solver\":\"%s\","
                 "\"per_step\":{\"product\":%.4f,\"factorization\":%.4f,\"line_search\":%.4f,\"trials\":%.2f,"
-                "\"assembly\":%.4f}}\n",
+                "\"assembly\":%.4f},\"step_over_newton_factorization\":%.2f}\n",
                 name.c_str(), std::size_t(mesh.num_faces()), t.is_double_cover() ? "true" : "false", cones,
                 result.number_of_constraints, result.number_of_loop_constraints, PP::to_string(result.status),
                 result.newton_iterations, result.linear_solves, result.max_error, result.interpolation_steps,
@@ -122,7 +129,8 @@ int main(int argc, char** argv)
                 step_seconds / n, solve_seconds / n, analysis_seconds, factorization_seconds,
                 factorization_seconds > 0. ? step_seconds / n / factorization_seconds : 0.,
                 factorized ? "true" : "false", result.linear_solver, product_seconds / n,
-                newton_factorization_seconds / n, line_search_seconds / n, double(trials) / n, assembly_seconds / n);
+                newton_factorization_seconds / n, line_search_seconds / n, double(trials) / n, assembly_seconds / n,
+                newton_factorization_seconds > 0. ? step_seconds / newton_factorization_seconds : 0.);
     std::fflush(stdout);
     if (!result.ok() && exit_code == all_converged) exit_code = not_all_converged;
   }
