@@ -61,6 +61,10 @@ TEST(Solver_convergence, Sphere)
   Triangulation t(mesh);
   const Solver_run run = solve_with_field(mesh, t);
   EXPECT_EQ(run.result.number_of_constraints, std::size_t(t.number_of_vertices() - 1));
+  // the input is Delaunay and stays so: one pattern, one symbolic analysis for all the factorizations
+  EXPECT_EQ(run.result.flips, 0u);
+  EXPECT_EQ(run.result.symbolic_analyses, 1u);
+  EXPECT_GT(run.result.linear_solves, 1u);
 }
 
 // A torus without cones: the loop rows are dropped (appendix C), every vertex is flat, and the metric
