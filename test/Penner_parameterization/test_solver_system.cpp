@@ -199,6 +199,29 @@ TEST(Solver_system, IterationLogAndVisitor)
   const PP::Metric_result capped = PP::solve_seamless_metric(t, ft.targets, options);
   EXPECT_EQ(capped.status, PP::Metric_result::Status::not_converged);
   EXPECT_EQ(capped.newton_iterations, 1u);
+  // a time cap
+  options = PP::Newton_options();
+  options.max_seconds = 0.;
+  const PP::Metric_result timed_out = PP::solve_seamless_metric(t, ft.targets, options);
+  EXPECT_EQ(timed_out.status, PP::Metric_result::Status::not_converged);
+  EXPECT_EQ(timed_out.newton_iterations, 0u);
+  EXPECT_EQ(timed_out.lambda.size(), t.number_of_coordinates());
+}
+
+TEST(Solver_system, TargetsThatDoNotFitAreRejected)
+{
+  const Mesh mesh = penner_test::load_mesh("eight.off");
+  Triangulation t(mesh);
+  Field_targets ft = field_targets(mesh, t);
+  PP::Metric_targets wrong_size = ft.targets;
+  wrong_size.vertex_angles.pop_back();
+  EXPECT_THROW(PP::Metric_constraint_system(t, wrong_size), std::invalid_argument);
+  PP::Metric_targets no_holonomy = ft.targets;
+  no_holonomy.loop_holonomies.pop_back();
+  EXPECT_THROW(PP::Metric_constraint_system(t, no_holonomy), std::invalid_argument);
+  PP::Metric_targets broken_loop = ft.targets;
+  broken_loop.loops.front().pop_back();
+  EXPECT_THROW(PP::Metric_constraint_system(t, broken_loop), std::invalid_argument);
 }
 
 // The preprocessing of Capouellez and Zorin: a start with a very bad Delaunay triangle is pulled toward

@@ -116,7 +116,7 @@ int main(int argc, char** argv)
 
     std::printf("{\"mesh\":\"%s\",\"faces\":%zu,\"double_cover\":%s,\"cones\":%zu,\"constraints\":%zu,"
                 "\"loops\":%zu,\"status\":\"%s\",\"iterations\":%zu,\"linear_solves\":%zu,\"max_error\":%.3g,"
-                "\"interpolation_steps\":%zu,\"flips\":%zu,\"min_angle\":%.3g,\"setup_seconds\":%.3f,"
+                "\"interpolation_steps\":%zu,\"symbolic_analyses\":%zu,\"flips\":%zu,\"min_angle\":%.3g,\"setup_seconds\":%.3f,"
                 "\"solve_seconds\":%.3f,\"total_seconds\":%.3f,\"seconds_per_step\":%.4f,"
                 "\"linear_solve_seconds_per_step\":%.4f,\"analysis_seconds\":%.4f,\"factorization_seconds\":%.4f,"
                 "\"step_over_factorization\":%.2f,\"factorized\":%s,\"linear_solver\":\"%s\","
@@ -125,6 +125,7 @@ int main(int argc, char** argv)
                 name.c_str(), std::size_t(mesh.num_faces()), t.is_double_cover() ? "true" : "false", cones,
                 result.number_of_constraints, result.number_of_loop_constraints, PP::to_string(result.status),
                 result.newton_iterations, result.linear_solves, result.max_error, result.interpolation_steps,
+                result.symbolic_analyses,
                 result.flips, result.min_angle, setup_seconds, result.seconds, setup_seconds + result.seconds,
                 step_seconds / n, solve_seconds / n, analysis_seconds, factorization_seconds,
                 factorization_seconds > 0. ? step_seconds / n / factorization_seconds : 0.,
