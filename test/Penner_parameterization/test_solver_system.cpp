@@ -243,16 +243,35 @@ TEST(Solver_system, InterpolationTowardRegularCoordinates)
   EXPECT_EQ(result.status, PP::Metric_result::Status::converged) << PP::to_string(result.status);
 }
 
+// A target far below what the neighbourhood allows squeezes triangles: the optional quality stop ends
+// the run with its own status instead of iterating toward a degenerate metric.
+TEST(Solver_system, QualityStopOnDegeneratingMetric)
+{
+  const Mesh mesh = penner_test::load_mesh("sphere.off");
+  Triangulation t(mesh);
+  Field_targets ft = field_targets(mesh, t);
+  PP::Metric_constraint_system system(t, ft.targets);
+  // a vertex with a row gets a hopeless target
+  const int v = system.dropped_vertices().front() == 0 ? 1 : 0;
+  ft.targets.vertex_angles[v] = 0.; // corner angles are positive: unreachable
+  PP::Newton_options options;
+  options.stop_circumradius_ratio = 1e3;
+  options.max_iterations = 200;
+  const PP::Metric_result result = PP::solve_seamless_metric(t, ft.targets, options);
+  EXPECT_EQ(result.status, PP::Metric_result::Status::degenerate_metric) << PP::to_string(result.status);
+  EXPECT_GT(result.max_error, 1e-10);
+}
+
 TEST(Solver_system, StatusNamesAreDistinct)
 {
   using S = PP::Metric_result::Status;
   std::set<std::string> names;
   for (S s : {S::converged, S::not_converged, S::line_search_failed, S::stalled, S::linear_solver_failed,
-              S::delaunay_failed, S::aborted_by_visitor, S::not_run}) {
+              S::delaunay_failed, S::degenerate_metric, S::aborted_by_visitor, S::not_run}) {
     ASSERT_NE(PP::to_string(s), nullptr);
     names.insert(PP::to_string(s));
   }
-  EXPECT_EQ(names.size(), 8u);
+  EXPECT_EQ(names.size(), 9u);
 }
 
 } // namespace

@@ -50,6 +50,11 @@ struct Newton_options
   double interpolation_factor = 0.9;
   /// cap on preprocessing steps
   std::size_t max_interpolation_steps = 200;
+  /// when positive, stop (`Status::degenerate_metric`) once a Delaunay face of an accepted step has
+  /// circumradius / inradius above this: the stop of the reference's projected Newton (notes 8.2),
+  /// which correlates with infeasible targets but also ends some hard feasible runs, hence off by
+  /// default
+  double stop_circumradius_ratio = 0.;
   /// prints one line per iteration to `std::cerr`
   bool verbose = false;
 };
@@ -86,6 +91,7 @@ struct Metric_result
     stalled,               ///< the error did not change from one iteration to the next
     linear_solver_failed,  ///< the factorization of J J^T or its solve failed (dependent rows?)
     delaunay_failed,       ///< the Delaunay flips did not terminate
+    degenerate_metric,     ///< a Delaunay triangle became too thin (`Newton_options::stop_circumradius_ratio`)
     aborted_by_visitor,    ///< the visitor asked to stop
     not_run                ///< not run yet
   };
@@ -122,6 +128,7 @@ inline const char* to_string(Metric_result::Status status)
   case Metric_result::Status::stalled: return "stalled";
   case Metric_result::Status::linear_solver_failed: return "linear_solver_failed";
   case Metric_result::Status::delaunay_failed: return "delaunay_failed";
+  case Metric_result::Status::degenerate_metric: return "degenerate_metric";
   case Metric_result::Status::aborted_by_visitor: return "aborted_by_visitor";
   case Metric_result::Status::not_run: return "not_run";
   }
@@ -292,6 +299,9 @@ inline Metric_result solve_seamless_metric(Penner_triangulation& t, const Metric
                 << ", flips " << record.flips << ", min angle " << record.min_angle << ", " << record.seconds
                 << " s\n";
     if (visitor && !visitor(record)) return finish(Status::aborted_by_visitor);
+    if (options.stop_circumradius_ratio > 0. && record.max_error > options.error_tolerance &&
+        evaluation.max_circumradius_ratio > options.stop_circumradius_ratio)
+      return finish(Status::degenerate_metric);
   }
 }
 
