@@ -148,6 +148,22 @@ TEST(Solver_system, SeveralComponentsInOneCall)
   EXPECT_LT(m.max_loop_error, 1e-9);
 }
 
+TEST(Solver_system, SeveralClosedComponentsInOneCall)
+{
+  const Mesh mesh = disjoint_union({tetrahedron(), penner_test::load_mesh("eight.off"), penner_test::load_mesh("pipe.off")});
+  Triangulation t(mesh);
+  ASSERT_FALSE(t.is_double_cover());
+  const Field_targets ft = field_targets(mesh, t);
+  EXPECT_EQ(ft.targets.dropped_torus_loops, 2u); // the cone-free torus
+  const PP::Metric_result result = PP::solve_seamless_metric(t, ft.targets);
+  EXPECT_EQ(result.status, PP::Metric_result::Status::converged) << PP::to_string(result.status);
+  EXPECT_EQ(result.number_of_vertex_constraints, std::size_t(t.number_of_vertices() - 3));
+  EXPECT_EQ(result.number_of_loop_constraints, 4u);
+  const Measured_errors m = measure_constraints(t, ft.targets, result.lambda);
+  EXPECT_LT(m.max_vertex_error, 1e-9);
+  EXPECT_LT(m.max_loop_error, 1e-9);
+}
+
 TEST(Solver_system, TorusWithHolesConverges)
 {
   const Mesh mesh = torus_with_holes();
