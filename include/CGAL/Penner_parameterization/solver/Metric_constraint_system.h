@@ -230,11 +230,11 @@ public:
       }
       std::sort(m_list.begin(), m_list.end());
       for (const Index j : m_list) {
-        // exact cancellations (a loop passing a corner both ways) leave no entry
-        if (m_accumulator[j] != 0.) {
-          m_inner.push_back(j);
-          m_values.push_back(m_accumulator[j]);
-        }
+        // every structural entry is kept, zero or not: whether a sum cancels to exactly 0 or to 1e-16
+        // is round-off, and dropping exact zeros would change the pattern (and force a new symbolic
+        // analysis) between steps with the same connectivity
+        m_inner.push_back(j);
+        m_values.push_back(m_accumulator[j]);
         m_accumulator[j] = 0.;
         m_occupied[j] = 0;
       }

@@ -24,7 +24,8 @@ namespace internal {
 /// Cholesky factorization applies; a failure means a rank-deficient system and is reported.
 ///
 /// The symbolic analysis (fill-reducing ordering, elimination tree, supernodes) depends only on the
-/// pattern of J J^T, which changes only when flips change the pattern of J; it is redone only then.
+/// pattern of J J^T, which changes only when flips change the pattern of J; it is redone only then
+/// (see `fit_analyzed_pattern()` for the exact rule).
 class Min_norm_step
 {
 public:
@@ -49,7 +50,7 @@ public:
     const auto product_end = std::chrono::steady_clock::now();
     m_product_seconds = std::chrono::duration<double>(product_end - start).count();
     m_factorization_seconds = 0.;
-    if (!same_pattern()) {
+    if (!fit_analyzed_pattern()) {
       m_solver.analyzePattern(m_normal);
       if (m_solver.info() != Eigen::Success) return finish(start, false);
       ++m_analyses;
@@ -129,13 +130,61 @@ private:
                                                m_normal_outer.data(), m_normal_inner.data(), m_normal_values.data());
   }
 
-  bool same_pattern() const
+  // Exact zeros (a cotangent of a right angle, cancelling flip-Jacobian terms) come and go between
+  // Newton steps with the same Delaunay connectivity, and change the pattern of J J^T by an entry or
+  // two. A pattern is therefore reused whenever the new one is contained in it, with explicit zeros;
+  // when it is not, the new pattern is analyzed together with the previous one if that costs at most
+  // 2% more entries (the union then absorbs the flickering entries), and alone otherwise.
+  // Returns true when m_normal now lies on the analyzed pattern.
+  bool fit_analyzed_pattern()
   {
-    if (m_outer.empty() || m_outer.size() != static_cast<std::size_t>(m_normal.outerSize() + 1) ||
-        m_inner.size() != static_cast<std::size_t>(m_normal.nonZeros()))
-      return false;
-    return std::equal(m_outer.begin(), m_outer.end(), m_normal.outerIndexPtr()) &&
-           std::equal(m_inner.begin(), m_inner.end(), m_normal.innerIndexPtr());
+    const Eigen::Index m = m_normal.outerSize();
+    if (m_outer.empty() || m_outer.size() != static_cast<std::size_t>(m + 1)) return false;
+    const int* outer = m_normal.outerIndexPtr();
+    const int* inner = m_normal.innerIndexPtr();
+    const double* values = m_normal.valuePtr();
+    m_fitted_values.assign(m_inner.size(), 0.);
+    bool subset = true;
+    std::size_t union_size = 0;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      int p = m_outer[j];
+      const int p_end = m_outer[j + 1];
+      for (int q = outer[j]; q < outer[j + 1]; ++q) {
+        while (p < p_end && m_inner[p] < inner[q]) { ++p; ++union_size; }
+        if (p < p_end && m_inner[p] == inner[q]) { m_fitted_values[p] = values[q]; ++p; ++union_size; }
+        else { subset = false; ++union_size; }
+      }
+      union_size += static_cast<std::size_t>(p_end - p);
+    }
+    if (subset) {
+      m_normal = Eigen::Map<const Sparse_matrix>(m, m, static_cast<Eigen::Index>(m_inner.size()), m_outer.data(),
+                                                 m_inner.data(), m_fitted_values.data());
+      return true;
+    }
+    if (static_cast<double>(union_size) > 1.02 * static_cast<double>(m_normal.nonZeros())) return false;
+    // the union, with the new values (zeros elsewhere), is analyzed by the caller
+    std::vector<int> union_outer(static_cast<std::size_t>(m) + 1, 0), union_inner;
+    std::vector<double> union_values;
+    union_inner.reserve(union_size);
+    union_values.reserve(union_size);
+    for (Eigen::Index j = 0; j < m; ++j) {
+      int p = m_outer[j];
+      const int p_end = m_outer[j + 1];
+      int q = outer[j];
+      const int q_end = outer[j + 1];
+      while (p < p_end || q < q_end) {
+        if (q == q_end || (p < p_end && m_inner[p] < inner[q])) { union_inner.push_back(m_inner[p++]); union_values.push_back(0.); }
+        else {
+          if (p < p_end && m_inner[p] == inner[q]) ++p;
+          union_inner.push_back(inner[q]);
+          union_values.push_back(values[q++]);
+        }
+      }
+      union_outer[j + 1] = static_cast<int>(union_inner.size());
+    }
+    m_normal = Eigen::Map<const Sparse_matrix>(m, m, static_cast<Eigen::Index>(union_inner.size()), union_outer.data(),
+                                               union_inner.data(), union_values.data());
+    return false;
   }
 
   bool finish(std::chrono::steady_clock::time_point start, bool ok)
@@ -147,7 +196,7 @@ private:
   Solver m_solver;
   Sparse_matrix m_normal, m_columns;
   std::vector<int> m_normal_outer, m_normal_inner, m_list;
-  std::vector<double> m_normal_values, m_accumulator;
+  std::vector<double> m_normal_values, m_accumulator, m_fitted_values;
   std::vector<char> m_occupied;
   std::vector<int> m_outer, m_inner;
   Eigen::VectorXd m_mu, m_residual;
