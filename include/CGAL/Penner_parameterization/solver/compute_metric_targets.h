@@ -73,6 +73,11 @@ std::vector<double> source_dual_edge_lengths(const Penner_triangulation& t, cons
 ///   cones), the multiple of pi/2 nearest to the input holonomy;
 /// - the loops of every cone-free torus of `corrections` are dropped (paper appendix C).
 ///
+/// A symmetry-line crossing adds no field rotation: the field is aligned with the boundary edge on
+/// both sides. Where it is not (a face with two boundary edges, against the precondition of
+/// `compute_cross_field()`), the raw loop targets are off their multiples of pi/2, which
+/// `Metric_targets::max_loop_rounding_error` shows.
+///
 /// \pre every vertex of `mesh` has exactly one target in `signature` (no features).
 /// \throws std::invalid_argument when the signature does not fit the mesh, or the loops cannot be built.
 template <class Point>
