@@ -52,7 +52,17 @@ TEST(Solver_convergence, CubeWithFieldTargets)
   Triangulation t(mesh);
   const Solver_run run = solve_with_field(mesh, t);
   EXPECT_EQ(run.result.number_of_loop_constraints, 0u);
-  EXPECT_GT(number_of_cones(run.field.signature), 0u);
+  EXPECT_EQ(number_of_cones(run.field.signature), 8u);
+  // the embedded cube already has its eight 3pi/2 corners: no step is needed from the input
+  EXPECT_EQ(run.result.newton_iterations, 0u);
+
+  // from perturbed coordinates Newton has to work for it
+  const Eigen::VectorXd start = penner_test::perturbed(t, 0.5, 9);
+  const PP::Metric_result perturbed = PP::solve_seamless_metric(t, run.field.targets, PP::Newton_options(), {}, start);
+  EXPECT_EQ(perturbed.status, PP::Metric_result::Status::converged) << PP::to_string(perturbed.status);
+  EXPECT_GT(perturbed.newton_iterations, 0u);
+  const Measured_errors m = measure_constraints(t, run.field.targets, perturbed.lambda);
+  EXPECT_LT(m.max_vertex_error, 1e-9);
 }
 
 TEST(Solver_convergence, Sphere)
