@@ -1,0 +1,212 @@
+// Copyright (c) 2026 The CGAL Penner_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PENNER_PARAMETERIZATION_SOLVER_INTERNAL_MIN_NORM_STEP_H
+#define CGAL_PENNER_PARAMETERIZATION_SOLVER_INTERNAL_MIN_NORM_STEP_H
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+namespace CGAL {
+namespace Penner_parameterization {
+namespace internal {
+
+/// The minimum-norm Newton step d = -J^T (J J^T)^{-1} F (notes 8.1, B = identity): the smallest change
+/// of the reduced coordinates that solves the linearized constraints. J J^T is symmetric positive
+/// definite exactly when the rows of J are independent, which the constraint system guarantees, so a
+/// Cholesky factorization applies; a failure means a rank-deficient system and is reported.
+///
+/// The symbolic analysis (fill-reducing ordering, elimination tree, supernodes) depends only on the
+/// pattern of J J^T, which changes only when flips change the pattern of J; it is redone only then
+/// (see `fit_analyzed_pattern()` for the exact rule).
+class Min_norm_step
+{
+public:
+  using Sparse_matrix = Eigen::SparseMatrix<double>;
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+  using Solver = Eigen::CholmodSupernodalLLT<Sparse_matrix>;
+  static constexpr const char* solver_name = "cholmod";
+#else
+  using Solver = Eigen::SimplicialLDLT<Sparse_matrix>;
+  static constexpr const char* solver_name = "simplicial_ldlt";
+#endif
+
+  using Row_major_matrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+  /// computes `step` for Jacobian `J` and residual `F`; returns false if the factorization or the
+  /// solve failed, or if the solution does not solve the normal equations (the step is then undefined).
+  bool compute(const Row_major_matrix& J, const Eigen::VectorXd& F, Eigen::VectorXd& step)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    m_columns = J;
+    assemble_lower_normal_matrix(J);
+    const auto product_end = std::chrono::steady_clock::now();
+    m_product_seconds = std::chrono::duration<double>(product_end - start).count();
+    m_factorization_seconds = 0.;
+    if (!fit_analyzed_pattern()) {
+      m_solver.analyzePattern(m_normal);
+      if (m_solver.info() != Eigen::Success) return finish(start, false);
+      ++m_analyses;
+      m_outer.assign(m_normal.outerIndexPtr(), m_normal.outerIndexPtr() + m_normal.outerSize() + 1);
+      m_inner.assign(m_normal.innerIndexPtr(), m_normal.innerIndexPtr() + m_normal.nonZeros());
+    }
+    const auto factorization_start = std::chrono::steady_clock::now();
+    m_solver.factorize(m_normal);
+    m_factorization_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - factorization_start).count();
+    if (m_solver.info() != Eigen::Success) {
+      // a failed numeric factorization can leave the analysis unusable; redo it next time
+      m_outer.clear();
+      return finish(start, false);
+    }
+    m_mu = m_solver.solve(-F);
+    if (m_solver.info() != Eigen::Success || !m_mu.allFinite()) return finish(start, false);
+    // A numerically singular J J^T (dependent rows) can factorize with tiny pivots and return a
+    // meaningless solution instead of failing; the residual of the normal equations exposes it.
+    m_residual = m_normal.selfadjointView<Eigen::Lower>() * m_mu + F;
+    if (!(m_residual.norm() <= m_residual_tolerance * (F.norm() + 1e-300))) return finish(start, false);
+    step = J.transpose() * m_mu;
+    return finish(start, step.allFinite());
+  }
+
+  /// relative residual ||J J^T mu + F|| / ||F|| above which a solve counts as failed
+  void set_residual_tolerance(double tolerance) { m_residual_tolerance = tolerance; }
+  /// number of symbolic analyses done so far
+  std::size_t analyses() const { return m_analyses; }
+  /// seconds spent in the last `compute()` (normal matrix, analysis, factorization, solves)
+  double last_seconds() const { return m_last_seconds; }
+  /// seconds of the product J J^T in the last `compute()`
+  double last_product_seconds() const { return m_product_seconds; }
+  /// seconds of the numeric factorization in the last `compute()`
+  double last_factorization_seconds() const { return m_factorization_seconds; }
+  /// the lower triangle of J J^T of the last `compute()` (the solvers read only that triangle)
+  const Sparse_matrix& normal_matrix() const { return m_normal; }
+
+private:
+  // The lower triangle of N = J J^T, column by column: N(i, j) = sum_k J(i, k) J(j, k) for i >= j, from
+  // row j of J (row-major) and the columns k of J (column-major copy), with a dense accumulator and an
+  // occupancy list (Gustavson). Only half of N is formed, and no general sparse product (which sorts
+  // and allocates per column) is needed.
+  void assemble_lower_normal_matrix(const Row_major_matrix& J)
+  {
+    const Eigen::Index m = J.rows();
+    m_accumulator.assign(static_cast<std::size_t>(m), 0.);
+    m_occupied.assign(static_cast<std::size_t>(m), 0);
+    m_normal_outer.assign(static_cast<std::size_t>(m) + 1, 0);
+    m_normal_inner.clear();
+    m_normal_values.clear();
+    std::vector<int>& list = m_list;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      list.clear();
+      for (Row_major_matrix::InnerIterator a(J, j); a; ++a) {
+        const Eigen::Index k = a.col();
+        const double v = a.value();
+        // columns of the column-major copy are sorted: skip the rows above j
+        const int* rows = m_columns.innerIndexPtr() + m_columns.outerIndexPtr()[k];
+        const double* values = m_columns.valuePtr() + m_columns.outerIndexPtr()[k];
+        const int count = m_columns.outerIndexPtr()[k + 1] - m_columns.outerIndexPtr()[k];
+        for (int p = static_cast<int>(std::lower_bound(rows, rows + count, static_cast<int>(j)) - rows); p < count; ++p) {
+          const int i = rows[p];
+          if (!m_occupied[i]) { m_occupied[i] = 1; list.push_back(i); }
+          m_accumulator[i] += v * values[p];
+        }
+      }
+      std::sort(list.begin(), list.end());
+      for (const int i : list) {
+        m_normal_inner.push_back(i);
+        m_normal_values.push_back(m_accumulator[i]);
+        m_accumulator[i] = 0.;
+        m_occupied[i] = 0;
+      }
+      m_normal_outer[j + 1] = static_cast<int>(m_normal_inner.size());
+    }
+    m_normal = Eigen::Map<const Sparse_matrix>(m, m, static_cast<Eigen::Index>(m_normal_inner.size()),
+                                               m_normal_outer.data(), m_normal_inner.data(), m_normal_values.data());
+  }
+
+  // Exact zeros (a cotangent of a right angle, cancelling flip-Jacobian terms) come and go between
+  // Newton steps with the same Delaunay connectivity, and change the pattern of J J^T by an entry or
+  // two. A pattern is therefore reused whenever the new one is contained in it, with explicit zeros;
+  // when it is not, the new pattern is analyzed together with the previous one if that costs at most
+  // 2% more entries (the union then absorbs the flickering entries), and alone otherwise.
+  // Returns true when m_normal now lies on the analyzed pattern.
+  bool fit_analyzed_pattern()
+  {
+    const Eigen::Index m = m_normal.outerSize();
+    if (m_outer.empty() || m_outer.size() != static_cast<std::size_t>(m + 1)) return false;
+    const int* outer = m_normal.outerIndexPtr();
+    const int* inner = m_normal.innerIndexPtr();
+    const double* values = m_normal.valuePtr();
+    m_fitted_values.assign(m_inner.size(), 0.);
+    bool subset = true;
+    std::size_t union_size = 0;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      int p = m_outer[j];
+      const int p_end = m_outer[j + 1];
+      for (int q = outer[j]; q < outer[j + 1]; ++q) {
+        while (p < p_end && m_inner[p] < inner[q]) { ++p; ++union_size; }
+        if (p < p_end && m_inner[p] == inner[q]) { m_fitted_values[p] = values[q]; ++p; ++union_size; }
+        else { subset = false; ++union_size; }
+      }
+      union_size += static_cast<std::size_t>(p_end - p);
+    }
+    if (subset) {
+      m_normal = Eigen::Map<const Sparse_matrix>(m, m, static_cast<Eigen::Index>(m_inner.size()), m_outer.data(),
+                                                 m_inner.data(), m_fitted_values.data());
+      return true;
+    }
+    if (static_cast<double>(union_size) > 1.02 * static_cast<double>(m_normal.nonZeros())) return false;
+    // the union, with the new values (zeros elsewhere), is analyzed by the caller
+    std::vector<int> union_outer(static_cast<std::size_t>(m) + 1, 0), union_inner;
+    std::vector<double> union_values;
+    union_inner.reserve(union_size);
+    union_values.reserve(union_size);
+    for (Eigen::Index j = 0; j < m; ++j) {
+      int p = m_outer[j];
+      const int p_end = m_outer[j + 1];
+      int q = outer[j];
+      const int q_end = outer[j + 1];
+      while (p < p_end || q < q_end) {
+        if (q == q_end || (p < p_end && m_inner[p] < inner[q])) { union_inner.push_back(m_inner[p++]); union_values.push_back(0.); }
+        else {
+          if (p < p_end && m_inner[p] == inner[q]) ++p;
+          union_inner.push_back(inner[q]);
+          union_values.push_back(values[q++]);
+        }
+      }
+      union_outer[j + 1] = static_cast<int>(union_inner.size());
+    }
+    m_normal = Eigen::Map<const Sparse_matrix>(m, m, static_cast<Eigen::Index>(union_inner.size()), union_outer.data(),
+                                               union_inner.data(), union_values.data());
+    return false;
+  }
+
+  bool finish(std::chrono::steady_clock::time_point start, bool ok)
+  {
+    m_last_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return ok;
+  }
+
+  Solver m_solver;
+  Sparse_matrix m_normal, m_columns;
+  std::vector<int> m_normal_outer, m_normal_inner, m_list;
+  std::vector<double> m_normal_values, m_accumulator, m_fitted_values;
+  std::vector<char> m_occupied;
+  std::vector<int> m_outer, m_inner;
+  Eigen::VectorXd m_mu, m_residual;
+  double m_residual_tolerance = 1e-6;
+  std::size_t m_analyses = 0;
+  double m_last_seconds = 0., m_product_seconds = 0., m_factorization_seconds = 0.;
+};
+
+} // namespace internal
+} // namespace Penner_parameterization
+} // namespace CGAL
+
+#endif // CGAL_PENNER_PARAMETERIZATION_SOLVER_INTERNAL_MIN_NORM_STEP_H
