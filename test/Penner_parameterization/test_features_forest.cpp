@@ -121,7 +121,9 @@ struct Bumpy_grid_with_feature_file
       lines << id(2, k) << ' ' << id(2, k + 1) << "  # chord\n";
     }
     lines << "\n" << id(6, 1) << ' ' << id(6, 2) << '\n' << id(6, 2) << ' ' << id(6, 3) << '\n';
-    file = ::testing::TempDir() + "penner_features_forest_grid.txt";
+    // ctest runs the tests that share this fixture in parallel processes: one file per test.
+    file = ::testing::TempDir() + "penner_features_forest_grid_" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
     std::ofstream(file) << lines.str();
   }
 };
