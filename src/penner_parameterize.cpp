@@ -18,6 +18,9 @@
 #include <CGAL/Penner_parameterization/field/cross_field_file.h>
 #include <CGAL/Penner_parameterization/field/prescribed_cones.h>
 #include <CGAL/Penner_parameterization/field/salient_curvature_directions.h>
+#include <CGAL/Penner_parameterization/intrinsic/Penner_triangulation.h>
+#include <CGAL/Penner_parameterization/solver/compute_metric_targets.h>
+#include <CGAL/Penner_parameterization/solver/solve_seamless_metric.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -44,10 +47,11 @@ const char* const usage_text =
   "Usage: penner_parameterize [INPUT] [options]\n"
   "\n"
   "Computes a feature-aligned seamless parameterization in Penner coordinates.\n"
-  "This version runs the input, features and field stages: it reads and validates the mesh, detects\n"
-  "and cleans the feature edges, refines the mesh so every face touches at most one feature edge,\n"
-  "chooses the hard feature edges, computes a feature-aligned cross field and reads the target cone\n"
-  "and sector angles from it. It writes the refined mesh; no parameterization is computed yet.\n"
+  "This version runs the input, features, field and (without features) solver stages: it reads and\n"
+  "validates the mesh, detects and cleans the feature edges, refines the mesh so every face touches\n"
+  "at most one feature edge, chooses the hard feature edges, computes a feature-aligned cross field,\n"
+  "reads the target cone and sector angles from it and, when the mesh has no features, solves for the\n"
+  "seamless metric in Penner coordinates. It writes the refined mesh; the uv layout is not computed yet.\n"
   "\n"
   "  INPUT                  mesh file (.off, .obj, .ply, .stl); default: CGAL's meshes/fandisk.off\n"
   "  -o, --output FILE.obj  write the refined mesh with the feature edges as 'l' lines\n"
@@ -207,6 +211,22 @@ Json signature_to_json(const PP::Holonomy_signature& signature, const PP::Signat
   return j;
 }
 
+Json solve_to_json(const PP::Metric_result& r)
+{
+  Json j = Json::object();
+  j["status"] = PP::to_string(r.status);
+  j["newton_iterations"] = r.newton_iterations;
+  j["linear_solves"] = r.linear_solves;
+  j["constraints"] = r.number_of_constraints;
+  j["loop_constraints"] = r.number_of_loop_constraints;
+  j["max_error"] = r.max_error;
+  j["min_angle"] = r.min_angle;
+  j["flips"] = r.flips;
+  j["seconds_per_solve"] = r.seconds_per_solve;
+  j["linear_solver"] = r.linear_solver;
+  return j;
+}
+
 void print_signature(const PP::Holonomy_signature& signature, const PP::Signature_corrections& corrections)
 {
   std::map<int, std::size_t> cones;
@@ -347,13 +367,41 @@ int main(int argc, char** argv)
                                " cone or sector targets stay below their minimum angle");
     if (!options.quiet) print_signature(signature, corrections);
 
+    // Solver: the seamless metric. The feature-aligned solve is not there yet, so only without features.
+    std::string run_status = "targets_only";
+    if (features.feature_edges == 0) {
+      stage_start = std::chrono::steady_clock::now();
+      PP::Penner_triangulation triangulation(mesh);
+      const PP::Metric_targets targets = PP::compute_metric_targets(
+        triangulation, mesh, signature, options.cones.empty() ? &field : nullptr, &corrections);
+      const PP::Newton_visitor progress = [&](const PP::Newton_iteration_record& r) {
+        if (!options.quiet)
+          std::cout << "  newton " << r.iteration << ": max error " << r.max_error << ", step " << r.step_size
+                    << ", flips " << r.flips << "\n";
+        return true;
+      };
+      const PP::Metric_result solve = PP::solve_seamless_metric(triangulation, targets, PP::Newton_options(), progress);
+      timings["solve"] = seconds_since(stage_start);
+      report["solve"] = solve_to_json(solve);
+      if (!options.quiet)
+        std::cout << "solve: " << PP::to_string(solve.status) << " after " << solve.newton_iterations
+                  << " Newton steps, max error " << solve.max_error << ", " << solve.number_of_constraints
+                  << " constraints (" << solve.number_of_loop_constraints << " loops)\n";
+      if (solve.status != PP::Metric_result::Status::converged)
+        throw std::runtime_error(std::string("the seamless metric solve did not converge (") +
+                                 PP::to_string(solve.status) + "): max error " + std::to_string(solve.max_error));
+      run_status = "metric_only";
+    } else {
+      report["solve"] = "skipped: the feature-aligned solve is not implemented yet";
+    }
+
     if (!options.output.empty()) {
       PP::IO::write_file_atomically(options.output, [&](std::ostream& out) { write_refined_mesh(out, mesh); });
       if (!options.quiet) std::cout << "output: refined mesh written to " << options.output << "\n";
     }
-    report["status"] = "targets_only";
-    report["parameterization"] = "not computed: the solver and layout stages are not implemented yet";
-    if (!options.quiet) std::cout << "no parameterization was computed (solver and layout stages not implemented yet)\n";
+    report["status"] = run_status;
+    report["parameterization"] = "not computed: the layout stage is not implemented yet";
+    if (!options.quiet) std::cout << "no parameterization was computed (the layout stage is not implemented yet)\n";
   } catch (const PP::Input_error& e) {
     std::cerr << "penner_parameterize: error: " << e.what() << "\n";
     report["status"] = "failed";

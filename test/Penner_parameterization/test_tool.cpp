@@ -171,7 +171,7 @@ TEST(Tool, WritesRefinedMeshWithFeatureLinesAndConsistentReport)
     EXPECT_EQ(hard + soft, json_integer(json, "features", "feature_edges")) << name;
     EXPECT_EQ(long(obj.vertices), json_integer(json, "input", "vertices") + json_integer(json, "features", "refinement_vertices_added")) << name;
     EXPECT_GE(long(obj.faces), json_integer(json, "input", "faces")) << name;
-    EXPECT_NE(json.find("\"status\": \"targets_only\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"status\": \"targets_only\""), std::string::npos) << json; // features: no solve yet
   }
 }
 
@@ -221,4 +221,21 @@ TEST(Tool, ConesFileNeedsNoFeatures)
   const Tool_run run = run_tool("'" + CGAL::data_file_path("meshes/tetrahedron.off") + "' --features none --cones '" + cones + "'");
   EXPECT_EQ(run.status, 2) << "4 vertices, 1 angle";
   EXPECT_NE(run.err.find("1 angles for 4 vertices"), std::string::npos) << run.err;
+}
+
+TEST(Tool, SolvesTheSeamlessMetricWithoutFeatures)
+{
+  for (const char* name : {"sphere", "eight", "mushroom"}) {
+    const std::string report = temp_path(std::string(name) + ".json");
+    const Tool_run run = run_tool("'" + CGAL::data_file_path(std::string("meshes/") + name + ".off") +
+                                  "' --features none --report '" + report + "'");
+    ASSERT_EQ(run.status, 0) << name << ": " << run.err;
+    EXPECT_NE(run.out.find("newton 1:"), std::string::npos) << "progress is printed: " << run.out;
+    const std::string json = read_all(report);
+    EXPECT_NE(json.find("\"status\": \"metric_only\""), std::string::npos) << json;
+    const std::size_t at = json.find("\"max_error\": ", json.find("\"solve\""));
+    ASSERT_NE(at, std::string::npos) << json;
+    EXPECT_LE(std::stod(json.substr(at + 13)), 1e-10) << json;
+    EXPECT_GE(json_integer(json, "solve", "newton_iterations"), 1) << json;
+  }
 }
