@@ -51,7 +51,7 @@ int main(int argc, char** argv)
     std::printf("{\"mesh\": \"%s\", \"faces\": %zu, \"feature_edges\": %zu, \"salient_faces\": %zu, \"cones\": %zu, "
                 "\"features_s\": %.4f, \"curvature_s\": %.4f, \"field_s\": %.4f, \"signature_s\": %.4f, "
                 "\"max_rounding_error\": %.3g}\n",
-                file.c_str(), mesh.number_of_faces(), features.feature_edges, options.soft_directions.size(), cones,
+                file.c_str(), std::size_t(mesh.number_of_faces()), features.feature_edges, options.soft_directions.size(), cones,
                 seconds(t0, t1), seconds(t1, t2), seconds(t2, t3), seconds(t3, t4), signature.max_rounding_error);
   }
   return 0;
