@@ -19,6 +19,9 @@
 #include <CGAL/Penner_parameterization/field/prescribed_cones.h>
 #include <CGAL/Penner_parameterization/field/salient_curvature_directions.h>
 #include <CGAL/Penner_parameterization/intrinsic/Penner_triangulation.h>
+#include <CGAL/Penner_parameterization/IO/write_parameterized_obj.h>
+#include <CGAL/Penner_parameterization/layout/compute_seamless_layout.h>
+#include <CGAL/Penner_parameterization/validation/validate_parameterization.h>
 #include <CGAL/Penner_parameterization/solver/compute_metric_targets.h>
 #include <CGAL/Penner_parameterization/solver/solve_seamless_metric.h>
 
@@ -47,15 +50,19 @@ const char* const usage_text =
   "Usage: penner_parameterize [INPUT] [options]\n"
   "\n"
   "Computes a feature-aligned seamless parameterization in Penner coordinates.\n"
-  "This version runs the input, features, field and (without features) solver stages: it reads and\n"
-  "validates the mesh, detects and cleans the feature edges, refines the mesh so every face touches\n"
-  "at most one feature edge, chooses the hard feature edges, computes a feature-aligned cross field,\n"
-  "reads the target cone and sector angles from it and, when the mesh has no features, solves for the\n"
-  "seamless metric in Penner coordinates. It writes the refined mesh; the uv layout is not computed yet.\n"
+  "It reads and validates the mesh, detects and cleans the feature edges, refines the mesh so every\n"
+  "face touches at most one feature edge, chooses the hard feature edges, computes a feature-aligned\n"
+  "cross field and reads the target cone and sector angles from it. When the mesh has no feature\n"
+  "edges (or with --features none) it solves for the seamless metric in Penner coordinates, overlays\n"
+  "it with the input mesh, lays it out in the plane and checks the map with exact predicates. The\n"
+  "feature-aligned solve is not implemented yet: with features, the refined mesh is written without uv.\n"
   "\n"
   "  INPUT                  mesh file (.off, .obj, .ply, .stl); default: CGAL's meshes/fandisk.off\n"
-  "  -o, --output FILE.obj  write the refined mesh with the feature edges as 'l' lines\n"
-  "                         (hard edges first, then soft ones)\n"
+  "  -o, --output FILE.obj  write the parameterized mesh (v, vt, f v/vt, feature edges as 'l' lines);\n"
+  "                         with features: the refined mesh and its feature edges (hard first)\n"
+  "  --face-map FILE        write the input face of every output face, one a line\n"
+  "  --precision MODE       auto (default): double, MPFR if the double layout fails its checks;\n"
+  "                         double: never MPFR; high: MPFR layout directly\n"
   "  --features MODE        auto (default): sharp edges, cleaned up; none: no features;\n"
   "                         FILE: one edge a line as two 0-based vertex indices\n"
   "  --feature-angle DEG    dihedral angle defect above which an edge is sharp (default 60)\n"
@@ -79,6 +86,8 @@ struct Options
   std::string cones;
   std::string write_field;
   std::string read_field;
+  std::string face_map;
+  PP::Layout_options::Precision precision = PP::Layout_options::Precision::automatic;
   bool quiet = false;
 };
 
@@ -115,6 +124,14 @@ Options parse_arguments(int argc, char** argv, bool& help)
       options.write_field = value_of(i);
     } else if (arg == "--read-field") {
       options.read_field = value_of(i);
+    } else if (arg == "--face-map") {
+      options.face_map = value_of(i);
+    } else if (arg == "--precision") {
+      const std::string value = value_of(i);
+      if (value == "auto") options.precision = PP::Layout_options::Precision::automatic;
+      else if (value == "double") options.precision = PP::Layout_options::Precision::double_only;
+      else if (value == "high") options.precision = PP::Layout_options::Precision::high;
+      else throw Usage_error("--precision expects auto, double or high, got '" + value + "'");
     } else if (arg == "--report") {
       options.report = value_of(i);
     } else if (arg == "-q" || arg == "--quiet") {
@@ -208,6 +225,29 @@ Json signature_to_json(const PP::Holonomy_signature& signature, const PP::Signat
   for (const std::string& m : signature.corrections) list.push_back(m);
   for (const std::string& m : corrections.messages) list.push_back(m);
   j["corrections"] = list;
+  return j;
+}
+
+Json layout_to_json(const PP::Layout_report& l, const PP::Parameterization_validation& v)
+{
+  Json j = Json::object();
+  j["vertices"] = v.vertices;
+  j["faces"] = v.faces;
+  j["crossings"] = l.crossings;
+  j["flips"] = l.flips;
+  j["cut_edges"] = l.cut_edges;
+  j["inverted"] = v.inverted;
+  j["degenerate"] = v.degenerate;
+  j["max_seam_error"] = std::max(v.max_seam_angle_error, v.max_seam_length_error);
+  j["max_seam_angle_error"] = v.max_seam_angle_error;
+  j["max_seam_length_error"] = v.max_seam_length_error;
+  j["seam_edges"] = v.seam_edges;
+  j["max_cone_error"] = v.max_cone_error;
+  j["feature_edges"] = v.feature_edges;
+  j["max_feature_alignment_error"] = v.max_feature_alignment_error;
+  j["min_uv_angle"] = v.min_uv_angle;
+  j["used_high_precision"] = l.used_high_precision;
+  if (l.used_high_precision) j["high_precision_reason"] = l.high_precision_reason;
   return j;
 }
 
@@ -391,17 +431,57 @@ int main(int argc, char** argv)
         throw std::runtime_error(std::string("the seamless metric solve did not converge (") +
                                  PP::to_string(solve.status) + "): max error " + std::to_string(solve.max_error));
       run_status = "metric_only";
+
+      // Layout: overlay with the input mesh, uv in the plane, exact checks.
+      stage_start = std::chrono::steady_clock::now();
+      PP::Layout_options layout_options;
+      layout_options.precision = options.precision;
+      Mesh refined;
+      const PP::Layout_report layout = PP::compute_seamless_layout(mesh, triangulation, solve.lambda, refined, layout_options);
+      timings["overlay"] = layout.seconds_overlay;
+      timings["layout"] = seconds_since(stage_start) - layout.seconds_overlay;
+      stage_start = std::chrono::steady_clock::now();
+      PP::Validation_options<Mesh::Point> validation_options;
+      validation_options.target_cone_angles = PP::refined_cone_targets(refined, triangulation, targets.vertex_angles);
+      validation_options.is_feature_edge = PP::feature_edge_predicate(refined);
+      const PP::Parameterization_validation check =
+        PP::validate_parameterization(refined, PP::halfedge_uv_map(refined), validation_options);
+      timings["validation"] = seconds_since(stage_start);
+      report["layout"] = layout_to_json(layout, check);
+      if (!options.quiet)
+        std::cout << "layout: " << check.faces << " faces, " << num_vertices(refined) << " vertices ("
+                  << layout.crossings << " crossings), inverted " << check.inverted << ", degenerate "
+                  << check.degenerate << ", max seam error " << std::max(check.max_seam_angle_error, check.max_seam_length_error)
+                  << ", max cone error " << check.max_cone_error << (layout.used_high_precision ? ", MPFR (" + layout.high_precision_reason + ")" : std::string())
+                  << "\n";
+      const double tolerance = 1e-10;
+      if (check.inverted > 0 || check.degenerate > 0 || check.non_finite_uv > 0 ||
+          !(check.max_seam_angle_error <= tolerance) || !(check.max_seam_length_error <= tolerance) ||
+          !(check.max_cone_error <= tolerance))
+        throw std::runtime_error("the layout failed its checks: " + std::to_string(check.inverted) + " inverted, " +
+                                 std::to_string(check.degenerate) + " degenerate, seam error " +
+                                 std::to_string(std::max(check.max_seam_angle_error, check.max_seam_length_error)) +
+                                 ", cone error " + std::to_string(check.max_cone_error));
+      if (!options.output.empty()) {
+        PP::IO::write_file_atomically(options.output, [&](std::ostream& out) {
+          PP::IO::write_parameterized_obj(out, refined, PP::halfedge_uv_map(refined));
+        });
+        if (!options.quiet) std::cout << "output: parameterized mesh written to " << options.output << "\n";
+      }
+      if (!options.face_map.empty())
+        PP::IO::write_file_atomically(options.face_map, [&](std::ostream& out) { PP::IO::write_face_map(out, refined); });
+      run_status = "parameterized";
     } else {
       report["solve"] = "skipped: the feature-aligned solve is not implemented yet";
-    }
-
-    if (!options.output.empty()) {
-      PP::IO::write_file_atomically(options.output, [&](std::ostream& out) { write_refined_mesh(out, mesh); });
-      if (!options.quiet) std::cout << "output: refined mesh written to " << options.output << "\n";
+      if (!options.quiet) std::cout << "solve: skipped (the feature-aligned solve is not implemented yet)\n";
+      if (!options.output.empty()) {
+        PP::IO::write_file_atomically(options.output, [&](std::ostream& out) { write_refined_mesh(out, mesh); });
+        if (!options.quiet) std::cout << "output: refined mesh (no uv) written to " << options.output << "\n";
+      }
+      if (!options.face_map.empty())
+        throw std::runtime_error("--face-map needs a parameterization, which is not computed with features yet");
     }
     report["status"] = run_status;
-    report["parameterization"] = "not computed: the layout stage is not implemented yet";
-    if (!options.quiet) std::cout << "no parameterization was computed (the layout stage is not implemented yet)\n";
   } catch (const PP::Input_error& e) {
     std::cerr << "penner_parameterize: error: " << e.what() << "\n";
     report["status"] = "failed";

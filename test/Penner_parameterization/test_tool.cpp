@@ -1,16 +1,19 @@
 // The command-line tool: bad input ends with exit status 2, a one-line message and no output file;
 // a good run writes the refined mesh and a report whose counts agree with each other.
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/config.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 
 namespace {
@@ -232,10 +235,113 @@ TEST(Tool, SolvesTheSeamlessMetricWithoutFeatures)
     ASSERT_EQ(run.status, 0) << name << ": " << run.err;
     EXPECT_NE(run.out.find("newton 1:"), std::string::npos) << "progress is printed: " << run.out;
     const std::string json = read_all(report);
-    EXPECT_NE(json.find("\"status\": \"metric_only\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"status\": \"parameterized\""), std::string::npos) << json;
+    EXPECT_EQ(json_integer(json, "layout", "inverted"), 0) << json;
+    EXPECT_EQ(json_integer(json, "layout", "degenerate"), 0) << json;
     const std::size_t at = json.find("\"max_error\": ", json.find("\"solve\""));
     ASSERT_NE(at, std::string::npos) << json;
     EXPECT_LE(std::stod(json.substr(at + 13)), 1e-10) << json;
     EXPECT_GE(json_integer(json, "solve", "newton_iterations"), 1) << json;
   }
+}
+
+namespace {
+
+struct Uv_obj
+{
+  std::size_t vertices = 0;
+  std::vector<std::array<double, 2>> uv;
+  std::vector<std::array<std::size_t, 6>> faces; // v0 vt0 v1 vt1 v2 vt2, 1-based
+  bool well_formed = true;
+};
+
+Uv_obj read_uv_obj(const std::string& path)
+{
+  std::ifstream in(path);
+  Uv_obj obj;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if (tag == "v") ++obj.vertices;
+    else if (tag == "vt") {
+      std::array<double, 2> t{};
+      ls >> t[0] >> t[1];
+      obj.uv.push_back(t);
+    } else if (tag == "f") {
+      std::array<std::size_t, 6> f{};
+      for (int c = 0; c < 3; ++c) {
+        std::string corner;
+        ls >> corner;
+        const std::size_t slash = corner.find('/');
+        if (slash == std::string::npos) {
+          obj.well_formed = false;
+          break;
+        }
+        f[2 * c] = std::stoul(corner.substr(0, slash));
+        f[2 * c + 1] = std::stoul(corner.substr(slash + 1));
+      }
+      obj.faces.push_back(f);
+    }
+  }
+  return obj;
+}
+
+} // namespace
+
+// The OBJ is read back on its own: every uv triangle is positively oriented by an exact predicate,
+// the face map has one input face per output face, and the counts agree with the report.
+TEST(Tool, WritesAPositiveUvMapAndItsFaceMap)
+{
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  for (const char* name : {"mushroom", "pipe"}) {
+    const std::string output = temp_path(std::string(name) + ".obj"), report = temp_path(std::string(name) + ".json"),
+                      face_map = temp_path(std::string(name) + ".faces");
+    const Tool_run run = run_tool("'" + CGAL::data_file_path(std::string("meshes/") + name + ".off") +
+                                  "' -q --features none -o '" + output + "' --face-map '" + face_map + "' --report '" +
+                                  report + "'");
+    ASSERT_EQ(run.status, 0) << name << ": " << run.err;
+    const Uv_obj obj = read_uv_obj(output);
+    ASSERT_TRUE(obj.well_formed) << name;
+    const std::string json = read_all(report);
+    EXPECT_EQ(long(obj.faces.size()), json_integer(json, "layout", "faces")) << name;
+    EXPECT_EQ(long(obj.vertices), json_integer(json, "layout", "vertices")) << name;
+    std::size_t positive = 0;
+    for (const auto& f : obj.faces) {
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_GE(f[2 * c], 1u);
+        ASSERT_LE(f[2 * c], obj.vertices);
+        ASSERT_GE(f[2 * c + 1], 1u);
+        ASSERT_LE(f[2 * c + 1], obj.uv.size());
+      }
+      const auto& a = obj.uv[f[1] - 1];
+      const auto& b = obj.uv[f[3] - 1];
+      const auto& c = obj.uv[f[5] - 1];
+      positive += CGAL::orientation(K::Point_2(a[0], a[1]), K::Point_2(b[0], b[1]), K::Point_2(c[0], c[1])) ==
+                  CGAL::POSITIVE;
+    }
+    EXPECT_EQ(positive, obj.faces.size()) << name;
+    std::ifstream faces(face_map);
+    std::size_t lines = 0, input_face = 0;
+    const long input_faces = json_integer(json, "input", "faces");
+    while (faces >> input_face) {
+      ++lines;
+      EXPECT_LT(long(input_face), input_faces);
+    }
+    EXPECT_EQ(lines, obj.faces.size()) << name;
+  }
+}
+
+// --precision high runs the MPFR layout and says so in the report.
+TEST(Tool, HighPrecisionLayoutIsReported)
+{
+  const std::string report = temp_path("eight.json");
+  const Tool_run run = run_tool("'" + CGAL::data_file_path("meshes/eight.off") + "' -q --features none --precision high --report '" +
+                                report + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string json = read_all(report);
+  EXPECT_NE(json.find("\"used_high_precision\": true"), std::string::npos) << json;
+  EXPECT_EQ(json_integer(json, "layout", "inverted"), 0) << json;
+  EXPECT_EQ(run_tool("'" + CGAL::data_file_path("meshes/eight.off") + "' --precision fast").status, 1);
 }
