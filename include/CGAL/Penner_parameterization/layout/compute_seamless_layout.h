@@ -163,6 +163,50 @@ void seamless_layout_in(const CGAL::Surface_mesh<P>& input, const Halfedge_conne
         }
       }
     }
+    // Trim the branches of the cut that end at a vertex without curvature: there the two sides of
+    // the cut differ by the identity, so the cut is not needed (what is left joins cones, boundary
+    // components and the loops of the topology).
+    std::vector<double> angle_sum(num_vertices(input), 0.);
+    for (std::size_t t = 0; t < soup.triangles.size(); ++t) {
+      for (int r = 0; r < 3; ++r) {
+        const std::size_t s = soup.vertex_input_vertex[soup.triangles[t][r]];
+        if (s == overlay_no_index) continue;
+        const auto& p0 = soup.local_uv[t][r];
+        const auto& p1 = soup.local_uv[t][(r + 1) % 3];
+        const auto& p2 = soup.local_uv[t][(r + 2) % 3];
+        const double ax = layout_to_double(p1[0] - p0[0]), ay = layout_to_double(p1[1] - p0[1]);
+        const double bx = layout_to_double(p2[0] - p0[0]), by = layout_to_double(p2[1] - p0[1]);
+        angle_sum[s] += std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+      }
+    }
+    std::vector<int> cut_degree(num_vertices(input), 0);
+    for (auto e : edges(input))
+      if (cut_input_edge[e.idx()] && !input.is_border(e)) {
+        ++cut_degree[input.vertex(e, 0).idx()];
+        ++cut_degree[input.vertex(e, 1).idx()];
+      }
+    auto removable = [&](typename Mesh::Vertex_index v) {
+      return cut_degree[v.idx()] == 1 && !input.is_border(v, true) &&
+             std::abs(angle_sum[v.idx()] - 6.283185307179586) < 1e-6;
+    };
+    std::vector<typename Mesh::Vertex_index> stack;
+    for (auto v : vertices(input))
+      if (removable(v)) stack.push_back(v);
+    while (!stack.empty()) {
+      const auto v = stack.back();
+      stack.pop_back();
+      if (!removable(v)) continue;
+      for (auto h : CGAL::halfedges_around_target(input.halfedge(v), input)) {
+        const auto e = input.edge(h);
+        if (!cut_input_edge[e.idx()] || input.is_border(e)) continue;
+        cut_input_edge[e.idx()] = 0;
+        --cut_degree[v.idx()];
+        const auto w = input.source(h);
+        --cut_degree[w.idx()];
+        if (removable(w)) stack.push_back(w);
+        break;
+      }
+    }
     report.cut_edges = 0;
     for (auto e : edges(input))
       if (cut_input_edge[e.idx()] && !input.is_border(e)) ++report.cut_edges;
@@ -205,6 +249,35 @@ void seamless_layout_in(const CGAL::Surface_mesh<P>& input, const Halfedge_conne
         uv[refined.prev(hb).idx()] = gb;
         uv[refined.next(hb).idx()] = {mx + cr * rx - sr * ry, my + sr * rx + cr * ry};
         queue.push_back(g);
+      }
+    }
+  }
+  // Corners of a vertex between two cut edges are one point of the map: give them one uv, so that the
+  // map is continuous exactly where it is not cut (the unfolding reaches them along different paths).
+  auto is_cut = [&](typename Mesh::Halfedge_index h) {
+    if (refined.is_border(refined.edge(h))) return true;
+    const std::size_t ie = get(input_edge_map, refined.edge(h));
+    return ie != Refined_mesh_property_names::no_index && cut_input_edge[ie] != 0;
+  };
+  for (auto v : vertices(refined)) {
+    // start after a cut (or border) edge when there is one; halfedges around v point to v
+    typename Mesh::Halfedge_index start = refined.halfedge(v);
+    for (auto h : CGAL::halfedges_around_target(refined.halfedge(v), refined))
+      if (is_cut(h)) {
+        start = h;
+        break;
+      }
+    bool have = false;
+    std::array<FT, 2> wedge_uv;
+    for (auto h : CGAL::halfedges_around_target(start, refined)) {
+      // h and opposite(next(h)) ... the corner of face(h) at v lies between edge(h) and edge(next(h))
+      if (is_cut(h)) have = false;
+      if (refined.is_border(h)) continue;
+      if (!have) {
+        wedge_uv = uv[h.idx()];
+        have = true;
+      } else {
+        uv[h.idx()] = wedge_uv;
       }
     }
   }
