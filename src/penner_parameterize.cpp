@@ -63,6 +63,7 @@ const char* const usage_text =
   "  --face-map FILE        write the input face of every output face, one a line\n"
   "  --precision MODE       auto (default): double, MPFR if the double layout fails its checks;\n"
   "                         double: never MPFR; high: MPFR layout directly\n"
+  "  --no-simplify          keep every vertex the overlay inserted on the input edges\n"
   "  --features MODE        auto (default): sharp edges, cleaned up; none: no features;\n"
   "                         FILE: one edge a line as two 0-based vertex indices\n"
   "  --feature-angle DEG    dihedral angle defect above which an edge is sharp (default 60)\n"
@@ -88,6 +89,7 @@ struct Options
   std::string read_field;
   std::string face_map;
   PP::Layout_options::Precision precision = PP::Layout_options::Precision::automatic;
+  bool simplify = true;
   bool quiet = false;
 };
 
@@ -126,6 +128,8 @@ Options parse_arguments(int argc, char** argv, bool& help)
       options.read_field = value_of(i);
     } else if (arg == "--face-map") {
       options.face_map = value_of(i);
+    } else if (arg == "--no-simplify") {
+      options.simplify = false;
     } else if (arg == "--precision") {
       const std::string value = value_of(i);
       if (value == "auto") options.precision = PP::Layout_options::Precision::automatic;
@@ -246,6 +250,8 @@ Json layout_to_json(const PP::Layout_report& l, const PP::Parameterization_valid
   j["feature_edges"] = v.feature_edges;
   j["max_feature_alignment_error"] = v.max_feature_alignment_error;
   j["min_uv_angle"] = v.min_uv_angle;
+  j["overlay_vertices_inserted"] = l.inserted_before_simplification;
+  j["removed_by_simplification"] = l.removed_by_simplification;
   j["used_high_precision"] = l.used_high_precision;
   if (l.used_high_precision) j["high_precision_reason"] = l.high_precision_reason;
   return j;
@@ -436,10 +442,12 @@ int main(int argc, char** argv)
       stage_start = std::chrono::steady_clock::now();
       PP::Layout_options layout_options;
       layout_options.precision = options.precision;
+      layout_options.simplify = options.simplify;
       Mesh refined;
       const PP::Layout_report layout = PP::compute_seamless_layout(mesh, triangulation, solve.lambda, refined, layout_options);
       timings["overlay"] = layout.seconds_overlay;
-      timings["layout"] = seconds_since(stage_start) - layout.seconds_overlay;
+      timings["layout"] = layout.seconds_layout;
+      timings["simplification"] = layout.seconds_simplification;
       stage_start = std::chrono::steady_clock::now();
       PP::Validation_options<Mesh::Point> validation_options;
       validation_options.target_cone_angles = PP::refined_cone_targets(refined, triangulation, targets.vertex_angles);
@@ -450,7 +458,8 @@ int main(int argc, char** argv)
       report["layout"] = layout_to_json(layout, check);
       if (!options.quiet)
         std::cout << "layout: " << check.faces << " faces, " << num_vertices(refined) << " vertices ("
-                  << layout.crossings << " crossings), inverted " << check.inverted << ", degenerate "
+                  << layout.crossings << " crossings, " << layout.removed_by_simplification
+                  << " inserted vertices removed by simplification), inverted " << check.inverted << ", degenerate "
                   << check.degenerate << ", max seam error " << std::max(check.max_seam_angle_error, check.max_seam_length_error)
                   << ", max cone error " << check.max_cone_error << (layout.used_high_precision ? ", MPFR (" + layout.high_precision_reason + ")" : std::string())
                   << "\n";

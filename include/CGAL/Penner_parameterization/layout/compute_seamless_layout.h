@@ -8,6 +8,7 @@
 #include <CGAL/Penner_parameterization/layout/internal/Overlay_tracker.h>
 #include <CGAL/Penner_parameterization/layout/internal/build_overlay_mesh.h>
 #include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
+#include <CGAL/Penner_parameterization/layout/simplify_parameterization.h>
 #include <CGAL/Penner_parameterization/validation/validate_parameterization.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -45,6 +46,9 @@ struct Layout_options
   Precision precision = Precision::automatic;
   /// the seam and orientation checks that decide the high-precision rerun
   double seam_tolerance = 1e-10;
+  /// remove the inserted vertices whose removal keeps every uv triangle positive
+  /// (`simplify_parameterization()`)
+  bool simplify = true;
 };
 
 /// \ingroup PkgPennerParameterizationLayout
@@ -60,7 +64,9 @@ struct Layout_report
   bool used_high_precision = false;
   std::string high_precision_reason; ///< why the MPFR rerun happened (empty if it did not)
   double max_lambda_difference = 0.; ///< replayed flips against the triangulation's own (round-off)
-  double seconds_overlay = 0., seconds_layout = 0.;
+  std::size_t inserted_before_simplification = 0; ///< inserted vertices of the overlay
+  std::size_t removed_by_simplification = 0;
+  double seconds_overlay = 0., seconds_layout = 0., seconds_simplification = 0.;
 };
 
 namespace internal {
@@ -341,9 +347,20 @@ Layout_report compute_seamless_layout(const CGAL::Surface_mesh<P>& input, Penner
                                            source_edge, source_face, tri.lambdas(), refined, report);
     }
   };
+  auto simplify = [&]() {
+    if (!options.simplify) return;
+    const auto start = std::chrono::steady_clock::now();
+    const Simplification_report sr = simplify_parameterization(refined);
+    report.inserted_before_simplification = sr.inserted_before;
+    report.removed_by_simplification = sr.removed;
+    report.vertices = num_vertices(refined);
+    report.faces = num_faces(refined);
+    report.seconds_simplification = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   if (options.precision == Layout_options::Precision::high) {
     report.high_precision_reason = "requested";
     run(true);
+    simplify();
     return report;
   }
   std::string reason;
@@ -360,13 +377,13 @@ Layout_report compute_seamless_layout(const CGAL::Surface_mesh<P>& input, Penner
   } catch (const std::logic_error& e) {
     reason = std::string("double overlay failed: ") + e.what();
   }
-  if (reason.empty() || options.precision == Layout_options::Precision::double_only) {
-    if (!reason.empty() && options.precision == Layout_options::Precision::double_only && refined.is_empty())
-      throw std::runtime_error("layout: " + reason);
-    return report;
+  if (!reason.empty() && options.precision == Layout_options::Precision::automatic) {
+    report.high_precision_reason = reason;
+    run(true);
+  } else if (!reason.empty() && refined.is_empty()) {
+    throw std::runtime_error("layout: " + reason);
   }
-  report.high_precision_reason = reason;
-  run(true);
+  simplify();
   return report;
 }
 
