@@ -110,7 +110,9 @@ inline void expect_feature_structure_invariants(Mesh& mesh, const PP::Feature_re
 
   for (Mesh::Face_index f : mesh.faces()) {
     int n = 0;
-    for (Mesh::Halfedge_index h : halfedges_around_face(mesh.halfedge(f), mesh)) n += get(is_feature, mesh.edge(h)) ? 1 : 0;
+    // at most one cut edge: feature or mesh boundary (the cross field's precondition)
+    for (Mesh::Halfedge_index h : halfedges_around_face(mesh.halfedge(f), mesh))
+      n += get(is_feature, mesh.edge(h)) || mesh.is_border(mesh.edge(h)) ? 1 : 0;
     EXPECT_LE(n, 1) << "face " << f;
   }
 

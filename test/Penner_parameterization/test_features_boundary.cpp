@@ -7,8 +7,10 @@
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
+#include <vector>
 
 namespace {
 
@@ -120,10 +122,30 @@ TEST(FeaturesBoundary, TwoComponents)
   expect_feature_structure_invariants(mesh, report);
 }
 
+// A flat annulus of 2n triangles, each with one edge on the boundary: no interior vertex, no face with
+// two boundary edges.
+Mesh make_band(int n)
+{
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> inner, outer;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * CGAL_PI * i / n;
+    inner.push_back(mesh.add_vertex(Point(std::cos(a), std::sin(a), 0.)));
+    outer.push_back(mesh.add_vertex(Point(2 * std::cos(a), 2 * std::sin(a), 0.)));
+  }
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    mesh.add_face(inner[i], outer[i], outer[j]);
+    mesh.add_face(inner[i], outer[j], inner[j]);
+  }
+  return mesh;
+}
+
 TEST(FeaturesBoundary, NoFeaturesStillGetsInteriorVertices)
 {
-  // A strip of two triangles has only boundary vertices: one face is split to make an interior one.
-  Mesh mesh = make_grid(1, 1, [](int, int) { return 0.; });
+  // A band has only boundary vertices: one face is split to make an interior one.
+  Mesh mesh = make_band(8);
+  ASSERT_TRUE(mesh.is_valid());
   PP::Feature_options options;
   options.source = PP::Feature_source::none;
   const PP::Feature_report report = PP::compute_feature_structure(mesh, options);
@@ -131,15 +153,39 @@ TEST(FeaturesBoundary, NoFeaturesStillGetsInteriorVertices)
   EXPECT_EQ(report.hard, 0u);
   EXPECT_EQ(report.sectors, 0u);
   EXPECT_EQ(report.cut_components, 1u);
+  EXPECT_EQ(report.boundary_corner_faces_split, 0u);
   EXPECT_EQ(report.interior_faces_split, 1u);
   EXPECT_EQ(report.refinement_vertices_added, 1u);
   expect_feature_structure_invariants(mesh, report);
 
-  // Two such strips: one split each.
-  Mesh strip = make_grid(1, 1, [](int, int) { return 0.; });
-  Mesh two = strip;
-  append_translated(two, strip, 5.);
+  // Two such bands: one split each.
+  Mesh band = make_band(8);
+  Mesh two = band;
+  append_translated(two, band, 5.);
   EXPECT_EQ(PP::compute_feature_structure(two, options).interior_faces_split, 2u);
+}
+
+TEST(FeaturesBoundary, FacesWithTwoBoundaryEdgesAreSplit)
+{
+  // A strip of two triangles: each has two boundary edges, so both are split at their centroid (the
+  // field could align with only one of them), which also gives the strip its interior vertices.
+  Mesh mesh = make_grid(1, 1, [](int, int) { return 0.; });
+  PP::Feature_options options;
+  options.source = PP::Feature_source::none;
+  const PP::Feature_report report = PP::compute_feature_structure(mesh, options);
+  EXPECT_EQ(report.corner_faces_split, 0u);
+  EXPECT_EQ(report.boundary_corner_faces_split, 2u);
+  EXPECT_EQ(report.interior_faces_split, 0u);
+  EXPECT_EQ(report.refinement_vertices_added, 2u);
+  EXPECT_EQ(mesh.number_of_faces(), 6u);
+  expect_feature_structure_invariants(mesh, report);
+
+  // A grid: only the two corner faces cut off by the diagonal direction have two boundary edges.
+  Mesh grid = make_grid(4, 3, [](int, int) { return 0.; });
+  const PP::Feature_report grid_report = PP::compute_feature_structure(grid, options);
+  EXPECT_EQ(grid_report.boundary_corner_faces_split, 2u);
+  EXPECT_EQ(grid_report.interior_faces_split, 0u);
+  expect_feature_structure_invariants(grid, grid_report);
 }
 
 TEST(FeaturesBoundary, IsolatedFeatureEdgeIsASlit)
@@ -197,9 +243,12 @@ TEST(FeaturesBoundary, B9ManyComponentsWithBoundaryNeedsALoopSplit)
   EXPECT_EQ(report.feature_components, 120u);
   EXPECT_EQ(report.cut_components, 262u);
   EXPECT_EQ(report.corner_faces_split, 548u);
-  EXPECT_EQ(report.interior_faces_split, 44u);
+  // faces with two boundary edges (or a boundary and a feature edge) are split too; their centroids
+  // are the interior vertices the 44 components without one used to get from a separate split
+  EXPECT_EQ(report.boundary_corner_faces_split, 243u);
+  EXPECT_EQ(report.interior_faces_split, 0u);
   EXPECT_EQ(report.loop_edges_split, 1u);
-  EXPECT_EQ(report.refinement_vertices_added, 548u + 44u + 1u);
+  EXPECT_EQ(report.refinement_vertices_added, 548u + 243u + 0u + 1u);
   expect_feature_structure_invariants(mesh, report);
 }
 

@@ -55,8 +55,10 @@ struct Feature_report
   std::size_t feature_components = 0; ///< connected components of the feature graph
   std::size_t cut_components = 0;     ///< connected components of the feature-cut mesh
   std::size_t sectors = 0;            ///< sectors of feature vertices (marked sector starts)
-  std::size_t refinement_vertices_added = 0; ///< all vertices added: the three counts below
+  std::size_t refinement_vertices_added = 0; ///< all vertices added: the four counts below
   std::size_t corner_faces_split = 0;        ///< faces with two or three feature edges split 1->3
+  /// faces with two or three cut edges, not all features (mesh boundary edges), split 1->3
+  std::size_t boundary_corner_faces_split = 0;
   std::size_t interior_faces_split = 0;      ///< faces split to give a cut component an interior vertex
   std::size_t loop_edges_split = 0;          ///< feature edges split to give a cut boundary loop a hard edge
 };
@@ -65,7 +67,7 @@ struct Feature_report
 /// runs the features stage on `mesh`, in place:
 /// 1. dihedral defects into `edge_dihedral_defect_map(mesh)` (`compute_dihedral_defects()`);
 /// 2. feature edges into `get(CGAL::edge_is_feature, mesh)` from `options.source`;
-/// 3. refinement: at most one feature edge per face, an interior vertex per cut component
+/// 3. refinement: at most one feature or boundary edge per face, an interior vertex per cut component
 ///    (`refine_feature_mesh()`);
 /// 4. hard edges into `edge_is_hard_map(mesh)`: maximum spanning forest, and a hard edge on every cut
 ///    boundary loop that holds features (`compute_hard_feature_forest()`);
@@ -102,6 +104,7 @@ Feature_report compute_feature_structure(CGAL::Surface_mesh<P>& mesh, const Feat
 
   const Feature_refinement_counts refinement = refine_feature_mesh(mesh);
   report.corner_faces_split = refinement.corner_faces_split;
+  report.boundary_corner_faces_split = refinement.boundary_corner_faces_split;
   report.interior_faces_split = refinement.interior_faces_split;
 
   const Hard_forest_counts forest = compute_hard_feature_forest(mesh);

@@ -22,14 +22,19 @@ namespace Penner_parameterization {
 struct Feature_refinement_counts
 {
   std::size_t corner_faces_split = 0;   ///< faces with two or three feature edges
+  /// faces with fewer than two feature edges but two or three cut edges (feature or mesh boundary)
+  std::size_t boundary_corner_faces_split = 0;
   std::size_t interior_faces_split = 0; ///< one face per feature-cut component without an interior vertex
-  std::size_t vertices_added() const { return corner_faces_split + interior_faces_split; }
+  std::size_t vertices_added() const { return corner_faces_split + boundary_corner_faces_split + interior_faces_split; }
 };
 
 /// \ingroup PkgPennerParameterizationFeatures
 /// refines `mesh` in place, without moving the surface, so that
-/// - every face has at most one feature edge: each face with two or three feature edges is split 1->3
-///   at its centroid (the feature edges stay, now in three different faces); and
+/// - every face has at most one cut edge (feature or mesh boundary edge): each face with two or three
+///   is split 1->3 at its centroid (the cut edges stay, now in three different faces). This is the
+///   precondition of `compute_cross_field()`, which aligns a face with one edge only: a face with two
+///   boundary edges (an ear of the border) would leave the other edge unaligned, and its corner
+///   between them would be a sector of a single face with nothing to take a quarter turn from; and
 /// - every connected component of the feature-cut mesh has an interior vertex (on no feature edge and
 ///   not on the mesh boundary), which the constraint system needs as the vertex whose redundant angle
 ///   constraint is dropped. A component without one gets its first face split at the centroid.
@@ -43,10 +48,16 @@ Feature_refinement_counts refine_feature_mesh(CGAL::Surface_mesh<P>& mesh)
   auto is_feature = edge_is_feature_map(mesh);
 
   std::vector<SM_Face_index> corner_faces;
-  for (SM_Face_index f : mesh.faces())
-    if (internal::number_of_feature_edges(mesh, is_feature, f) >= 2) corner_faces.push_back(f);
+  for (SM_Face_index f : mesh.faces()) {
+    int cut_edges = 0;
+    for (SM_Halfedge_index h : halfedges_around_face(mesh.halfedge(f), mesh))
+      cut_edges += internal::is_cut_edge(mesh, is_feature, mesh.edge(h)) ? 1 : 0;
+    if (cut_edges < 2) continue;
+    corner_faces.push_back(f);
+    if (internal::number_of_feature_edges(mesh, is_feature, f) >= 2) ++counts.corner_faces_split;
+    else ++counts.boundary_corner_faces_split;
+  }
   for (SM_Face_index f : corner_faces) internal::split_face_at_centroid(mesh, f);
-  counts.corner_faces_split = corner_faces.size();
 
   const internal::Cut_face_components components = internal::cut_face_components(mesh, is_feature);
   std::vector<bool> has_interior(components.number_of_components, false);
