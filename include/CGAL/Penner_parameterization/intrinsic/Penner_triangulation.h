@@ -154,6 +154,8 @@ public:
   const std::vector<double>& lambdas() const { return m_lambda; }
   /// the Penner coordinates of the input metric on the initial connectivity (reduced)
   const Eigen::VectorXd& initial_coordinates() const { return m_initial_coordinates; }
+  /// the initial connectivity (the one `reset()` returns to)
+  const internal::Halfedge_connectivity& initial_connectivity() const { return m_initial_connectivity; }
   /// reduced coordinate of edge `e` of the *initial* connectivity
   Index coordinate_index(Index e) const { return m_edge_coordinate[e]; }
 

@@ -4,6 +4,7 @@
 #ifndef CGAL_PENNER_PARAMETERIZATION_SOLVER_METRIC_TARGETS_H
 #define CGAL_PENNER_PARAMETERIZATION_SOLVER_METRIC_TARGETS_H
 
+#include <cstddef>
 #include <vector>
 
 namespace CGAL {
@@ -33,6 +34,12 @@ struct Metric_targets
   double max_loop_rounding_error = 0.;
   /// loops left out because they lie on a cone-free torus (paper appendix C)
   std::size_t dropped_torus_loops = 0;
+  /// the loops are the homology loops of the sheet (or of the closed surface) first, then the
+  /// `component_loops` loops joining boundary loops of the cut mesh across the symmetry line (eq. 12)
+  std::size_t component_loops = 0;
+  /// per component loop (in loop order): the component angle kappa^fc of eq. (5), the angle between
+  /// the two feature (or boundary) curves it joins; its loop target is twice that
+  std::vector<double> component_angles;
 };
 
 } // namespace Penner_parameterization
