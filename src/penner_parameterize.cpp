@@ -27,6 +27,7 @@
 #include <CGAL/config.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -49,9 +50,11 @@ const char* const usage_text =
   "Computes a feature-aligned seamless parameterization in Penner coordinates.\n"
   "This version runs the input, features, field and (without features) solver stages: it reads and\n"
   "validates the mesh, detects and cleans the feature edges, refines the mesh so every face touches\n"
-  "at most one feature edge, chooses the hard feature edges, computes a feature-aligned cross field,\n"
-  "reads the target cone and sector angles from it and, when the mesh has no features, solves for the\n"
-  "seamless metric in Penner coordinates. It writes the refined mesh; the uv layout is not computed yet.\n"
+  "at most one feature or boundary edge, chooses the hard feature edges, computes a feature-aligned\n"
+  "cross field, reads the target cone and sector angles from it, builds the holonomy loops and their\n"
+  "targets (on the double cover of the mesh cut along its features) and, when the mesh has no\n"
+  "features, solves for the seamless metric in Penner coordinates. It writes the refined mesh; the\n"
+  "feature-aligned solve and the uv layout are not there yet.\n"
   "\n"
   "  INPUT                  mesh file (.off, .obj, .ply, .stl); default: CGAL's meshes/fandisk.off\n"
   "  -o, --output FILE.obj  write the refined mesh with the feature edges as 'l' lines\n"
@@ -158,6 +161,14 @@ Json statistics_to_json(const PP::Mesh_statistics& stats)
   return j;
 }
 
+// {"kpi/2": count} for a histogram of multiples of pi/2
+Json quarter_turn_histogram(const std::map<int, std::size_t>& h)
+{
+  Json j = Json::object();
+  for (const auto& entry : h) j[std::to_string(entry.first) + "pi/2"] = entry.second;
+  return j;
+}
+
 Json features_to_json(const PP::Feature_report& f)
 {
   Json j = Json::object();
@@ -173,42 +184,44 @@ Json features_to_json(const PP::Feature_report& f)
   return j;
 }
 
-Json signature_to_json(const PP::Holonomy_signature& signature, const PP::Signature_corrections& corrections,
-                       const PP::Feature_cut_mesh<Mesh::Point>& cut)
+Json signature_to_json(const PP::Holonomy_signature& signature, const PP::Signature_corrections& corrections)
 {
   std::map<int, std::size_t> cones, sectors;
   for (const PP::Angle_target& t : signature.targets) {
     if (t.is_sector) ++sectors[t.quarter_turns];
     else if (t.quarter_turns != 4) ++cones[t.quarter_turns];
   }
-  auto histogram = [](const std::map<int, std::size_t>& h) {
-    Json j = Json::object();
-    for (const auto& entry : h) j[std::to_string(entry.first) + "pi/2"] = entry.second;
-    return j;
-  };
   std::size_t total_cones = 0, total_sectors = 0;
   for (const auto& entry : cones) total_cones += entry.second;
   for (const auto& entry : sectors) total_sectors += entry.second;
-  // Loop counts from the topology of the regions bounded by features (paper section 6): 2g holonomy
-  // loops per region, and one loop between boundary loops but the first.
-  std::size_t loops = 0, component_loops = 0;
-  for (const PP::Cut_component& c : cut.components) {
-    loops += std::size_t(2 * c.genus);
-    if (c.number_of_boundary_loops > 1) component_loops += c.number_of_boundary_loops - 1;
-  }
   Json j = Json::object();
   j["cones"] = total_cones;
-  j["cone_angles"] = histogram(cones);
+  j["cone_angles"] = quarter_turn_histogram(cones);
   j["feature_sectors"] = total_sectors;
-  j["sector_angles"] = histogram(sectors);
-  j["loops"] = loops;
-  j["component_loops"] = component_loops;
+  j["sector_angles"] = quarter_turn_histogram(sectors);
   j["max_rounding_error"] = signature.max_rounding_error;
   Json list = Json::array();
   for (const std::string& m : signature.corrections) list.push_back(m);
   for (const std::string& m : corrections.messages) list.push_back(m);
   j["corrections"] = list;
   return j;
+}
+
+// The loops actually built on the surface of the solve (the mesh, or the double cover of the
+// feature-cut mesh), with their targets: loops, component_loops, loop_rounding_error, loop_targets
+// (by multiple of pi/2) and component_angles (kappa^fc, by multiple of pi/2).
+void add_loops_to_json(Json& j, const PP::Metric_targets& targets)
+{
+  const double quarter = CGAL_PI / 2;
+  std::map<int, std::size_t> loop_targets, component_angles;
+  for (double kappa : targets.loop_holonomies) ++loop_targets[int(std::lround(kappa / quarter))];
+  for (double kappa : targets.component_angles) ++component_angles[int(std::lround(kappa / quarter))];
+  j["loops"] = targets.loops.size() - targets.component_loops;
+  j["component_loops"] = targets.component_loops;
+  j["dropped_torus_loops"] = targets.dropped_torus_loops;
+  j["loop_rounding_error"] = targets.max_loop_rounding_error;
+  j["loop_targets"] = quarter_turn_histogram(loop_targets);
+  j["component_angles"] = quarter_turn_histogram(component_angles);
 }
 
 Json solve_to_json(const PP::Metric_result& r)
@@ -361,19 +374,36 @@ int main(int argc, char** argv)
                                       [&](std::ostream& out) { PP::write_cross_field(out, mesh, field); });
     }
     timings["field"] = seconds_since(stage_start);
-    report["field"] = signature_to_json(signature, corrections, PP::build_feature_cut_mesh(mesh));
+    report["field"] = signature_to_json(signature, corrections);
     if (signature.unresolved > 0)
       throw std::runtime_error(std::to_string(signature.unresolved) +
                                " cone or sector targets stay below their minimum angle");
     if (!options.quiet) print_signature(signature, corrections);
 
+    // Loops and their targets, on the surface of the solve: the mesh itself without features (its
+    // double cover if it has a boundary), the double cover of the feature-cut mesh with features.
+    stage_start = std::chrono::steady_clock::now();
+    const bool has_features = features.feature_edges > 0;
+    const PP::Feature_cut_mesh<Mesh::Point> cut = PP::build_feature_cut_mesh(mesh);
+    PP::Penner_triangulation triangulation(has_features ? cut.mesh : mesh);
+    const PP::Metric_targets targets =
+      has_features
+        ? PP::compute_feature_metric_targets(triangulation, cut, mesh, signature, field, &corrections)
+        : PP::compute_metric_targets(triangulation, mesh, signature, options.cones.empty() ? &field : nullptr,
+                                     &corrections);
+    timings["loops"] = seconds_since(stage_start);
+    add_loops_to_json(report["field"], targets);
+    if (!options.quiet) {
+      std::cout << "loops: " << targets.loops.size() - targets.component_loops << " homology loop(s), "
+                << targets.component_loops << " component loop(s)";
+      if (options.cones.empty()) std::cout << "; rounding error " << targets.max_loop_rounding_error;
+      std::cout << "\n";
+    }
+
     // Solver: the seamless metric. The feature-aligned solve is not there yet, so only without features.
     std::string run_status = "targets_only";
-    if (features.feature_edges == 0) {
+    if (!has_features) {
       stage_start = std::chrono::steady_clock::now();
-      PP::Penner_triangulation triangulation(mesh);
-      const PP::Metric_targets targets = PP::compute_metric_targets(
-        triangulation, mesh, signature, options.cones.empty() ? &field : nullptr, &corrections);
       const PP::Newton_visitor progress = [&](const PP::Newton_iteration_record& r) {
         if (!options.quiet)
           std::cout << "  newton " << r.iteration << ": max error " << r.max_error << ", step " << r.step_size
@@ -393,6 +423,7 @@ int main(int argc, char** argv)
       run_status = "metric_only";
     } else {
       report["solve"] = "skipped: the feature-aligned solve is not implemented yet";
+      if (!options.quiet) std::cout << "solve: skipped (feature-aligned solve not implemented yet)\n";
     }
 
     if (!options.output.empty()) {

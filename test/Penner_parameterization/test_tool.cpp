@@ -239,3 +239,27 @@ TEST(Tool, SolvesTheSeamlessMetricWithoutFeatures)
     EXPECT_GE(json_integer(json, "solve", "newton_iterations"), 1) << json;
   }
 }
+
+TEST(Tool, FeatureLoopsAreTheLoopsBuiltAndTheSolveIsSkipped)
+{
+  // joint: 10 regions without handles, 6 loops between boundary loops (counted on the double cover of
+  // the feature-cut mesh); elephant-with-holes: faces with two boundary edges are refined away, so the
+  // signature is valid, and its 104 boundary loops in one region of genus 3 give 6 + 103 loops.
+  const struct { const char* name; long loops, component_loops; } cases[] = {{"joint", 0, 6},
+                                                                            {"elephant-with-holes", 6, 103}};
+  for (const auto& c : cases) {
+    const std::string report = temp_path(std::string(c.name) + "-loops.json");
+    const Tool_run run = run_tool("'" + CGAL::data_file_path(std::string("meshes/") + c.name + ".off") +
+                                  "' --report '" + report + "'");
+    ASSERT_EQ(run.status, 0) << c.name << ": " << run.err;
+    EXPECT_NE(run.out.find("solve: skipped (feature-aligned solve not implemented yet)"), std::string::npos) << run.out;
+    const std::string json = read_all(report);
+    EXPECT_EQ(json_integer(json, "field", "loops"), c.loops) << json;
+    EXPECT_EQ(json_integer(json, "field", "component_loops"), c.component_loops) << json;
+    const std::size_t at = json.find("\"loop_rounding_error\": ", json.find("\"field\""));
+    ASSERT_NE(at, std::string::npos) << json;
+    EXPECT_LE(std::stod(json.substr(at + 23)), 1e-12) << json;
+    EXPECT_NE(json.find("\"loop_targets\": {"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"status\": \"targets_only\""), std::string::npos) << json;
+  }
+}
