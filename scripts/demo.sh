@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
-# Builds the package (Release) and runs penner_parameterize on CGAL's fandisk.
+# Builds the package (Release) and runs penner_parameterize on CGAL's fandisk: once with its sharp
+# features (features, field and targets; the feature-aligned solve is not there yet) and once
+# without them, which gives the seamless uv map.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/setup.sh" "$root/build"
 mkdir -p "$root/out"
 "$root/build/src/penner_parameterize" "$root/data/meshes/fandisk.off" \
   -o "$root/out/fandisk.obj" --report "$root/out/fandisk.json" "$@"
-echo "demo: output written to $root/out/fandisk.obj, report to $root/out/fandisk.json"
+"$root/build/src/penner_parameterize" "$root/data/meshes/fandisk.off" --features none \
+  -o "$root/out/fandisk_uv.obj" --face-map "$root/out/fandisk_uv.faces" --report "$root/out/fandisk_uv.json" "$@"
+echo "demo: refined mesh with features in $root/out/fandisk.obj (report $root/out/fandisk.json);"
+echo "demo: seamless uv map in $root/out/fandisk_uv.obj (report $root/out/fandisk_uv.json)"

@@ -220,3 +220,22 @@ TEST(LayoutOverlay, HighPrecisionGivesTheSameMap)
   EXPECT_LE(diff, 1e-10);
 }
 #endif
+
+#ifdef CGAL_PENNER_HAS_MPFR
+// A case that needs it: on the camel, the double layout misses the 1e-10 seam accuracy, so the
+// automatic mode reruns in MPFR and the map then passes every check.
+TEST(LayoutOverlay, AutomaticPrecisionRepairsTheCamel)
+{
+  PP::Layout_options double_only;
+  double_only.precision = PP::Layout_options::Precision::double_only;
+  PP::Layout_report rd, ra;
+  const PP::Parameterization_validation vd = layout_and_validate("camel.off", double_only, &rd);
+  EXPECT_FALSE(rd.used_high_precision);
+  EXPECT_GT(std::max(vd.max_seam_angle_error, vd.max_seam_length_error), 1e-10)
+    << "the double layout is accurate enough here: this test no longer exercises the MPFR rerun";
+  const PP::Parameterization_validation va = layout_and_validate("camel.off", PP::Layout_options(), &ra);
+  EXPECT_TRUE(ra.used_high_precision);
+  EXPECT_EQ(ra.high_precision_reason, "seam error above tolerance");
+  expect_valid_map(va);
+}
+#endif

@@ -363,9 +363,12 @@ Layout_report compute_seamless_layout(const CGAL::Surface_mesh<P>& input, Penner
     simplify();
     return report;
   }
+  // the checks run on the simplified map: the overlay's tiny edges near vertices, whose direction
+  // double precision knows poorly, are mostly gone by then
   std::string reason;
   try {
     run(false);
+    simplify();
     const auto uv = halfedge_uv_map(refined);
     const Parameterization_validation check = validate_parameterization(refined, uv);
     if (check.non_finite_uv > 0) reason = "non-finite uv";
@@ -377,12 +380,13 @@ Layout_report compute_seamless_layout(const CGAL::Surface_mesh<P>& input, Penner
   } catch (const std::logic_error& e) {
     reason = std::string("double overlay failed: ") + e.what();
   }
-  if (!reason.empty() && options.precision == Layout_options::Precision::automatic) {
-    report.high_precision_reason = reason;
-    run(true);
-  } else if (!reason.empty() && refined.is_empty()) {
-    throw std::runtime_error("layout: " + reason);
+  if (reason.empty()) return report;
+  if (options.precision == Layout_options::Precision::double_only) {
+    if (refined.is_empty()) throw std::runtime_error("layout: " + reason);
+    return report;
   }
+  report.high_precision_reason = reason;
+  run(true);
   simplify();
   return report;
 }
