@@ -102,9 +102,7 @@ template <typename Key, typename Value, typename P>
 typename CGAL::Surface_mesh<P>::template Property_map<Key, Value>
 find_refined_mesh_property(const CGAL::Surface_mesh<P>& mesh, const char* name, bool& found)
 {
-  auto map_and_found = mesh.template property_map<Key, Value>(name);
-  found = map_and_found.second;
-  return map_and_found.first;
+  return find_feature_property<Key, Value>(mesh, name, found); // one lookup for every stage's maps
 }
 
 } // namespace internal

@@ -29,6 +29,34 @@ namespace Penner_parameterization {
 
 namespace internal {
 
+/// the component of every face of `c`, faces joined across edges; returns the number of components
+inline int face_components(const Halfedge_connectivity& c, std::vector<int>& component)
+{
+  component.assign(static_cast<std::size_t>(c.number_of_faces()), -1);
+  int n = 0;
+  for (int f0 = 0; f0 < c.number_of_faces(); ++f0) {
+    if (component[f0] >= 0) continue;
+    std::vector<int> stack{f0};
+    component[f0] = n;
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      const int h0 = c.face_halfedge(f);
+      int h = h0;
+      do {
+        const int g = c.face(Halfedge_connectivity::opposite(h));
+        if (component[g] < 0) {
+          component[g] = n;
+          stack.push_back(g);
+        }
+        h = c.next(h);
+      } while (h != h0);
+    }
+    ++n;
+  }
+  return n;
+}
+
 // the source halfedge of a sheet-one (or closed) halfedge `h` of the initial connectivity: the one of
 // its source edge that points to the same source vertex
 template <class Point>
@@ -123,25 +151,8 @@ Metric_targets metric_targets_on_triangulation(Penner_triangulation& t, const CG
   // vertex rows in a way Newton could use (appendix C), and the torus stays flat without them
   is_component.resize(loops.size(), 0);
   if (corrections && !corrections->cone_free_torus_faces.empty()) {
-    std::vector<int> component(static_cast<std::size_t>(t.number_of_faces()), -1);
-    int n = 0;
-    for (int f0 = 0; f0 < t.number_of_faces(); ++f0) {
-      if (component[f0] >= 0) continue;
-      std::vector<int> stack{f0};
-      component[f0] = n;
-      while (!stack.empty()) {
-        const int f = stack.back();
-        stack.pop_back();
-        const int h0 = initial.face_halfedge(f);
-        int h = h0;
-        do {
-          const int g = initial.face(C::opposite(h));
-          if (component[g] < 0) { component[g] = n; stack.push_back(g); }
-          h = initial.next(h);
-        } while (h != h0);
-      }
-      ++n;
-    }
+    std::vector<int> component;
+    const int n = face_components(initial, component);
     std::vector<char> torus(static_cast<std::size_t>(n), 0);
     // face f of the source is face f of the triangulation (sheet one on a double cover)
     for (std::size_t f : corrections->cone_free_torus_faces) torus[component.at(f)] = 1;
@@ -308,25 +319,8 @@ inline Gauss_bonnet_check check_gauss_bonnet(const Penner_triangulation& t, cons
   }
   const C& c = t.initial_connectivity();
   const int nf = c.number_of_faces();
-  std::vector<int> component(std::size_t(nf), -1);
-  int n = 0;
-  for (int f0 = 0; f0 < nf; ++f0) {
-    if (component[f0] >= 0) continue;
-    std::vector<int> stack{f0};
-    component[f0] = n;
-    while (!stack.empty()) {
-      const int f = stack.back();
-      stack.pop_back();
-      const int h0 = c.face_halfedge(f);
-      int h = h0;
-      do {
-        const int g = c.face(C::opposite(h));
-        if (component[g] < 0) { component[g] = n; stack.push_back(g); }
-        h = c.next(h);
-      } while (h != h0);
-    }
-    ++n;
-  }
+  std::vector<int> component;
+  const int n = internal::face_components(c, component);
   // 4 chi - sum (4 - q) per component, in quarter turns
   std::vector<long> balance(std::size_t(n), 0);
   std::vector<int> vertex_component(std::size_t(t.number_of_vertices()), -1);
