@@ -35,6 +35,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -279,6 +280,7 @@ Json solve_to_json(const PP::Metric_result& r)
   j["constraints"] = r.number_of_constraints;
   j["loop_constraints"] = r.number_of_loop_constraints;
   j["max_error"] = r.max_error;
+  j["max_vertex_error"] = r.max_vertex_error;
   j["min_angle"] = r.min_angle;
   j["flips"] = r.flips;
   j["seconds_per_solve"] = r.seconds_per_solve;
@@ -497,10 +499,14 @@ int main(int argc, char** argv)
       if (check.inverted > 0 || check.degenerate > 0 || check.non_finite_uv > 0 ||
           !(check.max_seam_angle_error <= tolerance) || !(check.max_seam_length_error <= tolerance) ||
           !(check.max_cone_error <= tolerance))
-        throw std::runtime_error("the layout failed its checks: " + std::to_string(check.inverted) + " inverted, " +
-                                 std::to_string(check.degenerate) + " degenerate, seam error " +
-                                 std::to_string(std::max(check.max_seam_angle_error, check.max_seam_length_error)) +
-                                 ", cone error " + std::to_string(check.max_cone_error));
+      {
+        std::ostringstream message;
+        message << "the layout failed its checks: " << check.inverted << " inverted, " << check.degenerate
+                << " degenerate, " << check.non_finite_uv << " non-finite uv, seam error "
+                << std::max(check.max_seam_angle_error, check.max_seam_length_error) << ", cone error "
+                << check.max_cone_error << " (tolerance " << tolerance << ")";
+        throw std::runtime_error(message.str());
+      }
       if (!options.output.empty()) {
         PP::IO::write_file_atomically(options.output, [&](std::ostream& out) {
           PP::IO::write_parameterized_obj(out, refined, PP::halfedge_uv_map(refined));

@@ -25,12 +25,12 @@ struct Seamless_run
   PP::Metric_result solve;
 };
 
-Seamless_run solve_mesh(const Mesh& mesh, Triangulation& t)
+Seamless_run solve_mesh(const Mesh& mesh, Triangulation& t, const PP::Newton_options& newton = PP::Newton_options())
 {
   Seamless_run r;
   solver_test::Field_targets ft = solver_test::field_targets(mesh, t);
   r.targets = ft.targets;
-  r.solve = PP::solve_seamless_metric(t, r.targets);
+  r.solve = PP::solve_seamless_metric(t, r.targets, newton);
   return r;
 }
 
@@ -52,11 +52,12 @@ std::vector<double> refined_targets(Mesh& refined, const PP::Metric_targets& tar
 
 PP::Parameterization_validation layout_and_validate(const std::string& name, PP::Layout_options options,
                                                     PP::Layout_report* report_out = nullptr,
-                                                    Mesh* refined_out = nullptr)
+                                                    Mesh* refined_out = nullptr,
+                                                    const PP::Newton_options& newton = PP::Newton_options())
 {
   const Mesh mesh = penner_test::load_mesh(name);
   Triangulation t(mesh);
-  const Seamless_run run = solve_mesh(mesh, t);
+  const Seamless_run run = solve_mesh(mesh, t, newton);
   EXPECT_TRUE(run.solve.ok()) << name << ": " << PP::to_string(run.solve.status);
   Mesh refined;
   const PP::Layout_report report = PP::compute_seamless_layout(mesh, t, run.solve.lambda, refined, options);
@@ -222,20 +223,66 @@ TEST(LayoutOverlay, HighPrecisionGivesTheSameMap)
 #endif
 
 #ifdef CGAL_PENNER_HAS_MPFR
-// A case that needs it: on the camel, the double layout misses the 1e-10 seam accuracy, so the
-// automatic mode reruns in MPFR and the map then passes every check.
+// A case that needs it: on the camel, with the metric Newton returns without polishing, the double
+// layout misses the 1e-10 seam accuracy, so the automatic mode reruns in MPFR and the map then passes
+// every check.
 TEST(LayoutOverlay, AutomaticPrecisionRepairsTheCamel)
 {
+  PP::Newton_options unpolished;
+  unpolished.polish_steps = 0;
   PP::Layout_options double_only;
   double_only.precision = PP::Layout_options::Precision::double_only;
   PP::Layout_report rd, ra;
-  const PP::Parameterization_validation vd = layout_and_validate("camel.off", double_only, &rd);
+  const PP::Parameterization_validation vd = layout_and_validate("camel.off", double_only, &rd, nullptr, unpolished);
   EXPECT_FALSE(rd.used_high_precision);
   EXPECT_GT(std::max(vd.max_seam_angle_error, vd.max_seam_length_error), 1e-10)
     << "the double layout is accurate enough here: this test no longer exercises the MPFR rerun";
-  const PP::Parameterization_validation va = layout_and_validate("camel.off", PP::Layout_options(), &ra);
+  const PP::Parameterization_validation va =
+    layout_and_validate("camel.off", PP::Layout_options(), &ra, nullptr, unpolished);
   EXPECT_TRUE(ra.used_high_precision);
   EXPECT_EQ(ra.high_precision_reason, "seam error above tolerance");
   expect_valid_map(va);
 }
 #endif
+
+// Feature flags of the input edges carry over to the refined edges that lie on them: the flagged
+// refined edges cover the flagged input edges exactly (same total 3D length).
+TEST(LayoutOverlay, FeatureFlagsFollowTheInputEdges)
+{
+  Mesh mesh = penner_test::load_mesh("eight.off");
+  auto is_feature = get(CGAL::edge_is_feature, mesh);
+  double input_length = 0.;
+  std::size_t flagged = 0;
+  for (auto e : edges(mesh)) {
+    if (e.idx() % 7 != 0) continue;
+    put(is_feature, e, true);
+    ++flagged;
+    input_length += std::sqrt(CGAL::squared_distance(mesh.point(mesh.vertex(e, 0)), mesh.point(mesh.vertex(e, 1))));
+  }
+  Triangulation t(mesh);
+  const Seamless_run run = solve_mesh(mesh, t);
+  ASSERT_TRUE(run.solve.ok());
+  for (const bool simplify : {false, true}) {
+    PP::Layout_options options;
+    options.simplify = simplify;
+    Mesh refined;
+    PP::compute_seamless_layout(mesh, t, run.solve.lambda, refined, options);
+    auto refined_feature = get(CGAL::edge_is_feature, refined);
+    const auto input_edge = PP::edge_input_edge_map(refined);
+    double refined_length = 0.;
+    std::size_t refined_flagged = 0;
+    for (auto e : edges(refined)) {
+      if (!get(refined_feature, e)) continue;
+      ++refined_flagged;
+      const std::size_t ie = get(input_edge, e);
+      ASSERT_NE(ie, PP::Refined_mesh_property_names::no_index);
+      EXPECT_TRUE(get(is_feature, Mesh::Edge_index(static_cast<Mesh::size_type>(ie))));
+      refined_length +=
+        std::sqrt(CGAL::squared_distance(refined.point(refined.vertex(e, 0)), refined.point(refined.vertex(e, 1))));
+    }
+    std::cout << (simplify ? "simplified: " : "overlay: ") << refined_flagged << " flagged refined edges on " << flagged
+              << " flagged input edges\n";
+    EXPECT_GE(refined_flagged, flagged);
+    EXPECT_NEAR(refined_length, input_length, 1e-9 * input_length);
+  }
+}

@@ -28,11 +28,14 @@ Solver_run solve_with_field(const Mesh& mesh, Triangulation& t)
   EXPECT_EQ(run.result.status, PP::Metric_result::Status::converged) << PP::to_string(run.result.status);
   EXPECT_LE(run.result.max_error, 1e-10);
   EXPECT_EQ(run.result.log.size(), run.result.newton_iterations + 1);
-  EXPECT_EQ(run.result.linear_solves, run.result.newton_iterations);
+  // one factorization per Newton step, and at most one more for a rejected polishing step
+  EXPECT_GE(run.result.linear_solves, run.result.newton_iterations);
+  EXPECT_LE(run.result.linear_solves, run.result.newton_iterations + 1);
   run.measured = measure_constraints(t, run.field.targets, run.result.lambda);
   EXPECT_TRUE(run.measured.delaunay);
-  EXPECT_LT(run.measured.max_vertex_error, 1e-9);
-  EXPECT_LT(run.measured.max_loop_error, 1e-9);
+  // every vertex, the one dropped per component included, meets 1e-10 once the solution is polished
+  EXPECT_LT(run.measured.max_vertex_error, 1e-10);
+  EXPECT_LT(run.measured.max_loop_error, 1e-10);
   ::testing::Test::RecordProperty("newton_iterations", static_cast<int>(run.result.newton_iterations));
   ::testing::Test::RecordProperty("cones", static_cast<int>(number_of_cones(run.field.signature)));
   return run;

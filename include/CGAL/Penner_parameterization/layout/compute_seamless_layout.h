@@ -108,8 +108,12 @@ void seamless_layout_in(const CGAL::Surface_mesh<P>& input, const Halfedge_conne
     const P& p = input.point(v);
     points[v.idx()] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
   }
-  const Overlay_soup<FT> soup =
-    build_overlay_soup(initial, tracker, output_face, source_vertex, source_edge, source_face, points);
+  // The final triangles are drawn with the coordinates of the triangulation's own flips: the solver
+  // met the targets on those, and long flip chains make them differ from a replay in another
+  // precision by more than the seam tolerance allows (1e-10 in angle sums on CGAL's lion).
+  const std::vector<FT> chart_lambda(reference_lambda.begin(), reference_lambda.end());
+  const Overlay_soup<FT> soup = build_overlay_soup(initial, tracker, output_face, source_vertex, source_edge,
+                                                   source_face, points, &chart_lambda);
   report.regions = soup.regions;
   report.seconds_overlay = std::chrono::duration<double>(Clock::now() - start).count();
 
@@ -144,6 +148,23 @@ void seamless_layout_in(const CGAL::Surface_mesh<P>& input, const Halfedge_conne
           const std::size_t ie = soup.triangle_edge_input_edge[t][r];
           if (ie != overlay_no_index) put(input_edge_map, refined.edge(h), ie);
         }
+      }
+    }
+  }
+
+  // refined edges on input feature edges keep the feature flag
+  {
+    bool has_features = false;
+    const auto input_feature = internal::find_feature_property<typename Mesh::Edge_index, bool>(
+      input, Feature_property_names::feature, has_features);
+    if (has_features) {
+      auto refined_feature =
+        refined.template add_property_map<typename Mesh::Edge_index, bool>(Feature_property_names::feature, false).first;
+      for (auto e : edges(refined)) {
+        const std::size_t ie = get(input_edge_map, e);
+        if (ie != Refined_mesh_property_names::no_index &&
+            get(input_feature, typename Mesh::Edge_index(static_cast<typename Mesh::size_type>(ie))))
+          put(refined_feature, e, true);
       }
     }
   }

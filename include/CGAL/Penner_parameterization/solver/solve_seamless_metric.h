@@ -55,6 +55,12 @@ struct Newton_options
   /// which correlates with infeasible targets but also ends some hard feasible runs, hence off by
   /// default
   double stop_circumradius_ratio = 0.;
+  /// after convergence, up to this many more full Newton steps while the error of *every* vertex
+  /// (the one dropped from F per component included) is above `polish_tolerance`, each kept only if it
+  /// lowers that error. The dropped vertex's residual is minus the sum of all the others, so a metric
+  /// with max |F| = 1e-13 on a large mesh can leave it, and the seams of the layout, above 1e-10.
+  std::size_t polish_steps = 3;
+  double polish_tolerance = 1e-12;
   /// prints one line per iteration to `std::cerr`
   bool verbose = false;
 };
@@ -98,7 +104,7 @@ struct Metric_result
 
   Status status = Status::not_run;
   std::size_t newton_iterations = 0;   ///< Newton steps taken
-  std::size_t linear_solves = 0;       ///< factorizations of J J^T (one per Newton step)
+  std::size_t linear_solves = 0;       ///< factorizations of J J^T (one per Newton step, and one per rejected polishing step)
   std::size_t symbolic_analyses = 0;   ///< symbolic analyses (pattern changes)
   std::size_t interpolation_steps = 0; ///< preprocessing steps toward the regular coordinates
   std::size_t number_of_constraints = 0; ///< rows of F
@@ -106,6 +112,8 @@ struct Metric_result
   std::size_t number_of_loop_constraints = 0;
   double initial_max_error = 0.;       ///< max |F| at the start (after preprocessing)
   double max_error = 0.;               ///< max |F| of the final metric
+  /// largest angle-sum error over all vertices, the ones left out of F included (set on convergence)
+  double max_vertex_error = 0.;
   double min_angle = 0.;               ///< smallest corner angle of the final Delaunay metric
   std::size_t flips = 0;               ///< atomic flips of the final Delaunay metric
   double seconds = 0.;                 ///< total time
@@ -233,7 +241,54 @@ inline Metric_result solve_seamless_metric(Penner_triangulation& t, const Metric
   double previous_max_error = std::numeric_limits<double>::quiet_NaN();
   for (;;) {
     const double max_error = max_abs(F);
-    if (max_error <= options.error_tolerance) return finish(Status::converged);
+    if (max_error <= options.error_tolerance) {
+      // polishing (see `Newton_options::polish_steps`): full steps, kept only when they help
+      auto full_error = [&](const Eigen::VectorXd& residual) {
+        double e = max_abs(residual);
+        const std::vector<double> sums = t.vertex_angle_sums();
+        for (std::size_t v = 0; v < sums.size() && v < targets.vertex_angles.size(); ++v)
+          e = (std::max)(e, std::abs(sums[v] - targets.vertex_angles[v]));
+        return e;
+      };
+      double current = full_error(F);
+      for (std::size_t k = 0; k < options.polish_steps; ++k) {
+        if (!(current > options.polish_tolerance) || result.newton_iterations >= options.max_iterations) break;
+        iteration_start = Clock::now();
+        ++result.linear_solves;
+        const bool solved = step.compute(J, F, d);
+        solve_seconds += step.last_seconds();
+        if (!solved) break;
+        lambda_trial = lambda + d;
+        Metric_evaluation trial = system.evaluate(lambda_trial, F_trial, nullptr, true);
+        const double trial_error = trial.delaunay_succeeded && F_trial.allFinite() ? full_error(F_trial)
+                                                                                   : std::numeric_limits<double>::infinity();
+        if (!(trial_error < current) || !(max_abs(F_trial) <= options.error_tolerance)) {
+          evaluation = system.evaluate(lambda, F, nullptr, true); // back to the converged point
+          break;
+        }
+        current = trial_error;
+        evaluation = trial;
+        lambda.swap(lambda_trial);
+        F.swap(F_trial);
+        system.assemble_jacobian(J);
+        ++result.newton_iterations;
+        record = Newton_iteration_record();
+        record.iteration = result.newton_iterations;
+        record.max_error = max_abs(F);
+        record.error_norm = F.norm();
+        record.step_size = 1.;
+        record.step_norm = d.norm();
+        record.flips = evaluation.flips;
+        record.line_search_trials = 1;
+        record.min_angle = evaluation.min_angle;
+        record.solve_seconds = step.last_seconds();
+        record.seconds = seconds_since(iteration_start);
+        result.log.push_back(record);
+        if (visitor && !visitor(record)) return finish(Status::aborted_by_visitor);
+      }
+      result.max_vertex_error = current;
+      return finish(Status::converged);
+    }
     if (max_error == previous_max_error) return finish(Status::stalled);
     if (result.newton_iterations >= options.max_iterations || seconds_since(t0) >= options.max_seconds)
       return finish(Status::not_converged);

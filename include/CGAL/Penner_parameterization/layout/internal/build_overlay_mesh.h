@@ -75,16 +75,19 @@ void final_triangle_chart(const Halfedge_connectivity& conn, const std::vector<F
 
 /// Builds the overlay of the input faces listed by `output_face` (faces of the initial connectivity)
 /// with the final triangulation of `tracker`. `source_vertex`, `source_edge`, `source_face` map ids of
-/// the initial connectivity to the input mesh, `points` are the input positions.
+/// the initial connectivity to the input mesh, `points` are the input positions. The final triangles
+/// are drawn with `chart_lambda` when given (the coordinates the solver measured its angles on, so
+/// that the uv angle sums are the solver's), else with the tracker's own.
 template <typename FT>
 Overlay_soup<FT> build_overlay_soup(const Halfedge_connectivity& initial, const Overlay_tracker<FT>& tracker,
                                     const std::vector<int>& output_face, const std::vector<int>& source_vertex,
                                     const std::vector<int>& source_edge, const std::vector<int>& source_face,
-                                    const std::vector<std::array<double, 3>>& points)
+                                    const std::vector<std::array<double, 3>>& points,
+                                    const std::vector<FT>* chart_lambda = nullptr)
 {
   using Conn = Halfedge_connectivity;
   const Conn& fin = tracker.connectivity();
-  const std::vector<FT>& lambda = tracker.lambdas();
+  const std::vector<FT>& lambda = chart_lambda ? *chart_lambda : tracker.lambdas();
   Overlay_soup<FT> soup;
 
   // output vertices: input vertices first (only those used), then the crossings on output curves
