@@ -22,6 +22,7 @@
 #include <CGAL/Penner_parameterization/IO/write_parameterized_obj.h>
 #include <CGAL/Penner_parameterization/layout/compute_seamless_layout.h>
 #include <CGAL/Penner_parameterization/validation/validate_parameterization.h>
+#include <CGAL/Penner_parameterization/solver/compute_feature_aligned_metric.h>
 #include <CGAL/Penner_parameterization/solver/compute_metric_targets.h>
 #include <CGAL/Penner_parameterization/solver/solve_seamless_metric.h>
 
@@ -58,8 +59,9 @@ const char* const usage_text =
   "holonomy loops and their targets (on the double cover of the mesh cut along its features). When\n"
   "the mesh has no feature edges (or with --features none) it solves for the seamless metric in\n"
   "Penner coordinates, overlays it with the input mesh, lays it out in the plane and checks the map\n"
-  "with exact predicates. The feature-aligned solve is not implemented yet: with features, the\n"
-  "refined mesh is written without uv.\n"
+  "with exact predicates. With features it solves for the feature-aligned metric on that double\n"
+  "cover (paper Algorithm 1 with its fallbacks); its layout is not implemented yet, so the refined\n"
+  "mesh is written without uv.\n"
   "\n"
   "  INPUT                  mesh file (.off, .obj, .ply, .stl); default: CGAL's meshes/fandisk.off\n"
   "  -o, --output FILE.obj  write the parameterized mesh (v, vt, f v/vt, feature edges as 'l' lines);\n"
@@ -285,6 +287,58 @@ Json solve_to_json(const PP::Metric_result& r)
   j["flips"] = r.flips;
   j["seconds_per_solve"] = r.seconds_per_solve;
   j["linear_solver"] = r.linear_solver;
+  return j;
+}
+
+Json feature_solve_to_json(const PP::Feature_aligned_metric<Mesh::Point>& m)
+{
+  const PP::Feature_metric_result& r = m.solve;
+  Json j = Json::object();
+  const bool feature_free = m.path == PP::Feature_solve_path::feature_free;
+  j["status"] = !m.has_metric() ? std::string("failed")
+                : feature_free ? std::string(PP::to_string(m.feature_free.status))
+                               : std::string(PP::to_string(r.status));
+  j["path"] = PP::to_string(m.path);
+  if (!feature_free && m.has_metric()) j["stop"] = PP::to_string(r.stop);
+  j["linear_solves"] = m.linear_solves;
+  j["warm_start_solves"] = r.warm_start_solves;
+  j["projection_solves"] = r.projection_solves;
+  j["outer_solves"] = r.outer_solves;
+  j["projections"] = r.projections;
+  j["outer_iterations"] = r.outer_iterations;
+  j["newton_iterations"] = feature_free ? m.feature_free.newton_iterations : r.newton_iterations;
+  j["regularized_solves"] = r.regularized_solves;
+  j["constraints_full"] = m.full_rows;
+  j["constraints_hard"] = m.hard_rows;
+  j["length_constraints"] = m.length_rows;
+  j["max_hard_error"] = feature_free ? m.feature_free.max_vertex_error : r.max_hard_error;
+  j["max_full_error"] = feature_free ? m.feature_free.max_vertex_error : r.max_full_error;
+  j["soft_edges"] = m.soft.soft_edges;
+  j["soft_edges_met"] = m.soft.met;
+  Json worst = Json::object();
+  worst["error"] = m.soft.worst_error;
+  worst["input_edge"] = m.soft.worst_edge;
+  worst["kind"] = PP::to_string(m.soft.worst_kind);
+  if (m.soft.soft_edges > 0) j["worst_soft_constraint"] = worst;
+  if (!feature_free && r.worst_full_row >= 0) {
+    const PP::Constraint_source source = PP::constraint_source(r.worst_full_constraint, m.constraints);
+    Json w = Json::object();
+    w["error"] = r.worst_full_row_error;
+    w["kind"] = PP::to_string(r.worst_full_constraint.kind);
+    w[PP::to_string(source.element)] = source.index;
+    j["worst_full_constraint"] = w;
+  }
+  j["hard_edges_dropped"] = m.hard_edges_dropped;
+  j["min_triangle_quality"] = r.max_circumradius_ratio > 0. ? 1. / r.max_circumradius_ratio : 0.;
+  j["multi_segment_paths"] = r.multi_segment_paths;
+  j["flips"] = feature_free ? m.feature_free.flips : r.flips;
+  const std::size_t solves = m.linear_solves;
+  const double solve_seconds = feature_free ? m.feature_free.seconds_per_solve * double(m.feature_free.linear_solves) : r.solve_seconds;
+  j["seconds_per_solve"] = solves ? solve_seconds / double(solves) : 0.;
+  j["linear_solver"] = PP::internal::Min_norm_step::solver_name;
+  Json messages = Json::array();
+  for (const std::string& message : m.messages) messages.push_back(message);
+  j["fallbacks"] = messages;
   return j;
 }
 
@@ -517,11 +571,45 @@ int main(int argc, char** argv)
         PP::IO::write_file_atomically(options.face_map, [&](std::ostream& out) { PP::IO::write_face_map(out, refined); });
       run_status = "parameterized";
     } else {
-      report["solve"] = "skipped: the feature-aligned solve is not implemented yet";
-      if (!options.quiet) std::cout << "solve: skipped (feature-aligned solve not implemented yet)\n";
+      // the feature-aligned metric: Algorithm 1 with its warm start and fallbacks
+      stage_start = std::chrono::steady_clock::now();
+      const PP::Feature_solve_visitor progress = [&](const PP::Feature_iteration_record& r) {
+        if (options.quiet) return true;
+        using Phase = PP::Feature_iteration_record::Phase;
+        std::cout << "  " << PP::to_string(r.phase) << " " << r.iteration << ": ";
+        if (r.phase == Phase::warm_start) std::cout << "max error " << r.max_full_error;
+        else if (r.phase == Phase::projection) std::cout << "max hard error " << r.max_hard_error;
+        else std::cout << "max full error " << r.max_full_error << ", max hard error " << r.max_hard_error;
+        std::cout << ", step " << r.step_size << ", flips " << r.flips;
+        if (r.phase != Phase::warm_start) std::cout << ", linear solves " << r.linear_solves;
+        std::cout << "\n";
+        return true;
+      };
+      const PP::Feature_aligned_metric<Mesh::Point> metric =
+        PP::compute_feature_aligned_metric(mesh, field, signature, &corrections, PP::Feature_aligned_metric_options(), progress);
+      timings["solve"] = seconds_since(stage_start);
+      report["solve"] = feature_solve_to_json(metric);
+      if (!options.quiet) {
+        for (const std::string& message : metric.messages) std::cout << "  fallback: " << message << "\n";
+        std::cout << "solve: " << (metric.has_metric() ? "metric found" : "failed") << " (path "
+                  << PP::to_string(metric.path) << ") after " << metric.linear_solves << " linear solves";
+        if (metric.has_metric() && metric.path != PP::Feature_solve_path::feature_free)
+          std::cout << ", max hard error " << metric.solve.max_hard_error << ", max full error "
+                    << metric.solve.max_full_error << ", soft edges met " << metric.soft.met << " of "
+                    << metric.soft.soft_edges << " (" << PP::to_string(metric.solve.stop) << ")";
+        std::cout << "\n";
+      }
+      if (!metric.has_metric())
+        throw std::runtime_error("no metric: the feature-aligned solve and its fallbacks failed" +
+                                 (metric.messages.empty() ? std::string() : " (" + metric.messages.back() + ")"));
+      if (metric.path != PP::Feature_solve_path::feature_free && !(metric.solve.max_hard_error <= 1e-10))
+        throw std::runtime_error("the feature-aligned metric misses its hard constraints: max |F^h| " +
+                                 std::to_string(metric.solve.max_hard_error) + " (tolerance 1e-10)");
+      run_status = "metric_only";
       if (!options.output.empty()) {
         PP::IO::write_file_atomically(options.output, [&](std::ostream& out) { write_refined_mesh(out, mesh); });
-        if (!options.quiet) std::cout << "output: refined mesh (no uv) written to " << options.output << "\n";
+        if (!options.quiet) std::cout << "output: refined mesh (no uv; the feature-aligned layout is not implemented yet) written to "
+                                      << options.output << "\n";
       }
       if (!options.face_map.empty())
         throw std::runtime_error("--face-map needs a parameterization, which is not computed with features yet");

@@ -174,7 +174,14 @@ TEST(Tool, WritesRefinedMeshWithFeatureLinesAndConsistentReport)
     EXPECT_EQ(hard + soft, json_integer(json, "features", "feature_edges")) << name;
     EXPECT_EQ(long(obj.vertices), json_integer(json, "input", "vertices") + json_integer(json, "features", "refinement_vertices_added")) << name;
     EXPECT_GE(long(obj.faces), json_integer(json, "input", "faces")) << name;
-    EXPECT_NE(json.find("\"status\": \"targets_only\""), std::string::npos) << json; // features: no solve yet
+    // features: the feature-aligned metric, no layout yet
+    EXPECT_NE(json.find("\"status\": \"metric_only\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"path\": \""), std::string::npos) << json;
+    EXPECT_EQ(json_integer(json, "solve", "soft_edges"), soft) << name;
+    EXPECT_EQ(json_integer(json, "solve", "length_constraints"), hard + soft) << name;
+    const std::size_t at = json.find("\"max_hard_error\": ", json.find("\"solve\""));
+    ASSERT_NE(at, std::string::npos) << json;
+    EXPECT_LE(std::stod(json.substr(at + 18)), 1e-10) << json;
   }
 }
 
@@ -346,7 +353,7 @@ TEST(Tool, HighPrecisionLayoutIsReported)
   EXPECT_EQ(run_tool("'" + CGAL::data_file_path("meshes/eight.off") + "' --precision fast").status, 1);
 }
 
-TEST(Tool, FeatureLoopsAreTheLoopsBuiltAndTheSolveIsSkipped)
+TEST(Tool, FeatureLoopsAreTheLoopsBuiltAndTheFeatureAlignedMetricIsSolved)
 {
   // joint: 10 regions without handles, 6 loops between boundary loops (counted on the double cover of
   // the feature-cut mesh); elephant-with-holes: faces with two boundary edges are refined away, so the
@@ -358,7 +365,8 @@ TEST(Tool, FeatureLoopsAreTheLoopsBuiltAndTheSolveIsSkipped)
     const Tool_run run = run_tool("'" + CGAL::data_file_path(std::string("meshes/") + c.name + ".off") +
                                   "' --report '" + report + "'");
     ASSERT_EQ(run.status, 0) << c.name << ": " << run.err;
-    EXPECT_NE(run.out.find("solve: skipped (feature-aligned solve not implemented yet)"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("solve: metric found (path "), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("  warm start 1: max error "), std::string::npos) << run.out;
     const std::string json = read_all(report);
     EXPECT_EQ(json_integer(json, "field", "loops"), c.loops) << json;
     EXPECT_EQ(json_integer(json, "field", "component_loops"), c.component_loops) << json;
@@ -366,6 +374,6 @@ TEST(Tool, FeatureLoopsAreTheLoopsBuiltAndTheSolveIsSkipped)
     ASSERT_NE(at, std::string::npos) << json;
     EXPECT_LE(std::stod(json.substr(at + 23)), 1e-12) << json;
     EXPECT_NE(json.find("\"loop_targets\": {"), std::string::npos) << json;
-    EXPECT_NE(json.find("\"status\": \"targets_only\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"status\": \"metric_only\""), std::string::npos) << json;
   }
 }

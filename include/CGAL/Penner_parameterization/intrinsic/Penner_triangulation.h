@@ -263,6 +263,13 @@ public:
     Delaunay_result stats;
     return symmetric_flip(e, Flip_kind::ptolemy, stats);
   }
+  /// the same with the flip formula `kind`: Euclidean flips keep the metric (a convex quad's other
+  /// diagonal), which tests of metric quantities such as the symmetry-line paths need.
+  bool flip_symmetric(Index e, Flip_kind kind)
+  {
+    Delaunay_result stats;
+    return symmetric_flip(e, kind, stats);
+  }
 
   /// the flips done since the last `reset()`
   const Flip_sequence& flip_sequence() const { return m_sequence; }

@@ -110,6 +110,7 @@ struct Metric_result
   std::size_t number_of_constraints = 0; ///< rows of F
   std::size_t number_of_vertex_constraints = 0;
   std::size_t number_of_loop_constraints = 0;
+  std::size_t number_of_length_constraints = 0; ///< rows of eq. (16), with features
   double initial_max_error = 0.;       ///< max |F| at the start (after preprocessing)
   double max_error = 0.;               ///< max |F| of the final metric
   /// largest angle-sum error over all vertices, the ones left out of F included (set on convergence)
@@ -171,20 +172,14 @@ inline std::size_t interpolate_toward_regular(Metric_constraint_system& system, 
   return steps;
 }
 
-} // namespace internal
-
-/// \ingroup PkgPennerParameterizationSolver
-/// computes Penner coordinates of a metric satisfying the angle constraints `targets` (paper eq. 9,
-/// Capouellez and Zorin 2024): min-norm Newton steps d = -J^T (J J^T)^{-1} F from the current initial
-/// coordinates of `t`, with a backtracking line search on ||F||.
-///
-/// `start` gives the start coordinates (empty: `t.initial_coordinates()`). The triangulation is left in
-/// Del(M0, lambda) of the final coordinates, which `Metric_result::lambda` holds.
-/// Nothing is printed unless `options.verbose`.
-inline Metric_result solve_seamless_metric(Penner_triangulation& t, const Metric_targets& targets,
-                                           const Newton_options& options = Newton_options(),
-                                           const Newton_visitor& visitor = Newton_visitor(),
-                                           const Eigen::VectorXd& start = Eigen::VectorXd())
+/// the Newton iteration of `solve_seamless_metric()` on the active rows of `system`, from `start` (empty:
+/// the initial coordinates of the triangulation). On return the system's last evaluation is at
+/// `Metric_result::lambda` (except after a failed Delaunay), so that `system.values()` reads F there.
+/// `shared_step`, when given, is the linear solver to use (its symbolic analysis carries over between
+/// calls on systems of the same pattern, such as the projections of Algorithm 1).
+inline Metric_result newton_solve(Metric_constraint_system& system, const Newton_options& options,
+                                  const Newton_visitor& visitor, const Eigen::VectorXd& start,
+                                  Min_norm_step* shared_step = nullptr)
 {
   using Clock = std::chrono::steady_clock;
   using Status = Metric_result::Status;
@@ -192,10 +187,11 @@ inline Metric_result solve_seamless_metric(Penner_triangulation& t, const Metric
   auto seconds_since = [](Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); };
 
   Metric_result result;
-  Metric_constraint_system system(t, targets);
+  Penner_triangulation& t = system.triangulation();
   result.number_of_constraints = static_cast<std::size_t>(system.number_of_rows());
   result.number_of_vertex_constraints = static_cast<std::size_t>(system.number_of_vertex_rows());
   result.number_of_loop_constraints = static_cast<std::size_t>(system.number_of_loop_rows());
+  result.number_of_length_constraints = static_cast<std::size_t>(system.number_of_length_rows());
 
   Eigen::VectorXd lambda = start.size() == 0 ? Eigen::VectorXd(t.initial_coordinates()) : start;
   CGAL_precondition(lambda.size() == t.number_of_coordinates());
@@ -203,7 +199,9 @@ inline Metric_result solve_seamless_metric(Penner_triangulation& t, const Metric
 
   Eigen::VectorXd F, F_trial, d, Jd, lambda_trial;
   Eigen::SparseMatrix<double, Eigen::RowMajor> J;
-  internal::Min_norm_step step;
+  Min_norm_step own_step;
+  Min_norm_step& step = shared_step ? *shared_step : own_step;
+  const std::size_t analyses_before = step.analyses();
   double solve_seconds = 0.;
 
   auto iteration_start = Clock::now();
@@ -215,7 +213,7 @@ inline Metric_result solve_seamless_metric(Penner_triangulation& t, const Metric
     result.max_error = F.size() ? F.cwiseAbs().maxCoeff() : 0.;
     result.min_angle = evaluation.min_angle;
     result.flips = evaluation.flips;
-    result.symbolic_analyses = step.analyses();
+    result.symbolic_analyses = step.analyses() - analyses_before;
     result.seconds_per_solve = result.linear_solves ? solve_seconds / double(result.linear_solves) : 0.;
     result.seconds = seconds_since(t0);
     if (options.verbose)
@@ -243,12 +241,9 @@ inline Metric_result solve_seamless_metric(Penner_triangulation& t, const Metric
     const double max_error = max_abs(F);
     if (max_error <= options.error_tolerance) {
       // polishing (see `Newton_options::polish_steps`): full steps, kept only when they help
+      // the rows and the vertices Gauss-Bonnet left out (mirrors have the same sums by symmetry)
       auto full_error = [&](const Eigen::VectorXd& residual) {
-        double e = max_abs(residual);
-        const std::vector<double> sums = t.vertex_angle_sums();
-        for (std::size_t v = 0; v < sums.size() && v < targets.vertex_angles.size(); ++v)
-          e = (std::max)(e, std::abs(sums[v] - targets.vertex_angles[v]));
-        return e;
+        return (std::max)(max_abs(residual), system.max_dropped_vertex_error());
       };
       double current = full_error(F);
       for (std::size_t k = 0; k < options.polish_steps; ++k) {
@@ -358,6 +353,25 @@ inline Metric_result solve_seamless_metric(Penner_triangulation& t, const Metric
         evaluation.max_circumradius_ratio > options.stop_circumradius_ratio)
       return finish(Status::degenerate_metric);
   }
+}
+
+} // namespace internal
+
+/// \ingroup PkgPennerParameterizationSolver
+/// computes Penner coordinates of a metric satisfying the angle constraints `targets` (paper eq. 9,
+/// Capouellez and Zorin 2024): min-norm Newton steps d = -J^T (J J^T)^{-1} F from the current initial
+/// coordinates of `t`, with a backtracking line search on ||F||.
+///
+/// `start` gives the start coordinates (empty: `t.initial_coordinates()`). The triangulation is left in
+/// Del(M0, lambda) of the final coordinates, which `Metric_result::lambda` holds.
+/// Nothing is printed unless `options.verbose`.
+inline Metric_result solve_seamless_metric(Penner_triangulation& t, const Metric_targets& targets,
+                                           const Newton_options& options = Newton_options(),
+                                           const Newton_visitor& visitor = Newton_visitor(),
+                                           const Eigen::VectorXd& start = Eigen::VectorXd())
+{
+  Metric_constraint_system system(t, targets);
+  return internal::newton_solve(system, options, visitor, start);
 }
 
 } // namespace Penner_parameterization

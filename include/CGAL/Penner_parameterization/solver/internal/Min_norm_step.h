@@ -20,8 +20,10 @@ namespace internal {
 
 /// The minimum-norm Newton step d = -J^T (J J^T)^{-1} F (notes 8.1, B = identity): the smallest change
 /// of the reduced coordinates that solves the linearized constraints. J J^T is symmetric positive
-/// definite exactly when the rows of J are independent, which the constraint system guarantees, so a
-/// Cholesky factorization applies; a failure means a rank-deficient system and is reported.
+/// definite exactly when the rows of J are independent, which the constraint system guarantees
+/// structurally, so a Cholesky factorization applies. Where a row becomes dependent at particular
+/// metrics, a regularized step takes over (see `compute()`, counted in `regularized_solves()`); a
+/// system that stays singular fails and is reported.
 ///
 /// The symbolic analysis (fill-reducing ordering, elimination tree, supernodes) depends only on the
 /// pattern of J J^T, which changes only when flips change the pattern of J; it is redone only then
@@ -40,6 +42,15 @@ public:
 
   using Row_major_matrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
+  Min_norm_step()
+  {
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+    // a failed factorization is reported through the return value; CHOLMOD's own warnings on stderr
+    // would only repeat it
+    m_solver.cholmod().print = 0;
+#endif
+  }
+
   /// computes `step` for Jacobian `J` and residual `F`; returns false if the factorization or the
   /// solve failed, or if the solution does not solve the normal equations (the step is then undefined).
   bool compute(const Row_major_matrix& J, const Eigen::VectorXd& F, Eigen::VectorXd& step)
@@ -50,30 +61,40 @@ public:
     const auto product_end = std::chrono::steady_clock::now();
     m_product_seconds = std::chrono::duration<double>(product_end - start).count();
     m_factorization_seconds = 0.;
-    if (!fit_analyzed_pattern()) {
-      m_solver.analyzePattern(m_normal);
-      if (m_solver.info() != Eigen::Success) return finish(start, false);
-      ++m_analyses;
-      m_outer.assign(m_normal.outerIndexPtr(), m_normal.outerIndexPtr() + m_normal.outerSize() + 1);
-      m_inner.assign(m_normal.innerIndexPtr(), m_normal.innerIndexPtr() + m_normal.nonZeros());
+    m_last_shift = 0.;
+    if (!fit_analyzed_pattern() && !analyze()) return finish(start, false);
+    if (solve_shifted(F, 0.)) {
+      step = J.transpose() * m_mu;
+      return finish(start, step.allFinite());
     }
-    const auto factorization_start = std::chrono::steady_clock::now();
-    m_solver.factorize(m_normal);
-    m_factorization_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - factorization_start).count();
-    if (m_solver.info() != Eigen::Success) {
-      // a failed numeric factorization can leave the analysis unusable; redo it next time
-      m_outer.clear();
-      return finish(start, false);
+    // J J^T numerically singular: at metrics where a row becomes dependent on the others (a flat band
+    // whose geodesic boundaries are forced parallel makes its component loop redundant there), the
+    // regularized step -J^T (J J^T + mu I)^{-1} F, still a descent direction of ||F||^2, replaces the
+    // min-norm step; mu grows from 1e-12 to 1e-4 of the largest diagonal entry.
+    double scale = 0.;
+    for (Eigen::Index j = 0; j < m_normal.outerSize(); ++j)
+      for (Sparse_matrix::InnerIterator it(m_normal, j); it; ++it)
+        if (it.row() == j) scale = (std::max)(scale, it.value());
+    if (!(scale > 0.) || m_max_relative_shift <= 0.) return finish(start, false);
+    for (double shift = 1e-12 * scale; shift <= m_max_relative_shift * scale * (1. + 1e-9); shift *= 100.) {
+      if (m_outer.empty() && !analyze()) return finish(start, false);
+      if (solve_shifted(F, shift)) {
+        ++m_regularized_solves;
+        m_last_shift = shift;
+        step = J.transpose() * m_mu;
+        return finish(start, step.allFinite());
+      }
     }
-    m_mu = m_solver.solve(-F);
-    if (m_solver.info() != Eigen::Success || !m_mu.allFinite()) return finish(start, false);
-    // A numerically singular J J^T (dependent rows) can factorize with tiny pivots and return a
-    // meaningless solution instead of failing; the residual of the normal equations exposes it.
-    m_residual = m_normal.selfadjointView<Eigen::Lower>() * m_mu + F;
-    if (!(m_residual.norm() <= m_residual_tolerance * (F.norm() + 1e-300))) return finish(start, false);
-    step = J.transpose() * m_mu;
-    return finish(start, step.allFinite());
+    return finish(start, false);
   }
+
+  /// regularized solves so far (see `compute()`)
+  std::size_t regularized_solves() const { return m_regularized_solves; }
+  /// the shift mu of the last `compute()` (0 for an unregularized step)
+  double last_shift() const { return m_last_shift; }
+  /// the largest shift, relative to the largest diagonal entry of J J^T, that `compute()` tries
+  /// (0, the default: no regularization, a singular J J^T fails)
+  void set_max_relative_shift(double shift) { m_max_relative_shift = shift; }
 
   /// relative residual ||J J^T mu + F|| / ||F|| above which a solve counts as failed
   void set_residual_tolerance(double tolerance) { m_residual_tolerance = tolerance; }
@@ -89,6 +110,36 @@ public:
   const Sparse_matrix& normal_matrix() const { return m_normal; }
 
 private:
+  bool analyze()
+  {
+    m_solver.analyzePattern(m_normal);
+    if (m_solver.info() != Eigen::Success) return false;
+    ++m_analyses;
+    m_outer.assign(m_normal.outerIndexPtr(), m_normal.outerIndexPtr() + m_normal.outerSize() + 1);
+    m_inner.assign(m_normal.innerIndexPtr(), m_normal.innerIndexPtr() + m_normal.nonZeros());
+    return true;
+  }
+
+  // factorizes N + shift I and solves for mu; checks the residual of the normal equations, since a
+  // numerically singular matrix can factorize with tiny pivots and return a meaningless solution
+  bool solve_shifted(const Eigen::VectorXd& F, double shift)
+  {
+    m_solver.setShift(shift);
+    const auto factorization_start = std::chrono::steady_clock::now();
+    m_solver.factorize(m_normal);
+    m_factorization_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - factorization_start).count();
+    m_solver.setShift(0.);
+    if (m_solver.info() != Eigen::Success) {
+      // a failed numeric factorization can leave the analysis unusable; redo it next time
+      m_outer.clear();
+      return false;
+    }
+    m_mu = m_solver.solve(-F);
+    if (m_solver.info() != Eigen::Success || !m_mu.allFinite()) return false;
+    m_residual = m_normal.selfadjointView<Eigen::Lower>() * m_mu + F + shift * m_mu;
+    return m_residual.norm() <= m_residual_tolerance * (F.norm() + 1e-300);
+  }
+
   // The lower triangle of N = J J^T, column by column: N(i, j) = sum_k J(i, k) J(j, k) for i >= j, from
   // row j of J (row-major) and the columns k of J (column-major copy), with a dense accumulator and an
   // occupancy list (Gustavson). Only half of N is formed, and no general sparse product (which sorts
@@ -201,7 +252,8 @@ private:
   std::vector<int> m_outer, m_inner;
   Eigen::VectorXd m_mu, m_residual;
   double m_residual_tolerance = 1e-6;
-  std::size_t m_analyses = 0;
+  double m_max_relative_shift = 0., m_last_shift = 0.;
+  std::size_t m_analyses = 0, m_regularized_solves = 0;
   double m_last_seconds = 0., m_product_seconds = 0., m_factorization_seconds = 0.;
 };
 
