@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # Builds the package (Release) and runs penner_parameterize on CGAL's fandisk: once with its sharp
-# features (features, field and targets; the feature-aligned solve is not there yet) and once
-# without them, which gives the seamless uv map.
+# features (the feature-aligned map: hard features on iso-lines) and once without them (a seamless
+# map that ignores the features).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/setup.sh" "$root/build"
 mkdir -p "$root/out"
 "$root/build/src/penner_parameterize" "$root/data/meshes/fandisk.off" \
-  -o "$root/out/fandisk.obj" --report "$root/out/fandisk.json" "$@"
+  -o "$root/out/fandisk.obj" --misaligned "$root/out/fandisk_misaligned.txt" --report "$root/out/fandisk.json" "$@"
 "$root/build/src/penner_parameterize" "$root/data/meshes/fandisk.off" --features none \
   -o "$root/out/fandisk_uv.obj" --face-map "$root/out/fandisk_uv.faces" --report "$root/out/fandisk_uv.json" "$@"
-echo "demo: refined mesh with features in $root/out/fandisk.obj (report $root/out/fandisk.json);"
+echo "demo: feature-aligned uv map in $root/out/fandisk.obj, aligned features as 'l' lines (report $root/out/fandisk.json);"
 echo "demo: seamless uv map in $root/out/fandisk_uv.obj (report $root/out/fandisk_uv.json)"

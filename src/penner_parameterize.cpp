@@ -5,26 +5,14 @@
 
 #include "json.h"
 
+#include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
 #include <CGAL/Penner_parameterization/IO/write_file_atomically.h>
+#include <CGAL/Penner_parameterization/IO/write_parameterized_obj.h>
+#include <CGAL/Penner_parameterization/field/cross_field_file.h>
+#include <CGAL/Penner_parameterization/field/prescribed_cones.h>
 #include <CGAL/Penner_parameterization/input/Input_error.h>
 #include <CGAL/Penner_parameterization/input/mesh_statistics.h>
 #include <CGAL/Penner_parameterization/input/read_triangle_mesh.h>
-#include <CGAL/Penner_parameterization/features/Feature_cut_mesh.h>
-#include <CGAL/Penner_parameterization/features/compute_feature_structure.h>
-#include <CGAL/Penner_parameterization/features/feature_property_maps.h>
-#include <CGAL/Penner_parameterization/field/compute_cross_field.h>
-#include <CGAL/Penner_parameterization/field/compute_holonomy_signature.h>
-#include <CGAL/Penner_parameterization/field/correct_infeasible_signature.h>
-#include <CGAL/Penner_parameterization/field/cross_field_file.h>
-#include <CGAL/Penner_parameterization/field/prescribed_cones.h>
-#include <CGAL/Penner_parameterization/field/salient_curvature_directions.h>
-#include <CGAL/Penner_parameterization/intrinsic/Penner_triangulation.h>
-#include <CGAL/Penner_parameterization/IO/write_parameterized_obj.h>
-#include <CGAL/Penner_parameterization/layout/compute_seamless_layout.h>
-#include <CGAL/Penner_parameterization/validation/validate_parameterization.h>
-#include <CGAL/Penner_parameterization/solver/compute_feature_aligned_metric.h>
-#include <CGAL/Penner_parameterization/solver/compute_metric_targets.h>
-#include <CGAL/Penner_parameterization/solver/solve_seamless_metric.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -60,13 +48,14 @@ const char* const usage_text =
   "the mesh has no feature edges (or with --features none) it solves for the seamless metric in\n"
   "Penner coordinates, overlays it with the input mesh, lays it out in the plane and checks the map\n"
   "with exact predicates. With features it solves for the feature-aligned metric on that double\n"
-  "cover (paper Algorithm 1 with its fallbacks); its layout is not implemented yet, so the refined\n"
-  "mesh is written without uv.\n"
+  "cover (paper Algorithm 1 with its fallbacks), lays out one chart per region between features,\n"
+  "rotates each so its hard features are axis-aligned and stitches the charts across the features.\n"
   "\n"
   "  INPUT                  mesh file (.off, .obj, .ply, .stl); default: CGAL's meshes/fandisk.off\n"
-  "  -o, --output FILE.obj  write the parameterized mesh (v, vt, f v/vt, feature edges as 'l' lines);\n"
-  "                         with features: the refined mesh and its feature edges (hard first)\n"
+  "  -o, --output FILE.obj  write the parameterized mesh (v, vt, f v/vt, then the aligned feature\n"
+  "                         edges as 'l' lines: hard ones, then the met soft ones)\n"
   "  --face-map FILE        write the input face of every output face, one a line\n"
+  "  --misaligned FILE      list the soft feature edges the map could not align, with their errors\n"
   "  --precision MODE       auto (default): double, MPFR if the double layout fails its checks;\n"
   "                         double: never MPFR; high: MPFR layout directly\n"
   "  --no-simplify          keep every vertex the overlay inserted on the input edges\n"
@@ -94,6 +83,7 @@ struct Options
   std::string write_field;
   std::string read_field;
   std::string face_map;
+  std::string misaligned;
   PP::Layout_options::Precision precision = PP::Layout_options::Precision::automatic;
   bool simplify = true;
   bool quiet = false;
@@ -134,6 +124,8 @@ Options parse_arguments(int argc, char** argv, bool& help)
       options.read_field = value_of(i);
     } else if (arg == "--face-map") {
       options.face_map = value_of(i);
+    } else if (arg == "--misaligned") {
+      options.misaligned = value_of(i);
     } else if (arg == "--no-simplify") {
       options.simplify = false;
     } else if (arg == "--precision") {
@@ -231,8 +223,9 @@ Json signature_to_json(const PP::Holonomy_signature& signature, const PP::Signat
   return j;
 }
 
-Json layout_to_json(const PP::Layout_report& l, const PP::Parameterization_validation& v)
+Json layout_to_json(const PP::Feature_aligned_parameterization_result<Mesh::Point>& r, const PP::Parameterization_validation& v)
 {
+  const PP::Layout_report& l = r.layout;
   Json j = Json::object();
   j["vertices"] = v.vertices;
   j["faces"] = v.faces;
@@ -245,12 +238,24 @@ Json layout_to_json(const PP::Layout_report& l, const PP::Parameterization_valid
   j["max_seam_angle_error"] = v.max_seam_angle_error;
   j["max_seam_length_error"] = v.max_seam_length_error;
   j["seam_edges"] = v.seam_edges;
-  j["max_cone_error"] = v.max_cone_error;
-  j["feature_edges"] = v.feature_edges;
+  j["max_cone_error"] = std::max(v.max_cone_error, r.max_sector_error);
+  j["max_sector_error"] = r.max_sector_error;
+  j["feature_edges"] = v.per_input_edge ? v.hard_feature_edges + v.soft_feature_edges : v.feature_edges;
   j["max_feature_alignment_error"] = v.max_feature_alignment_error;
+  j["hard_edges"] = v.hard_feature_edges;
+  j["hard_max_error"] = v.max_hard_alignment_error;
+  j["soft_met"] = v.soft_met;
+  j["soft_misaligned"] = v.soft_misaligned;
+  j["soft_max_error"] = v.max_soft_alignment_error;
+  j["stitched_edges"] = r.stitching.stitched_edges;
+  j["stitch_insertions"] = r.stitching.insertions;
+  j["stitch_merged_points"] = r.stitching.merged_points;
+  j["charts_rotated"] = r.alignment.rotated;
+  j["snapped_lines"] = r.alignment.snapped_lines;
+  j["unsnapped_lines"] = r.alignment.unsnapped_lines;
   j["min_uv_angle"] = v.min_uv_angle;
   j["overlay_vertices_inserted"] = l.inserted_before_simplification;
-  j["removed_by_simplification"] = l.removed_by_simplification;
+  j["removed_by_simplification"] = l.removed_by_simplification + r.simplification.removed;
   j["used_high_precision"] = l.used_high_precision;
   if (l.used_high_precision) j["high_precision_reason"] = l.high_precision_reason;
   return j;
@@ -357,33 +362,6 @@ void print_signature(const PP::Holonomy_signature& signature, const PP::Signatur
             << " correction(s)\n";
 }
 
-// OBJ: vertices, triangles, then the feature edges as polylines, hard ones first.
-void write_refined_mesh(std::ostream& out, Mesh& mesh)
-{
-  out << "# refined mesh written by penner_parameterize\n";
-  std::vector<std::size_t> index(mesh.num_vertices());
-  std::size_t next = 1;
-  out.precision(17);
-  for (Mesh::Vertex_index v : mesh.vertices()) {
-    index[std::size_t(v)] = next++;
-    const Mesh::Point& p = mesh.point(v);
-    out << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
-  }
-  for (Mesh::Face_index f : mesh.faces()) {
-    out << "f";
-    for (Mesh::Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) out << " " << index[std::size_t(v)];
-    out << "\n";
-  }
-  const auto is_feature = PP::edge_is_feature_map(mesh);
-  const auto is_hard = PP::edge_is_hard_map(mesh);
-  for (bool hard : {true, false}) {
-    out << (hard ? "# hard feature edges\n" : "# soft feature edges\n");
-    for (Mesh::Edge_index e : mesh.edges())
-      if (get(is_feature, e) && get(is_hard, e) == hard)
-        out << "l " << index[std::size_t(mesh.vertex(e, 0))] << " " << index[std::size_t(mesh.vertex(e, 1))] << "\n";
-  }
-}
-
 void write_report(const std::string& path, const Json& report)
 {
   PP::IO::write_file_atomically(path, [&](std::ostream& out) {
@@ -430,164 +408,76 @@ int main(int argc, char** argv)
       for (const std::string& message : notices.messages) std::cout << "  notice: " << message << "\n";
     }
 
-    // Features: detection or file, refinement, hard forest, sectors (all in mesh property maps).
-    stage_start = std::chrono::steady_clock::now();
-    PP::Feature_options feature_options;
-    feature_options.angle_degrees = options.feature_angle;
+    // The whole chain is one library call; the tool only sets its options, prints and writes.
+    PP::Feature_aligned_parameterization_options<Mesh::Point> pipeline;
+    pipeline.features.angle_degrees = options.feature_angle;
     if (options.features == "auto") {
-      feature_options.source = PP::Feature_source::automatic;
+      pipeline.features.source = PP::Feature_source::automatic;
     } else if (options.features == "none") {
-      feature_options.source = PP::Feature_source::none;
+      pipeline.features.source = PP::Feature_source::none;
     } else {
-      feature_options.source = PP::Feature_source::file;
-      feature_options.feature_file = options.features;
+      pipeline.features.source = PP::Feature_source::file;
+      pipeline.features.feature_file = options.features;
     }
-    const PP::Feature_report features = PP::compute_feature_structure(mesh, feature_options);
-    timings["features"] = seconds_since(stage_start);
-    report["features"] = features_to_json(features);
-    if (!options.quiet)
-      std::cout << "features: " << features.feature_edges << " feature edges (" << features.hard << " hard, "
-                << features.soft << " soft) in " << features.feature_components << " curve component(s); "
-                << features.cut_components << " region(s); " << features.refinement_vertices_added
-                << " vertices added by refinement\n";
-
-    // Field: the targets of the solve.
-    stage_start = std::chrono::steady_clock::now();
-    const auto is_feature = PP::edge_is_feature_map(mesh);
-    PP::Cross_field<Mesh::Point> field;
-    PP::Holonomy_signature signature;
-    PP::Signature_corrections corrections;
-    if (!options.cones.empty()) {
-      signature = PP::prescribed_signature(mesh, PP::read_cone_angles(options.cones, stats.vertices));
-    } else {
-      if (!options.read_field.empty()) {
-        std::ifstream in(options.read_field);
-        if (!in) throw PP::Input_error("cannot open field file '" + options.read_field + "'");
-        field = PP::read_cross_field(in, mesh, is_feature);
-      } else {
-        PP::Cross_field_options field_options;
-        field_options.soft_directions = PP::salient_curvature_directions(mesh, is_feature);
-        field = PP::compute_cross_field(mesh, is_feature, field_options);
-      }
-      signature = PP::compute_holonomy_signature(mesh, is_feature, field);
-      corrections = PP::correct_infeasible_signatures(mesh, is_feature, field, signature);
-      if (!options.write_field.empty())
-        PP::IO::write_file_atomically(options.write_field,
-                                      [&](std::ostream& out) { PP::write_cross_field(out, mesh, field); });
+    if (!options.cones.empty()) pipeline.cone_angles = PP::read_cone_angles(options.cones, stats.vertices);
+    if (!options.read_field.empty()) {
+      const std::string path = options.read_field;
+      pipeline.cross_field = [path](const Mesh& m) {
+        std::ifstream in(path);
+        if (!in) throw PP::Input_error("cannot open field file '" + path + "'");
+        bool found = false;
+        const auto is_feature = PP::internal::find_feature_property<Mesh::Edge_index, bool>(m, PP::Feature_property_names::feature, found);
+        if (!found) throw std::logic_error("the mesh has no feature flags");
+        return PP::read_cross_field(in, m, is_feature);
+      };
     }
-    timings["field"] = seconds_since(stage_start);
-    report["field"] = signature_to_json(signature, corrections);
-    if (signature.unresolved > 0)
-      throw std::runtime_error(std::to_string(signature.unresolved) +
-                               " cone or sector targets stay below their minimum angle");
-    if (!options.quiet) print_signature(signature, corrections);
+    pipeline.layout.precision = options.precision;
+    pipeline.layout.simplify = options.simplify;
 
-    // Loops and their targets, on the surface of the solve: the mesh itself without features (its
-    // double cover if it has a boundary), the double cover of the feature-cut mesh with features.
-    stage_start = std::chrono::steady_clock::now();
-    const bool has_features = features.feature_edges > 0;
-    const PP::Feature_cut_mesh<Mesh::Point> cut = PP::build_feature_cut_mesh(mesh);
-    PP::Penner_triangulation triangulation(has_features ? cut.mesh : mesh);
-    const PP::Metric_targets targets =
-      has_features
-        ? PP::compute_feature_metric_targets(triangulation, cut, mesh, signature, field, &corrections)
-        : PP::compute_metric_targets(triangulation, mesh, signature, options.cones.empty() ? &field : nullptr,
-                                     &corrections);
-    timings["loops"] = seconds_since(stage_start);
-    add_loops_to_json(report["field"], targets);
-    if (!options.quiet) {
-      std::cout << "loops: " << targets.loops.size() - targets.component_loops << " homology loop(s), "
-                << targets.component_loops << " component loop(s)";
-      if (options.cones.empty()) std::cout << "; rounding error " << targets.max_loop_rounding_error;
+    PP::Parameterization_visitor visitor;
+    visitor.stage_started = [&](PP::Pipeline_stage s) {
+      if (!options.quiet) std::cout << "[" << PP::to_string(s) << "]\n";
+      return true;
+    };
+    visitor.feature_solve = [&](const PP::Feature_iteration_record& r) {
+      if (options.quiet) return true;
+      using Phase = PP::Feature_iteration_record::Phase;
+      std::cout << "  " << PP::to_string(r.phase) << " " << r.iteration << ": ";
+      if (r.phase == Phase::warm_start) std::cout << "max error " << r.max_full_error;
+      else if (r.phase == Phase::projection) std::cout << "max hard error " << r.max_hard_error;
+      else std::cout << "max full error " << r.max_full_error << ", max hard error " << r.max_hard_error;
+      std::cout << ", step " << r.step_size << ", flips " << r.flips;
+      if (r.phase != Phase::warm_start) std::cout << ", linear solves " << r.linear_solves;
       std::cout << "\n";
-    }
-
-    // Solver: the seamless metric. The feature-aligned solve is not there yet, so only without features.
-    std::string run_status = "targets_only";
-    if (!has_features) {
-      stage_start = std::chrono::steady_clock::now();
-      const PP::Newton_visitor progress = [&](const PP::Newton_iteration_record& r) {
-        if (!options.quiet)
-          std::cout << "  newton " << r.iteration << ": max error " << r.max_error << ", step " << r.step_size
-                    << ", flips " << r.flips << "\n";
-        return true;
-      };
-      const PP::Metric_result solve = PP::solve_seamless_metric(triangulation, targets, PP::Newton_options(), progress);
-      timings["solve"] = seconds_since(stage_start);
-      report["solve"] = solve_to_json(solve);
+      return true;
+    };
+    visitor.newton = [&](const PP::Newton_iteration_record& r) {
       if (!options.quiet)
-        std::cout << "solve: " << PP::to_string(solve.status) << " after " << solve.newton_iterations
-                  << " Newton steps, max error " << solve.max_error << ", " << solve.number_of_constraints
-                  << " constraints (" << solve.number_of_loop_constraints << " loops)\n";
-      if (solve.status != PP::Metric_result::Status::converged)
-        throw std::runtime_error(std::string("the seamless metric solve did not converge (") +
-                                 PP::to_string(solve.status) + "): max error " + std::to_string(solve.max_error));
-      run_status = "metric_only";
+        std::cout << "  newton " << r.iteration << ": max error " << r.max_error << ", step " << r.step_size
+                  << ", flips " << r.flips << "\n";
+      return true;
+    };
+    Mesh refined;
+    const PP::Feature_aligned_parameterization_result<Mesh::Point> result =
+      PP::compute_feature_aligned_parameterization(mesh, refined, pipeline, visitor);
 
-      // Layout: overlay with the input mesh, uv in the plane, exact checks.
-      stage_start = std::chrono::steady_clock::now();
-      PP::Layout_options layout_options;
-      layout_options.precision = options.precision;
-      layout_options.simplify = options.simplify;
-      Mesh refined;
-      const PP::Layout_report layout = PP::compute_seamless_layout(mesh, triangulation, solve.lambda, refined, layout_options);
-      timings["overlay"] = layout.seconds_overlay;
-      timings["layout"] = layout.seconds_layout;
-      timings["simplification"] = layout.seconds_simplification;
-      stage_start = std::chrono::steady_clock::now();
-      PP::Validation_options<Mesh::Point> validation_options;
-      validation_options.target_cone_angles = PP::refined_cone_targets(refined, triangulation, targets.vertex_angles);
-      validation_options.is_feature_edge = PP::feature_edge_predicate(refined);
-      const PP::Parameterization_validation check =
-        PP::validate_parameterization(refined, PP::halfedge_uv_map(refined), validation_options);
-      timings["validation"] = seconds_since(stage_start);
-      report["layout"] = layout_to_json(layout, check);
-      if (!options.quiet)
-        std::cout << "layout: " << check.faces << " faces, " << num_vertices(refined) << " vertices ("
-                  << layout.crossings << " crossings, " << layout.removed_by_simplification
-                  << " inserted vertices removed by simplification), inverted " << check.inverted << ", degenerate "
-                  << check.degenerate << ", max seam error " << std::max(check.max_seam_angle_error, check.max_seam_length_error)
-                  << ", max cone error " << check.max_cone_error << (layout.used_high_precision ? ", MPFR (" + layout.high_precision_reason + ")" : std::string())
-                  << "\n";
-      const double tolerance = 1e-10;
-      if (check.inverted > 0 || check.degenerate > 0 || check.non_finite_uv > 0 ||
-          !(check.max_seam_angle_error <= tolerance) || !(check.max_seam_length_error <= tolerance) ||
-          !(check.max_cone_error <= tolerance))
-      {
-        std::ostringstream message;
-        message << "the layout failed its checks: " << check.inverted << " inverted, " << check.degenerate
-                << " degenerate, " << check.non_finite_uv << " non-finite uv, seam error "
-                << std::max(check.max_seam_angle_error, check.max_seam_length_error) << ", cone error "
-                << check.max_cone_error << " (tolerance " << tolerance << ")";
-        throw std::runtime_error(message.str());
-      }
-      if (!options.output.empty()) {
-        PP::IO::write_file_atomically(options.output, [&](std::ostream& out) {
-          PP::IO::write_parameterized_obj(out, refined, PP::halfedge_uv_map(refined));
-        });
-        if (!options.quiet) std::cout << "output: parameterized mesh written to " << options.output << "\n";
-      }
-      if (!options.face_map.empty())
-        PP::IO::write_file_atomically(options.face_map, [&](std::ostream& out) { PP::IO::write_face_map(out, refined); });
-      run_status = "parameterized";
-    } else {
-      // the feature-aligned metric: Algorithm 1 with its warm start and fallbacks
-      stage_start = std::chrono::steady_clock::now();
-      const PP::Feature_solve_visitor progress = [&](const PP::Feature_iteration_record& r) {
-        if (options.quiet) return true;
-        using Phase = PP::Feature_iteration_record::Phase;
-        std::cout << "  " << PP::to_string(r.phase) << " " << r.iteration << ": ";
-        if (r.phase == Phase::warm_start) std::cout << "max error " << r.max_full_error;
-        else if (r.phase == Phase::projection) std::cout << "max hard error " << r.max_hard_error;
-        else std::cout << "max full error " << r.max_full_error << ", max hard error " << r.max_hard_error;
-        std::cout << ", step " << r.step_size << ", flips " << r.flips;
-        if (r.phase != Phase::warm_start) std::cout << ", linear solves " << r.linear_solves;
-        std::cout << "\n";
-        return true;
-      };
-      const PP::Feature_aligned_metric<Mesh::Point> metric =
-        PP::compute_feature_aligned_metric(mesh, field, signature, &corrections, PP::Feature_aligned_metric_options(), progress);
-      timings["solve"] = seconds_since(stage_start);
+    timings["features"] = result.seconds.features;
+    report["features"] = features_to_json(result.features);
+    if (!options.quiet)
+      std::cout << "features: " << result.features.feature_edges << " feature edges (" << result.features.hard << " hard, "
+                << result.features.soft << " soft) in " << result.features.feature_components << " curve component(s); "
+                << result.features.cut_components << " region(s); " << result.features.refinement_vertices_added
+                << " vertices added by refinement\n";
+    timings["field"] = result.seconds.field;
+    report["field"] = signature_to_json(result.signature, result.corrections);
+    if (!options.quiet) print_signature(result.signature, result.corrections);
+    if (!options.write_field.empty() && options.cones.empty())
+      PP::IO::write_file_atomically(options.write_field,
+                                    [&](std::ostream& out) { PP::write_cross_field(out, result.feature_mesh, result.field); });
+    if (!result.targets.vertex_angles.empty()) add_loops_to_json(report["field"], result.targets);
+    timings["solve"] = result.seconds.solve;
+    if (result.has_features) {
+      const PP::Feature_aligned_metric<Mesh::Point>& metric = result.metric;
       report["solve"] = feature_solve_to_json(metric);
       if (!options.quiet) {
         for (const std::string& message : metric.messages) std::cout << "  fallback: " << message << "\n";
@@ -599,22 +489,58 @@ int main(int argc, char** argv)
                     << metric.soft.soft_edges << " (" << PP::to_string(metric.solve.stop) << ")";
         std::cout << "\n";
       }
-      if (!metric.has_metric())
-        throw std::runtime_error("no metric: the feature-aligned solve and its fallbacks failed" +
-                                 (metric.messages.empty() ? std::string() : " (" + metric.messages.back() + ")"));
-      if (metric.path != PP::Feature_solve_path::feature_free && !(metric.solve.max_hard_error <= 1e-10))
-        throw std::runtime_error("the feature-aligned metric misses its hard constraints: max |F^h| " +
-                                 std::to_string(metric.solve.max_hard_error) + " (tolerance 1e-10)");
-      run_status = "metric_only";
-      if (!options.output.empty()) {
-        PP::IO::write_file_atomically(options.output, [&](std::ostream& out) { write_refined_mesh(out, mesh); });
-        if (!options.quiet) std::cout << "output: refined mesh (no uv; the feature-aligned layout is not implemented yet) written to "
-                                      << options.output << "\n";
-      }
-      if (!options.face_map.empty())
-        throw std::runtime_error("--face-map needs a parameterization, which is not computed with features yet");
+    } else {
+      const PP::Metric_result& solve = result.seamless_solve;
+      report["solve"] = solve_to_json(solve);
+      if (!options.quiet && solve.newton_iterations + solve.linear_solves > 0)
+        std::cout << "solve: " << PP::to_string(solve.status) << " after " << solve.newton_iterations
+                  << " Newton steps, max error " << solve.max_error << ", " << solve.number_of_constraints
+                  << " constraints (" << solve.number_of_loop_constraints << " loops)\n";
     }
-    report["status"] = run_status;
+    using Status = PP::Feature_aligned_parameterization_result<Mesh::Point>::Status;
+    if (result.status == Status::solve_failed || result.status == Status::cancelled) throw std::runtime_error(result.message);
+    timings["overlay"] = result.seconds.overlay;
+    timings["layout"] = result.seconds.layout;
+    timings["stitching"] = result.seconds.stitching;
+    timings["simplification"] = result.seconds.simplification;
+    timings["validation"] = result.seconds.validation;
+    if (result.status == Status::layout_failed) throw std::runtime_error("layout: " + result.message);
+    const PP::Parameterization_validation& check = result.validation;
+    report["layout"] = layout_to_json(result, check);
+    if (!options.quiet) {
+      std::cout << "layout: " << check.faces << " faces, " << num_vertices(refined) << " vertices ("
+                << result.layout.crossings << " crossings, " << result.layout.removed_by_simplification + result.simplification.removed
+                << " inserted vertices removed by simplification), inverted " << check.inverted << ", degenerate "
+                << check.degenerate << ", max seam error " << std::max(check.max_seam_angle_error, check.max_seam_length_error)
+                << ", max cone error " << std::max(check.max_cone_error, result.max_sector_error)
+                << (result.layout.used_high_precision ? ", MPFR (" + result.layout.high_precision_reason + ")" : std::string()) << "\n";
+      if (result.has_features)
+        std::cout << "features in uv: " << check.hard_feature_edges << " hard edges aligned to " << check.max_hard_alignment_error
+                  << " rad; soft edges " << check.soft_met << " met, " << check.soft_misaligned << " misaligned; "
+                  << result.stitching.stitched_edges << " edges stitched (" << result.stitching.insertions << " points inserted)\n";
+    }
+    if (!result.ok()) throw std::runtime_error(result.message + " (tolerance " + std::to_string(pipeline.tolerance) + ")");
+    if (!options.output.empty()) {
+      PP::IO::write_file_atomically(options.output, [&](std::ostream& out) {
+        PP::IO::write_parameterized_obj(out, refined, PP::halfedge_uv_map(refined), &check);
+      });
+      if (!options.quiet) std::cout << "output: parameterized mesh written to " << options.output << "\n";
+    }
+    if (!options.face_map.empty())
+      PP::IO::write_file_atomically(options.face_map, [&](std::ostream& out) { PP::IO::write_face_map(out, refined); });
+    if (!options.misaligned.empty())
+      PP::IO::write_file_atomically(options.misaligned, [&](std::ostream& out) {
+        out << "# misaligned soft feature edges: edge of the feature-refined mesh, its two vertices (0-based;\n"
+               "# the input's own vertices come first), alignment error in radians\n";
+        out.precision(17);
+        for (const auto& a : check.feature_edge_alignments)
+          if (!a.hard && !(a.error <= check.tolerance)) {
+            const Mesh::Edge_index e(static_cast<Mesh::size_type>(a.input_edge));
+            out << a.input_edge << " " << std::size_t(result.feature_mesh.vertex(e, 0)) << " "
+                << std::size_t(result.feature_mesh.vertex(e, 1)) << " " << a.error << "\n";
+          }
+      });
+    report["status"] = "parameterized";
   } catch (const PP::Input_error& e) {
     std::cerr << "penner_parameterize: error: " << e.what() << "\n";
     report["status"] = "failed";

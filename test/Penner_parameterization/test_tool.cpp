@@ -149,7 +149,7 @@ Obj_counts count_obj(const std::string& path)
   bool in_soft = false;
   while (std::getline(in, line)) {
     if (line == "# hard feature edges") in_soft = false;
-    if (line == "# soft feature edges") in_soft = true;
+    if (line.rfind("# soft feature edges", 0) == 0) in_soft = true;
     if (line.rfind("v ", 0) == 0) ++counts.vertices;
     if (line.rfind("f ", 0) == 0) ++counts.faces;
     if (line.rfind("l ", 0) == 0) ++(in_soft ? counts.soft : counts.hard);
@@ -159,30 +159,33 @@ Obj_counts count_obj(const std::string& path)
 
 } // namespace
 
-TEST(Tool, WritesRefinedMeshWithFeatureLinesAndConsistentReport)
+TEST(Tool, WritesTheFeatureAlignedMapWithFeatureLinesAndConsistentReport)
 {
-  for (const char* name : {"cube", "joint", "part", "blade"}) {
-    const std::string output = temp_path(std::string(name) + ".obj"), report = temp_path(std::string(name) + ".json");
-    const Tool_run run = run_tool("'" + CGAL::data_file_path(std::string("meshes/") + name + ".off") + "' -q -o '" + output +
-                                  "' --report '" + report + "'");
-    ASSERT_EQ(run.status, 0) << name << ": " << run.err;
-    const std::string json = read_all(report);
-    const Obj_counts obj = count_obj(output);
-    const long hard = json_integer(json, "features", "hard"), soft = json_integer(json, "features", "soft");
-    EXPECT_EQ(long(obj.hard), hard) << name;
-    EXPECT_EQ(long(obj.soft), soft) << name;
-    EXPECT_EQ(hard + soft, json_integer(json, "features", "feature_edges")) << name;
-    EXPECT_EQ(long(obj.vertices), json_integer(json, "input", "vertices") + json_integer(json, "features", "refinement_vertices_added")) << name;
-    EXPECT_GE(long(obj.faces), json_integer(json, "input", "faces")) << name;
-    // features: the feature-aligned metric, no layout yet
-    EXPECT_NE(json.find("\"status\": \"metric_only\""), std::string::npos) << json;
-    EXPECT_NE(json.find("\"path\": \""), std::string::npos) << json;
-    EXPECT_EQ(json_integer(json, "solve", "soft_edges"), soft) << name;
-    EXPECT_EQ(json_integer(json, "solve", "length_constraints"), hard + soft) << name;
-    const std::size_t at = json.find("\"max_hard_error\": ", json.find("\"solve\""));
-    ASSERT_NE(at, std::string::npos) << json;
-    EXPECT_LE(std::stod(json.substr(at + 18)), 1e-10) << json;
-  }
+  // the cube here; fandisk, joint, part and blade in test_large_feature_maps
+  const std::string output = temp_path("cube.obj"), report = temp_path("cube.json"), misaligned = temp_path("cube.txt");
+  const Tool_run run = run_tool("'" + CGAL::data_file_path("meshes/cube.off") + "' -q -o '" + output + "' --report '" +
+                                report + "' --misaligned '" + misaligned + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string json = read_all(report);
+  const Obj_counts obj = count_obj(output);
+  const long hard = json_integer(json, "features", "hard"), soft = json_integer(json, "features", "soft");
+  EXPECT_EQ(hard + soft, 12);
+  EXPECT_NE(json.find("\"status\": \"parameterized\""), std::string::npos) << json;
+  EXPECT_EQ(json_integer(json, "layout", "hard_edges"), hard);
+  EXPECT_EQ(json_integer(json, "layout", "soft_met"), soft) << "the cube's own metric aligns every edge";
+  EXPECT_EQ(json_integer(json, "layout", "soft_misaligned"), 0);
+  EXPECT_EQ(json_integer(json, "layout", "stitched_edges"), 12);
+  EXPECT_EQ(json_integer(json, "layout", "inverted"), 0);
+  EXPECT_GE(long(obj.hard), hard) << "every hard edge is one l line or more";
+  EXPECT_GE(long(obj.soft), soft);
+  EXPECT_EQ(long(obj.faces), json_integer(json, "layout", "faces"));
+  EXPECT_EQ(json_integer(json, "solve", "length_constraints"), 12);
+  std::ifstream list(misaligned);
+  ASSERT_TRUE(list.good());
+  std::string line;
+  std::size_t listed = 0;
+  while (std::getline(list, line)) listed += (!line.empty() && line[0] != '#') ? 1 : 0;
+  EXPECT_EQ(listed, 0u) << "no soft edge of the cube is misaligned";
 }
 
 TEST(Tool, CubeTargets)
@@ -374,6 +377,6 @@ TEST(Tool, FeatureLoopsAreTheLoopsBuiltAndTheFeatureAlignedMetricIsSolved)
     ASSERT_NE(at, std::string::npos) << json;
     EXPECT_LE(std::stod(json.substr(at + 23)), 1e-12) << json;
     EXPECT_NE(json.find("\"loop_targets\": {"), std::string::npos) << json;
-    EXPECT_NE(json.find("\"status\": \"metric_only\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"status\": \"parameterized\""), std::string::npos) << json;
   }
 }

@@ -4,18 +4,12 @@
 #ifndef CGAL_PENNER_PARAMETERIZATION_COMPUTE_SEAMLESS_PARAMETERIZATION_H
 #define CGAL_PENNER_PARAMETERIZATION_COMPUTE_SEAMLESS_PARAMETERIZATION_H
 
-#include <CGAL/Penner_parameterization/field/compute_cross_field.h>
-#include <CGAL/Penner_parameterization/field/compute_holonomy_signature.h>
-#include <CGAL/Penner_parameterization/field/correct_infeasible_signature.h>
-#include <CGAL/Penner_parameterization/field/salient_curvature_directions.h>
-#include <CGAL/Penner_parameterization/intrinsic/Penner_triangulation.h>
+#include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
 #include <CGAL/Penner_parameterization/layout/compute_seamless_layout.h>
-#include <CGAL/Penner_parameterization/solver/compute_metric_targets.h>
 #include <CGAL/Penner_parameterization/solver/solve_seamless_metric.h>
 #include <CGAL/Penner_parameterization/validation/validate_parameterization.h>
 
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/property_maps.h>
 
 #include <stdexcept>
 #include <string>
@@ -55,43 +49,40 @@ struct Seamless_parameterization_result
 
 /// \ingroup PkgPennerParameterizationRef
 /// Computes a seamless parameterization of a triangle mesh without feature constraints (closed or
-/// with boundary, one or several components): a smooth cross field gives the cones and loop
-/// holonomies, Newton's method in Penner coordinates finds a metric with exactly those, and the
-/// metric is overlaid with `mesh` and laid out in the plane.
+/// with boundary, one or several components): `compute_feature_aligned_parameterization()` with the
+/// features off. A smooth cross field gives the cones and loop holonomies, Newton's method in Penner
+/// coordinates finds a metric with exactly those, and the metric is overlaid with `mesh` and laid out
+/// in the plane.
 ///
 /// On return `refined` is `mesh` refined by the crossings of its edges with the final intrinsic
 /// Delaunay edges, with the uv of every corner in `halfedge_uv_map(refined)` (CGAL's convention: the
 /// uv of `target(h)` in `face(h)`) and the maps to the input in `vertex_input_vertex_map()`,
-/// `edge_input_edge_map()` and `face_input_face_map()`. Every uv triangle is positively oriented,
-/// checked with exact predicates, when `ok()`.
-/// \throws std::invalid_argument if `mesh` is not a valid triangle mesh (see `read_triangle_mesh()`).
+/// `edge_input_edge_map()` and `face_input_face_map()` (a boundary face with two boundary edges is
+/// split in three first, whose new vertex has an index past the input's). Every uv triangle is
+/// positively oriented, checked with exact predicates, when `ok()`.
+/// \throws std::invalid_argument if `mesh` is not a triangle mesh.
 template <typename P>
 Seamless_parameterization_result
 compute_seamless_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL::Surface_mesh<P>& refined,
                                   const Seamless_parameterization_options& options = Seamless_parameterization_options())
 {
-  using Mesh = CGAL::Surface_mesh<P>;
+  Feature_aligned_parameterization_options<P> pipeline;
+  pipeline.features.source = Feature_source::none;
+  pipeline.curvature_alignment = options.curvature_alignment;
+  pipeline.solve.feature_free_solve = options.newton;
+  pipeline.layout = options.layout;
+  pipeline.tolerance = options.tolerance;
+  const Feature_aligned_parameterization_result<P> r = compute_feature_aligned_parameterization(mesh, refined, pipeline);
+  using Status = typename Feature_aligned_parameterization_result<P>::Status;
   Seamless_parameterization_result result;
-  const CGAL::Static_boolean_property_map<typename Mesh::Edge_index, false> no_features;
-  Cross_field_options field_options;
-  if (options.curvature_alignment) field_options.soft_directions = salient_curvature_directions(mesh, no_features);
-  Cross_field<P> field = compute_cross_field(mesh, no_features, field_options);
-  Holonomy_signature signature = compute_holonomy_signature(mesh, no_features, field);
-  const Signature_corrections corrections = correct_infeasible_signatures(mesh, no_features, field, signature);
-  for (const Angle_target& a : signature.targets) result.cones += (!a.is_sector && a.quarter_turns != 4);
-
-  Penner_triangulation triangulation(mesh);
-  const Metric_targets targets = compute_metric_targets(triangulation, mesh, signature, &field, &corrections);
-  result.solve = solve_seamless_metric(triangulation, targets, options.newton);
-  if (!result.solve.ok()) return result;
-
-  result.layout = compute_seamless_layout(mesh, triangulation, result.solve.lambda, refined, options.layout);
-  Validation_options<P> validation_options;
-  validation_options.target_cone_angles = refined_cone_targets(refined, triangulation, targets.vertex_angles);
-  validation_options.tolerance = options.tolerance;
-  result.validation = validate_parameterization(refined, halfedge_uv_map(refined), validation_options);
-  result.status = result.validation.is_valid(options.tolerance) ? Seamless_parameterization_result::Status::success
-                                                                 : Seamless_parameterization_result::Status::invalid_map;
+  result.cones = r.cones;
+  result.solve = r.seamless_solve;
+  result.layout = r.layout;
+  result.validation = r.validation;
+  result.status = r.status == Status::success      ? Seamless_parameterization_result::Status::success
+                  : r.status == Status::invalid_map ? Seamless_parameterization_result::Status::invalid_map
+                                                    : Seamless_parameterization_result::Status::solve_failed;
+  if (r.status == Status::layout_failed) throw std::runtime_error("layout: " + r.message);
   return result;
 }
 

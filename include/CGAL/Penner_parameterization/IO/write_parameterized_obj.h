@@ -6,6 +6,7 @@
 
 #include <CGAL/Penner_parameterization/features/feature_property_maps.h>
 #include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
+#include <CGAL/Penner_parameterization/validation/validate_parameterization.h>
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -24,8 +25,12 @@ namespace IO {
 /// `v` lines, one `vt` per distinct (vertex, uv) pair so that corners on one side of a seam share
 /// their texture vertex, `f v/vt` lines, then the feature edges (CGAL's `e:is_feature`, when present)
 /// as `l` lines. Indices are 1-based; coordinates have 17 significant digits.
+/// With `alignment` measured per input edge (`Parameterization_validation::per_input_edge`), the
+/// `l` lines are the aligned features only: the hard edges, then the met soft edges, each group after
+/// a comment line; the misaligned soft edges are left out.
 template <typename P, typename UVMap>
-void write_parameterized_obj(std::ostream& out, const CGAL::Surface_mesh<P>& mesh, UVMap uv)
+void write_parameterized_obj(std::ostream& out, const CGAL::Surface_mesh<P>& mesh, UVMap uv,
+                             const Parameterization_validation* alignment = nullptr)
 {
   using Mesh = CGAL::Surface_mesh<P>;
   out.precision(17);
@@ -60,7 +65,20 @@ void write_parameterized_obj(std::ostream& out, const CGAL::Surface_mesh<P>& mes
     out << "\n";
   }
   const auto feature = mesh.template property_map<typename Mesh::Edge_index, bool>(Feature_property_names::feature);
-  if (feature.second) {
+  const auto input_edge = mesh.template property_map<typename Mesh::Edge_index, std::size_t>(Refined_mesh_property_names::input_edge);
+  if (feature.second && alignment && alignment->per_input_edge && input_edge.second) {
+    std::map<std::size_t, const Parameterization_validation::Feature_edge_alignment*> by_edge;
+    for (const auto& a : alignment->feature_edge_alignments) by_edge[a.input_edge] = &a;
+    for (const bool hard : {true, false}) {
+      out << (hard ? "# hard feature edges\n" : "# soft feature edges aligned to the tolerance\n");
+      for (typename Mesh::Edge_index e : mesh.edges()) {
+        if (!get(feature.first, e)) continue;
+        const auto it = by_edge.find(get(input_edge.first, e));
+        if (it == by_edge.end() || it->second->hard != hard || (!hard && !(it->second->error <= alignment->tolerance))) continue;
+        out << "l " << index[mesh.vertex(e, 0).idx()] << " " << index[mesh.vertex(e, 1).idx()] << "\n";
+      }
+    }
+  } else if (feature.second) {
     out << "# feature edges\n";
     for (typename Mesh::Edge_index e : mesh.edges())
       if (get(feature.first, e))

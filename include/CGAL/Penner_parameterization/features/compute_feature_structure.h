@@ -28,7 +28,8 @@ enum class Feature_source
 {
   automatic, ///< dihedral-angle detection and appendix-B clean-up (`detect_features()`)
   none,      ///< no features: a plain seamless parameterization
-  file       ///< an edge list read by `read_feature_edges()`, taken as given
+  file,      ///< an edge list read by `read_feature_edges()`, taken as given
+  given      ///< the mesh's own `e:is_feature` flags (`edge_is_feature_map()`), taken as given
 };
 
 /// \ingroup PkgPennerParameterizationFeatures
@@ -40,6 +41,9 @@ struct Feature_options
   double angle_degrees = 60.;
   /// `file` only: path of the feature-edge list
   std::string feature_file{};
+  /// keep the hard flags already in `edge_is_hard_map(mesh)` instead of the maximum spanning forest
+  /// (see `compute_hard_feature_forest()`)
+  bool hard_edges_given = false;
 };
 
 /// \ingroup PkgPennerParameterizationFeatures
@@ -100,6 +104,11 @@ Feature_report compute_feature_structure(CGAL::Surface_mesh<P>& mesh, const Feat
     if (options.feature_file.empty()) throw Input_error("feature source is a file, but no feature file was given");
     report.detected = report.after_cleanup = read_feature_edges(options.feature_file, mesh);
     break;
+  case Feature_source::given:
+    for (SM_Edge_index e : mesh.edges())
+      if (get(is_feature, e)) ++report.detected;
+    report.after_cleanup = report.detected;
+    break;
   }
 
   const Feature_refinement_counts refinement = refine_feature_mesh(mesh);
@@ -107,7 +116,7 @@ Feature_report compute_feature_structure(CGAL::Surface_mesh<P>& mesh, const Feat
   report.boundary_corner_faces_split = refinement.boundary_corner_faces_split;
   report.interior_faces_split = refinement.interior_faces_split;
 
-  const Hard_forest_counts forest = compute_hard_feature_forest(mesh);
+  const Hard_forest_counts forest = compute_hard_feature_forest(mesh, options.hard_edges_given);
   report.loop_edges_split = forest.loop_splits;
   report.hard = forest.hard_edges;
 

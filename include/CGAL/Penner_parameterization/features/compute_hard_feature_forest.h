@@ -37,20 +37,28 @@ struct Hard_forest_counts
 ///    adjacent faces are split too) and the half at the edge's source becomes hard. That half also
 ///    serves the loop on the other side of the edge. The new vertex is a leaf of the forest, which
 ///    therefore stays a spanning forest. Loops made only of mesh-boundary edges are free: no requirement.
+/// With `keep_given_hard_flags`, step 1 keeps the hard flags already in `edge_is_hard_map(mesh)` (on
+/// feature edges only) instead of the forest: the caller chose the hard set; step 2 still applies.
 /// \pre `mesh` has no garbage, every face has at most one feature edge (see `refine_feature_mesh()`), and
 ///      `edge_dihedral_defect_map(mesh)` is filled (see `compute_dihedral_defects()`).
 template <typename P>
-Hard_forest_counts compute_hard_feature_forest(CGAL::Surface_mesh<P>& mesh)
+Hard_forest_counts compute_hard_feature_forest(CGAL::Surface_mesh<P>& mesh, bool keep_given_hard_flags = false)
 {
   CGAL_precondition(!mesh.has_garbage());
   auto is_feature = edge_is_feature_map(mesh);
   auto is_hard = edge_is_hard_map(mesh);
-  for (SM_Edge_index e : mesh.edges()) put(is_hard, e, false);
-
   Hard_forest_counts counts;
-  for (SM_Edge_index e : internal::maximum_feature_spanning_forest(mesh, is_feature, edge_dihedral_defect_map(mesh))) {
-    put(is_hard, e, true);
-    ++counts.forest_edges;
+  if (keep_given_hard_flags) {
+    for (SM_Edge_index e : mesh.edges()) {
+      put(is_hard, e, get(is_hard, e) && get(is_feature, e));
+      counts.forest_edges += get(is_hard, e) ? 1 : 0;
+    }
+  } else {
+    for (SM_Edge_index e : mesh.edges()) put(is_hard, e, false);
+    for (SM_Edge_index e : internal::maximum_feature_spanning_forest(mesh, is_feature, edge_dihedral_defect_map(mesh))) {
+      put(is_hard, e, true);
+      ++counts.forest_edges;
+    }
   }
 
   const internal::Cut_boundary_loops cut = internal::cut_boundary_loops(mesh, is_feature);

@@ -5,6 +5,7 @@
 #define CGAL_PENNER_PARAMETERIZATION_VALIDATION_VALIDATE_PARAMETERIZATION_H
 
 #include <CGAL/Penner_parameterization/features/feature_property_maps.h>
+#include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -16,6 +17,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -42,6 +44,12 @@ struct Validation_options
   /// edge -> `true` for the feature edges, whose uv image must be parallel to an axis. Empty: no
   /// feature edge. `feature_edge_predicate()` reads CGAL's `e:is_feature` property of a const mesh.
   std::function<bool(Edge_index)> is_feature_edge;
+  /// edge -> `true` for the hard feature edges. When set (with `is_feature_edge`), the alignment is
+  /// also measured per input edge: the refined edges of one input edge (the refined mesh's
+  /// `e:penner_input_edge`) make one uv segment per side (its faces' `f:penner_input_face`), and its
+  /// error is the larger angle of the two to the nearest axis. Hard edges must then meet the
+  /// tolerance, soft ones are counted as met or misaligned (paper section 7.2).
+  std::function<bool(Edge_index)> is_hard_edge;
   /// an error above this (radians for angles, uv units for lengths) counts as a violation
   double tolerance = 1e-10;
 };
@@ -101,6 +109,23 @@ struct Parameterization_validation
   /// feature edges whose alignment error is above the tolerance
   std::size_t misaligned_feature_edges = 0;
 
+  /// per input feature edge (when `Validation_options::is_hard_edge` is set): its alignment error
+  struct Feature_edge_alignment
+  {
+    std::size_t input_edge = no_element;
+    bool hard = false;
+    double error = 0.; ///< radians, in [0, pi/4]
+  };
+  std::vector<Feature_edge_alignment> feature_edge_alignments;
+  /// whether the alignment was measured per input edge (then `is_valid()` asks it of the hard edges only)
+  bool per_input_edge = false;
+  std::size_t hard_feature_edges = 0;    ///< input hard feature edges
+  double max_hard_alignment_error = 0.;  ///< max over them of the alignment error
+  std::size_t soft_feature_edges = 0;    ///< input soft feature edges
+  std::size_t soft_met = 0;              ///< soft edges aligned to the tolerance
+  std::size_t soft_misaligned = 0;       ///< soft edges that are not
+  double max_soft_alignment_error = 0.;  ///< max over the soft edges of the alignment error
+
   /// smallest signed uv corner angle: negative at the corners of an inverted face, 0 at a degenerate
   /// one; +infinity when no face was checked
   double min_uv_angle = std::numeric_limits<double>::infinity();
@@ -115,7 +140,8 @@ struct Parameterization_validation
   bool is_valid(double tol) const
   {
     return inverted == 0 && degenerate == 0 && non_finite_uv == 0 && max_seam_angle_error <= tol &&
-           max_seam_length_error <= tol && max_cone_error <= tol && max_feature_alignment_error <= tol;
+           max_seam_length_error <= tol && max_cone_error <= tol &&
+           (per_input_edge ? max_hard_alignment_error <= tol : max_feature_alignment_error <= tol);
   }
 };
 
@@ -323,6 +349,54 @@ Parameterization_validation validate_parameterization(const CGAL::Surface_mesh<P
         result.max_feature_alignment_error = (std::max)(result.max_feature_alignment_error, error);
         result.max_feature_alignment_error_edge = std::size_t(e);
       }
+    }
+  }
+
+  // Features per input edge: the end-to-end uv vector of each side, summed over its refined edges.
+  bool found_edge = false, found_face = false;
+  const auto input_edge = internal::find_refined_mesh_property<typename Mesh::Edge_index, std::size_t>(
+    mesh, Refined_mesh_property_names::input_edge, found_edge);
+  const auto input_face = internal::find_refined_mesh_property<typename Mesh::Face_index, std::size_t>(
+    mesh, Refined_mesh_property_names::input_face, found_face);
+  if (options.is_feature_edge && options.is_hard_edge && found_edge && found_face) {
+    result.per_input_edge = true;
+    struct Side_sum
+    {
+      double x = 0., y = 0.;
+      bool hard = false;
+      bool finite = true;
+    };
+    std::map<std::pair<std::size_t, std::size_t>, Side_sum> sides; // (input edge, input face)
+    for (auto e : mesh.edges()) {
+      if (!options.is_feature_edge(e)) continue;
+      const std::size_t ie = get(input_edge, e);
+      if (ie == Refined_mesh_property_names::no_index) continue;
+      for (Halfedge_index h : {mesh.halfedge(e), mesh.opposite(mesh.halfedge(e))}) {
+        if (mesh.is_border(h)) continue;
+        Side_sum& side = sides[{ie, get(input_face, mesh.face(h))}];
+        side.hard = options.is_hard_edge(e);
+        if (!face_ok[std::size_t(mesh.face(h))]) side.finite = false;
+        const Point_2 &a = uv_of(mesh.prev(h)), &b = uv_of(h);
+        side.x += b.x() - a.x();
+        side.y += b.y() - a.y();
+      }
+    }
+    for (auto it = sides.begin(); it != sides.end();) {
+      Parameterization_validation::Feature_edge_alignment edge;
+      edge.input_edge = it->first.first;
+      edge.hard = it->second.hard;
+      for (; it != sides.end() && it->first.first == edge.input_edge; ++it)
+        edge.error = (std::max)(edge.error, it->second.finite ? internal::distance_to_quarter_turn(std::atan2(it->second.y, it->second.x))
+                                                              : std::numeric_limits<double>::infinity());
+      if (edge.hard) {
+        ++result.hard_feature_edges;
+        result.max_hard_alignment_error = (std::max)(result.max_hard_alignment_error, edge.error);
+      } else {
+        ++result.soft_feature_edges;
+        ++(edge.error <= tol ? result.soft_met : result.soft_misaligned);
+        result.max_soft_alignment_error = (std::max)(result.max_soft_alignment_error, edge.error);
+      }
+      result.feature_edge_alignments.push_back(edge);
     }
   }
 

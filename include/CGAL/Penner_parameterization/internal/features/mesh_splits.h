@@ -11,6 +11,8 @@
 #include <CGAL/assertions.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
+#include <initializer_list>
+
 namespace CGAL {
 namespace Penner_parameterization {
 namespace internal {
@@ -28,10 +30,32 @@ void reset_new_edge(CGAL::Surface_mesh<P>& mesh, SM_Edge_index e)
   put(edge_dihedral_defect_map(mesh), e, 0.);
 }
 
+/// the name of an optional face property (`std::size_t`) that the splits below carry from a face to
+/// its parts, so that a caller can tell which face of its mesh a refined face comes from
+constexpr const char* original_face_property_name = "f:penner_original_face";
+
+/// gives the faces `parts` the original-face value of `value` when the mesh has that property
+template <typename P>
+void copy_original_face(CGAL::Surface_mesh<P>& mesh, std::size_t value, std::initializer_list<SM_Face_index> parts)
+{
+  auto found = mesh.template property_map<SM_Face_index, std::size_t>(original_face_property_name);
+  if (!found.second) return;
+  for (SM_Face_index f : parts)
+    if (f != CGAL::Surface_mesh<P>::null_face()) put(found.first, f, value);
+}
+
+template <typename P>
+std::size_t original_face(const CGAL::Surface_mesh<P>& mesh, SM_Face_index f)
+{
+  auto found = mesh.template property_map<SM_Face_index, std::size_t>(original_face_property_name);
+  return found.second && f != CGAL::Surface_mesh<P>::null_face() ? get(found.first, f) : std::size_t(-1);
+}
+
 /// splits the triangle `f` 1->3 at its centroid; returns the new vertex.
 template <typename P>
 SM_Vertex_index split_face_at_centroid(CGAL::Surface_mesh<P>& mesh, SM_Face_index f)
 {
+  const std::size_t original = original_face(mesh, f);
   const SM_Halfedge_index h = mesh.halfedge(f);
   const P centroid = CGAL::centroid(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
                                     mesh.point(mesh.target(mesh.next(h))));
@@ -39,7 +63,10 @@ SM_Vertex_index split_face_at_centroid(CGAL::Surface_mesh<P>& mesh, SM_Face_inde
   const SM_Halfedge_index to_center = CGAL::Euler::add_center_vertex(h, mesh);
   const SM_Vertex_index center = mesh.target(to_center);
   mesh.point(center) = centroid;
-  for (SM_Halfedge_index g : halfedges_around_target(center, mesh)) reset_new_edge(mesh, mesh.edge(g));
+  for (SM_Halfedge_index g : halfedges_around_target(center, mesh)) {
+    reset_new_edge(mesh, mesh.edge(g));
+    copy_original_face(mesh, original, {mesh.face(g)});
+  }
   return center;
 }
 
@@ -52,6 +79,8 @@ SM_Halfedge_index split_edge_at_midpoint(CGAL::Surface_mesh<P>& mesh, SM_Halfedg
 {
   CGAL_precondition(!mesh.is_border(h) || !mesh.is_border(mesh.opposite(h)));
   const SM_Edge_index old_edge = mesh.edge(h);
+  const std::size_t original_h = original_face(mesh, mesh.face(h)),
+                    original_o = original_face(mesh, mesh.face(mesh.opposite(h)));
   const P midpoint = CGAL::midpoint(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)));
   // next(first_half) == h, and on the other side next(opposite(h)) == opposite(first_half).
   const SM_Halfedge_index first_half = CGAL::Euler::split_edge(h, mesh);
@@ -64,11 +93,13 @@ SM_Halfedge_index split_edge_at_midpoint(CGAL::Surface_mesh<P>& mesh, SM_Halfedg
   if (!mesh.is_border(h)) {
     const SM_Halfedge_index diagonal = CGAL::Euler::split_face(first_half, mesh.next(h), mesh);
     reset_new_edge(mesh, mesh.edge(diagonal));
+    copy_original_face(mesh, original_h, {mesh.face(diagonal), mesh.face(mesh.opposite(diagonal))});
   }
   const SM_Halfedge_index o = mesh.opposite(h);
   if (!mesh.is_border(o)) {
     const SM_Halfedge_index diagonal = CGAL::Euler::split_face(o, mesh.next(mesh.opposite(first_half)), mesh);
     reset_new_edge(mesh, mesh.edge(diagonal));
+    copy_original_face(mesh, original_o, {mesh.face(diagonal), mesh.face(mesh.opposite(diagonal))});
   }
   return first_half;
 }

@@ -1,0 +1,489 @@
+// Copyright (c) 2026 The CGAL Penner_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PENNER_PARAMETERIZATION_COMPUTE_FEATURE_ALIGNED_PARAMETERIZATION_H
+#define CGAL_PENNER_PARAMETERIZATION_COMPUTE_FEATURE_ALIGNED_PARAMETERIZATION_H
+
+#include <CGAL/Penner_parameterization/features/Feature_cut_mesh.h>
+#include <CGAL/Penner_parameterization/features/compute_feature_structure.h>
+#include <CGAL/Penner_parameterization/features/feature_property_maps.h>
+#include <CGAL/Penner_parameterization/field/compute_cross_field.h>
+#include <CGAL/Penner_parameterization/field/compute_holonomy_signature.h>
+#include <CGAL/Penner_parameterization/field/correct_infeasible_signature.h>
+#include <CGAL/Penner_parameterization/field/prescribed_cones.h>
+#include <CGAL/Penner_parameterization/field/salient_curvature_directions.h>
+#include <CGAL/Penner_parameterization/input/mesh_statistics.h>
+#include <CGAL/Penner_parameterization/internal/features/mesh_splits.h>
+#include <CGAL/Penner_parameterization/intrinsic/Penner_triangulation.h>
+#include <CGAL/Penner_parameterization/layout/align_to_hard_features.h>
+#include <CGAL/Penner_parameterization/layout/compute_seamless_layout.h>
+#include <CGAL/Penner_parameterization/layout/simplify_parameterization.h>
+#include <CGAL/Penner_parameterization/layout/stitch_feature_edges.h>
+#include <CGAL/Penner_parameterization/solver/compute_feature_aligned_metric.h>
+#include <CGAL/Penner_parameterization/solver/compute_metric_targets.h>
+#include <CGAL/Penner_parameterization/solver/solve_seamless_metric.h>
+#include <CGAL/Penner_parameterization/validation/validate_parameterization.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <chrono>
+#include <functional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Penner_parameterization {
+
+/// \ingroup PkgPennerParameterizationRef
+/// The stages of `compute_feature_aligned_parameterization()`, in order.
+enum class Pipeline_stage
+{
+  features,       ///< feature edges, their refinement, hard edges, sectors
+  field,          ///< cross field and holonomy signature
+  solve,          ///< the metric in Penner coordinates
+  layout,         ///< overlay and layout of the metric (the feature-cut mesh's charts with features)
+  stitching,      ///< the charts zipped across the feature edges
+  simplification, ///< inserted vertices removed where no uv triangle inverts
+  validation      ///< exact orientation, seams, cones, feature alignment
+};
+
+inline const char* to_string(Pipeline_stage s)
+{
+  switch (s) {
+  case Pipeline_stage::features: return "features";
+  case Pipeline_stage::field: return "field";
+  case Pipeline_stage::solve: return "solve";
+  case Pipeline_stage::layout: return "layout";
+  case Pipeline_stage::stitching: return "stitching";
+  case Pipeline_stage::simplification: return "simplification";
+  case Pipeline_stage::validation: return "validation";
+  }
+  return "unknown";
+}
+
+/// \ingroup PkgPennerParameterizationRef
+/// Progress and cancellation of `compute_feature_aligned_parameterization()`: every callback may be
+/// empty; one that returns `false` stops the run (status `cancelled`).
+struct Parameterization_visitor
+{
+  std::function<bool(Pipeline_stage)> stage_started;
+  Feature_solve_visitor feature_solve; ///< every step of the feature-aligned solve (Algorithm 1)
+  Newton_visitor newton;               ///< every step of the feature-free solve
+};
+
+/// \ingroup PkgPennerParameterizationRef
+/// Options of `compute_feature_aligned_parameterization()`; the named parameters set some of them.
+template <typename P>
+struct Feature_aligned_parameterization_options
+{
+  using Mesh = CGAL::Surface_mesh<P>;
+  /// where the feature edges come from, the feature angle, whether the hard flags are given
+  Feature_options features = Feature_options();
+  /// align the cross field softly with salient principal curvature directions
+  bool curvature_alignment = true;
+  /// the cross field instead of computing one; called with the mesh refined for its features
+  std::function<Cross_field<P>(const Mesh&)> cross_field;
+  /// prescribed target angle per input vertex (radians) instead of a field; features must be off
+  std::vector<double> cone_angles;
+  /// the feature-aligned solve and its fallbacks; its `feature_free_solve` also serves a mesh without features
+  Feature_aligned_metric_options solve = Feature_aligned_metric_options();
+  /// precision and simplification of the layout (`simplify` applies to the stitched mesh too)
+  Layout_options layout = Layout_options();
+  Stitching_options stitching = Stitching_options();
+  /// seams, cones and hard-feature alignment of the result (radians, uv units)
+  double tolerance = 1e-10;
+};
+
+/// \ingroup PkgPennerParameterizationRef
+/// What `compute_feature_aligned_parameterization()` did, stage by stage.
+template <typename P>
+struct Feature_aligned_parameterization_result
+{
+  enum class Status
+  {
+    success,       ///< the map passed every check
+    solve_failed,  ///< no metric (see `message`, `metric`, `seamless_solve`)
+    layout_failed, ///< the layout or the stitching threw (see `message`)
+    invalid_map,   ///< the map failed a check (see `validation`)
+    cancelled      ///< the visitor stopped the run
+  };
+  Status status = Status::solve_failed;
+  std::string message;
+  /// the input mesh refined for its features (faces with at most one feature edge), with its
+  /// feature and hard flags: the vertices and edges the refined mesh's index properties refer to.
+  /// Its first `num_vertices(mesh)` vertices are those of the input.
+  CGAL::Surface_mesh<P> feature_mesh;
+  bool has_features = false;
+  Feature_report features;
+  Cross_field<P> field;
+  Holonomy_signature signature;
+  Signature_corrections corrections;
+  /// the targets the metric met (loops, cone and sector angles)
+  Metric_targets targets;
+  std::size_t cones = 0; ///< interior vertices with a target other than 2 pi
+  /// with features: the feature-aligned metric and the path of its fallbacks
+  Feature_aligned_metric<P> metric;
+  /// without features: the seamless solve
+  Metric_result seamless_solve;
+  Layout_report layout;
+  Chart_alignment_report alignment;
+  Stitching_report stitching;
+  Simplification_report simplification; ///< of the stitched mesh
+  Parameterization_validation validation;
+  /// max sector-angle error of the feature-cut charts before stitching (0 without features)
+  double max_sector_error = 0.;
+  struct Seconds
+  {
+    double features = 0., field = 0., solve = 0., overlay = 0., layout = 0., stitching = 0., simplification = 0.,
+           validation = 0., total = 0.;
+  } seconds;
+  bool ok() const { return status == Status::success; }
+};
+
+namespace internal {
+
+inline double seconds_since(std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// the cone targets of the stitched mesh: at an input vertex the sum of the targets of its sectors
+// (cut-mesh vertices, halved on the symmetry line where the double cover counts both sheets)
+template <typename P>
+std::vector<double> stitched_cone_targets(const CGAL::Surface_mesh<P>& stitched, const CGAL::Surface_mesh<P>& feature_mesh,
+                                          const Feature_cut_mesh<P>& cut, const Penner_triangulation& tri,
+                                          const std::vector<double>& vertex_angles)
+{
+  using Mesh = CGAL::Surface_mesh<P>;
+  const double two_pi = 2 * CGAL_PI;
+  std::vector<double> per_input(feature_mesh.num_vertices(), 0.);
+  const auto ancestor = cut.vertex_ancestor_map();
+  for (auto c : cut.mesh.vertices()) {
+    const int t = static_cast<int>(std::size_t(c));
+    per_input[std::size_t(get(ancestor, c))] += tri.is_symmetry_line_vertex(t) ? vertex_angles[t] / 2 : vertex_angles[t];
+  }
+  bool found = false;
+  const auto input_vertex = internal::find_refined_mesh_property<typename Mesh::Vertex_index, std::size_t>(
+    stitched, Refined_mesh_property_names::input_vertex, found);
+  std::vector<double> out(stitched.num_vertices(), two_pi);
+  for (auto v : stitched.vertices()) {
+    const std::size_t s = get(input_vertex, v);
+    if (s == Refined_mesh_property_names::no_index) out[std::size_t(v)] = stitched.is_border(v, true) ? CGAL_PI : two_pi;
+    else out[std::size_t(v)] = per_input[s];
+  }
+  return out;
+}
+
+} // namespace internal
+
+/// \ingroup PkgPennerParameterizationRef
+/// Computes a feature-aligned seamless parameterization of a triangle mesh (the whole chain of the
+/// paper): feature edges (detected, read, or given), their refinement and hard edges; a
+/// feature-aligned cross field and its holonomy signature; the metric in Penner coordinates on the
+/// double cover of the feature-cut mesh (Algorithm 1 with its fallbacks); the overlay and layout of
+/// one uv chart per region between features, each rotated so its hard features are axis-aligned; the
+/// charts stitched across the feature edges (appendix E); simplification; validation with exact
+/// predicates. Without feature edges it is the seamless parameterization of the mesh.
+///
+/// On return `refined` is the mesh refined by the overlay (and the stitching), with the uv of every
+/// corner in `halfedge_uv_map(refined)`, CGAL's `e:is_feature` flag and `edge_is_hard_map()` on its
+/// edges, and `vertex_input_vertex_map()`, `edge_input_edge_map()` into `result.feature_mesh` and
+/// `face_input_face_map()` into `mesh` itself. When `ok()`, every uv triangle is positively oriented
+/// (exact predicates), the seams are rotations by multiples of pi/2 and the cones are exact, every
+/// hard feature edge is parallel to an axis, all to `options.tolerance`; `validation` lists the
+/// alignment of every feature edge.
+/// \throws std::invalid_argument if `mesh` is not a triangle mesh, or cone angles come with features
+/// \throws Input_error for a bad feature file or angle
+template <typename P>
+Feature_aligned_parameterization_result<P>
+compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL::Surface_mesh<P>& refined,
+                                         const Feature_aligned_parameterization_options<P>& options,
+                                         const Parameterization_visitor& visitor = Parameterization_visitor())
+{
+  using Mesh = CGAL::Surface_mesh<P>;
+  using Result = Feature_aligned_parameterization_result<P>;
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  Result result;
+  refined.clear();
+  for (auto f : mesh.faces())
+    if (mesh.degree(f) != 3)
+      throw std::invalid_argument("compute_feature_aligned_parameterization: face " + std::to_string(std::size_t(f)) +
+                                  " is not a triangle");
+  if (mesh.has_garbage())
+    throw std::invalid_argument("compute_feature_aligned_parameterization: the mesh has garbage (call collect_garbage())");
+  if (!options.cone_angles.empty() && options.features.source != Feature_source::none)
+    throw std::invalid_argument("compute_feature_aligned_parameterization: prescribed cone angles need features off");
+  auto enter = [&](Pipeline_stage s) {
+    if (visitor.stage_started && !visitor.stage_started(s)) {
+      result.status = Result::Status::cancelled;
+      result.message = std::string("cancelled before stage ") + to_string(s);
+      return false;
+    }
+    return true;
+  };
+  auto finish = [&]() {
+    result.seconds.total = internal::seconds_since(start);
+    return result;
+  };
+
+  // Features: the working mesh carries the feature structure in its property maps.
+  if (!enter(Pipeline_stage::features)) return finish();
+  auto stage = Clock::now();
+  Mesh& work = result.feature_mesh;
+  work = mesh;
+  {
+    auto original = work.template add_property_map<SM_Face_index, std::size_t>(internal::original_face_property_name).first;
+    for (auto f : work.faces()) put(original, f, std::size_t(f));
+  }
+  result.features = compute_feature_structure(work, options.features);
+  result.has_features = result.features.feature_edges > 0;
+  result.seconds.features = internal::seconds_since(stage);
+
+  // Field and signature.
+  if (!enter(Pipeline_stage::field)) return finish();
+  stage = Clock::now();
+  const auto is_feature = edge_is_feature_map(work);
+  if (!options.cone_angles.empty()) {
+    result.signature = prescribed_signature(work, options.cone_angles);
+  } else {
+    if (options.cross_field) {
+      result.field = options.cross_field(work);
+    } else {
+      Cross_field_options field_options;
+      if (options.curvature_alignment) field_options.soft_directions = salient_curvature_directions(work, is_feature);
+      result.field = compute_cross_field(work, is_feature, field_options);
+    }
+    result.signature = compute_holonomy_signature(work, is_feature, result.field);
+    result.corrections = correct_infeasible_signatures(work, is_feature, result.field, result.signature);
+  }
+  for (const Angle_target& a : result.signature.targets) result.cones += (!a.is_sector && a.quarter_turns != 4);
+  result.seconds.field = internal::seconds_since(stage);
+  if (result.signature.unresolved > 0) {
+    result.message = std::to_string(result.signature.unresolved) + " cone or sector targets stay below their minimum angle";
+    return finish();
+  }
+
+  // The metric.
+  if (!enter(Pipeline_stage::solve)) return finish();
+  stage = Clock::now();
+  std::shared_ptr<Penner_triangulation> triangulation;
+  Eigen::VectorXd lambda;
+  bool stitch = false;
+  if (result.has_features) {
+    result.metric = compute_feature_aligned_metric(work, result.field, result.signature, &result.corrections,
+                                                   options.solve, visitor.feature_solve);
+    result.seconds.solve = internal::seconds_since(stage);
+    if (!result.metric.has_metric()) {
+      result.status = result.metric.solve.status == Feature_metric_result::Status::aborted_by_visitor
+                        ? Result::Status::cancelled : Result::Status::solve_failed;
+      result.message = "no metric: the feature-aligned solve and its fallbacks failed" +
+                       (result.metric.messages.empty() ? std::string() : " (" + result.metric.messages.back() + ")");
+      return finish();
+    }
+    if (result.metric.path != Feature_solve_path::feature_free && !(result.metric.solve.max_hard_error <= options.tolerance)) {
+      result.message = "the feature-aligned metric misses its hard constraints: max |F^h| " +
+                       std::to_string(result.metric.solve.max_hard_error);
+      return finish();
+    }
+    triangulation = result.metric.triangulation;
+    lambda = result.metric.lambda;
+    result.targets = result.metric.targets;
+    stitch = result.metric.path != Feature_solve_path::feature_free;
+  } else {
+    triangulation = std::make_shared<Penner_triangulation>(work);
+    result.targets = compute_metric_targets(*triangulation, work, result.signature,
+                                            options.cone_angles.empty() ? &result.field : nullptr, &result.corrections);
+    result.seamless_solve = solve_seamless_metric(*triangulation, result.targets, options.solve.feature_free_solve, visitor.newton);
+    result.seconds.solve = internal::seconds_since(stage);
+    if (!result.seamless_solve.ok()) {
+      result.status = result.seamless_solve.status == Metric_result::Status::aborted_by_visitor ? Result::Status::cancelled
+                                                                                                 : Result::Status::solve_failed;
+      result.message = std::string("the seamless metric solve did not converge (") + to_string(result.seamless_solve.status) +
+                       "): max error " + std::to_string(result.seamless_solve.max_error);
+      return finish();
+    }
+    lambda = result.seamless_solve.lambda;
+  }
+
+  // Layout, alignment, stitching, simplification, validation. With `Precision::automatic` a map that
+  // fails its checks in double is made again with MPFR: the layout's own rerun test sees the charts
+  // only, whose sector angles and hard alignment it does not know (CGAL's blade needs it).
+  auto make_map = [&](const Layout_options& layout_options) -> bool {
+    Mesh charts; // the laid-out feature-cut mesh (with features)
+    try {
+      if (stitch) {
+        const Feature_cut_mesh<P>& cut = *result.metric.cut;
+        result.layout = compute_seamless_layout(cut.mesh, *triangulation, lambda, charts, layout_options);
+        result.alignment = align_to_hard_features(work, cut, charts, options.tolerance);
+        Validation_options<P> sectors;
+        sectors.target_cone_angles = refined_cone_targets(charts, *triangulation, result.targets.vertex_angles);
+        result.max_sector_error = validate_parameterization(charts, halfedge_uv_map(charts), sectors).max_cone_error;
+        if (!enter(Pipeline_stage::stitching)) return false;
+        stage = Clock::now();
+        result.stitching = stitch_feature_edges(work, cut, charts, refined, options.stitching);
+        result.seconds.stitching = internal::seconds_since(stage);
+        if (layout_options.simplify) {
+          if (!enter(Pipeline_stage::simplification)) return false;
+          stage = Clock::now();
+          result.simplification = simplify_parameterization(refined);
+          result.seconds.simplification = result.layout.seconds_simplification + internal::seconds_since(stage);
+        }
+      } else {
+        result.layout = compute_seamless_layout(work, *triangulation, lambda, refined, layout_options);
+        result.seconds.simplification = result.layout.seconds_simplification;
+        auto hard = edge_is_hard_map(refined); // the feature-free map has no hard feature
+        for (auto e : refined.edges()) put(hard, e, false);
+      }
+    } catch (const std::exception& e) {
+      refined.clear();
+      result.status = Result::Status::layout_failed;
+      result.message = e.what();
+      return false;
+    }
+    result.seconds.overlay = result.layout.seconds_overlay;
+    result.seconds.layout = result.layout.seconds_layout;
+
+    if (!enter(Pipeline_stage::validation)) return false;
+    stage = Clock::now();
+    Validation_options<P> check;
+    check.tolerance = options.tolerance;
+    check.target_cone_angles =
+      stitch ? internal::stitched_cone_targets(refined, work, *result.metric.cut, *triangulation, result.targets.vertex_angles)
+             : refined_cone_targets(refined, *triangulation, result.targets.vertex_angles);
+    check.is_feature_edge = feature_edge_predicate(refined);
+    if (check.is_feature_edge) {
+      const auto hard = edge_is_hard_map(refined);
+      check.is_hard_edge = [hard](typename Mesh::Edge_index e) { return bool(get(hard, e)); };
+    }
+    result.validation = validate_parameterization(refined, halfedge_uv_map(refined), check);
+    result.seconds.validation = internal::seconds_since(stage);
+    const bool sectors_ok = !(result.max_sector_error > options.tolerance);
+    result.status = result.validation.is_valid(options.tolerance) && sectors_ok ? Result::Status::success
+                                                                                 : Result::Status::invalid_map;
+    result.message.clear();
+    if (!result.ok()) {
+      std::ostringstream m;
+      m << "the map failed its checks: " << result.validation.inverted << " inverted, " << result.validation.degenerate
+        << " degenerate, seam error " << (std::max)(result.validation.max_seam_angle_error, result.validation.max_seam_length_error)
+        << ", cone error " << (std::max)(result.validation.max_cone_error, result.max_sector_error)
+        << ", hard alignment error " << result.validation.max_hard_alignment_error << " (tolerance " << options.tolerance << ")";
+      result.message = m.str();
+    }
+    return true;
+  };
+  if (!enter(Pipeline_stage::layout)) return finish();
+  if (!make_map(options.layout)) return finish();
+  if (!result.ok() && options.layout.precision == Layout_options::Precision::automatic && !result.layout.used_high_precision) {
+    const std::string reason = result.message;
+    Layout_options high = options.layout;
+    high.precision = Layout_options::Precision::high;
+    if (!make_map(high)) return finish();
+    result.layout.high_precision_reason = "the double map: " + reason;
+  }
+  // faces of the input mesh itself, through the feature refinement
+  {
+    auto input_face = face_input_face_map(refined);
+    const auto original = work.template property_map<SM_Face_index, std::size_t>(internal::original_face_property_name).first;
+    for (auto f : refined.faces())
+      put(input_face, f, get(original, SM_Face_index(static_cast<typename Mesh::size_type>(get(input_face, f)))));
+  }
+  return finish();
+}
+
+/// \ingroup PkgPennerParameterizationRef
+/// The package's own named parameters. Each starts a chain, which CGAL's named parameters may
+/// continue (CGAL 5.5 chains its own parameters only), or takes the chain it extends as last argument.
+namespace parameters {
+namespace internal_np {
+enum options_t { options };
+enum hard_edge_map_t { hard_edge_map };
+enum cone_angles_t { cone_angles };
+enum layout_precision_t { layout_precision };
+} // namespace internal_np
+
+#define CGAL_PENNER_NAMED_PARAMETER(NAME)                                                                          \
+  template <typename K>                                                                                           \
+  CGAL::Named_function_parameters<K, internal_np::NAME##_t> NAME(const K& k)                                      \
+  {                                                                                                               \
+    return CGAL::Named_function_parameters<K, internal_np::NAME##_t>(k);                                          \
+  }                                                                                                               \
+  template <typename K, typename T, typename Tag, typename Base>                                                  \
+  CGAL::Named_function_parameters<K, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base>> NAME(  \
+    const K& k, const CGAL::Named_function_parameters<T, Tag, Base>& base)                                        \
+  {                                                                                                               \
+    return CGAL::Named_function_parameters<K, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base>>( \
+      k, base);                                                                                                   \
+  }
+
+/// a whole `Feature_aligned_parameterization_options` object, the base the other parameters change
+CGAL_PENNER_NAMED_PARAMETER(options)
+/// edge -> bool of the input mesh: the hard feature edges (a subset of the features), instead of the
+/// maximum spanning forest
+CGAL_PENNER_NAMED_PARAMETER(hard_edge_map)
+/// `std::vector<double>`: the target angle per input vertex (features must be off)
+CGAL_PENNER_NAMED_PARAMETER(cone_angles)
+/// `Layout_options::Precision`
+CGAL_PENNER_NAMED_PARAMETER(layout_precision)
+#undef CGAL_PENNER_NAMED_PARAMETER
+} // namespace parameters
+
+/// \ingroup PkgPennerParameterizationRef
+/// `compute_feature_aligned_parameterization()` with CGAL named parameters, all optional:
+/// - `CGAL::parameters::edge_is_constrained_map(m)`: the feature edges (edge -> bool of `mesh`),
+///   taken as given instead of detected;
+/// - `CGAL::parameters::sharpness_angle(degrees)`: the dihedral angle above which an edge is sharp (60);
+/// - `Penner_parameterization::parameters::hard_edge_map(m)`: the hard feature edges;
+/// - `Penner_parameterization::parameters::cone_angles(v)`: prescribed cones, without features;
+/// - `Penner_parameterization::parameters::layout_precision(p)`: `Layout_options::Precision`;
+/// - `CGAL::parameters::do_collapse(bool)`: simplify the refined mesh (`true`);
+/// - `CGAL::parameters::accuracy(tol)`: the tolerance of seams, cones and hard alignment (1e-10);
+/// - `CGAL::parameters::visitor(v)`: a `Parameterization_visitor`;
+/// - `Penner_parameterization::parameters::options(o)`: every other option.
+/// Example: `compute_feature_aligned_parameterization(mesh, refined, CGAL::parameters::sharpness_angle(45.).do_collapse(false))`.
+template <typename P, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Feature_aligned_parameterization_result<P>
+compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL::Surface_mesh<P>& refined,
+                                         const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  using Mesh = CGAL::Surface_mesh<P>;
+  namespace own = Penner_parameterization::parameters::internal_np;
+  Feature_aligned_parameterization_options<P> options =
+    choose_parameter(get_parameter(np, own::options), Feature_aligned_parameterization_options<P>());
+  Mesh input = mesh; // the flags below go on a copy: `mesh` stays as it is
+  if constexpr (!is_default_parameter<NamedParameters, CGAL::internal_np::edge_is_constrained_t>::value) {
+    const auto features = get_parameter(np, CGAL::internal_np::edge_is_constrained);
+    auto flags = edge_is_feature_map(input);
+    for (auto e : input.edges()) put(flags, e, bool(get(features, e)));
+    options.features.source = Feature_source::given;
+  }
+  if constexpr (!is_default_parameter<NamedParameters, own::hard_edge_map_t>::value) {
+    const auto hard = get_parameter(np, own::hard_edge_map);
+    auto flags = edge_is_hard_map(input);
+    for (auto e : input.edges()) put(flags, e, bool(get(hard, e)));
+    options.features.hard_edges_given = true;
+  }
+  options.features.angle_degrees = choose_parameter(get_parameter(np, CGAL::internal_np::sharpness_angle), options.features.angle_degrees);
+  options.cone_angles = choose_parameter(get_parameter(np, own::cone_angles), options.cone_angles);
+  if constexpr (!is_default_parameter<NamedParameters, own::cone_angles_t>::value &&
+                is_default_parameter<NamedParameters, CGAL::internal_np::edge_is_constrained_t>::value)
+    options.features.source = Feature_source::none; // prescribed cones are for a mesh without features
+  options.layout.precision = choose_parameter(get_parameter(np, own::layout_precision), options.layout.precision);
+  options.layout.simplify = choose_parameter(get_parameter(np, CGAL::internal_np::do_collapse), options.layout.simplify);
+  options.tolerance = choose_parameter(get_parameter(np, CGAL::internal_np::accuracy), options.tolerance);
+  const Parameterization_visitor visitor =
+    choose_parameter(get_parameter(np, CGAL::internal_np::visitor), Parameterization_visitor());
+  return compute_feature_aligned_parameterization(input, refined, options, visitor);
+}
+
+} // namespace Penner_parameterization
+} // namespace CGAL
+
+#endif // CGAL_PENNER_PARAMETERIZATION_COMPUTE_FEATURE_ALIGNED_PARAMETERIZATION_H

@@ -1,0 +1,241 @@
+// Copyright (c) 2026 The CGAL Penner_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PENNER_PARAMETERIZATION_LAYOUT_ALIGN_TO_HARD_FEATURES_H
+#define CGAL_PENNER_PARAMETERIZATION_LAYOUT_ALIGN_TO_HARD_FEATURES_H
+
+#include <CGAL/Penner_parameterization/features/Feature_cut_mesh.h>
+#include <CGAL/Penner_parameterization/features/feature_property_maps.h>
+#include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Penner_parameterization {
+
+/// \ingroup PkgPennerParameterizationLayout
+/// What `align_to_hard_features()` did.
+struct Chart_alignment_report
+{
+  std::size_t charts = 0;         ///< components of the cut mesh with faces
+  std::size_t charts_with_hard = 0; ///< of those, the ones bounded by a hard feature edge
+  std::size_t rotated = 0;        ///< charts rotated
+  double max_rotation = 0.;       ///< largest rotation angle, radians
+  std::size_t aligned_sides = 0;  ///< feature sides (hard or soft) aligned to the tolerance
+  std::size_t snapped_lines = 0;  ///< lines of aligned sides made exactly axis-parallel
+  std::size_t unsnapped_lines = 0; ///< lines left as they were: the snap would invert a uv triangle
+  double max_snap = 0.;           ///< largest uv distance a point moved
+};
+
+/// \ingroup PkgPennerParameterizationLayout
+/// Rotates the uv chart of every component of the laid-out feature-cut mesh `refined_cut` (the output
+/// of `compute_seamless_layout()` on `cut.mesh`) rigidly so that its longest hard feature side is
+/// parallel to the nearest axis (paper section 7.3): the metric makes every other hard side, and
+/// every met soft side, parallel to an axis as well, so one rotation per chart aligns them all and
+/// turns the transitions across the feature edges into rotations by multiples of pi/2. The rotation
+/// is about the longest side's first point; a chart without a hard side is not rotated. Then every
+/// feature side whose angle to the nearest axis is at most `tolerance` (radians) gets exactly one
+/// constant coordinate, shared by the sides on the same line, so aligned features lie on iso-lines
+/// exactly.
+template <typename P>
+Chart_alignment_report align_to_hard_features(const CGAL::Surface_mesh<P>& input, const Feature_cut_mesh<P>& cut,
+                                              CGAL::Surface_mesh<P>& refined_cut, double tolerance = 1e-10)
+{
+  using Mesh = CGAL::Surface_mesh<P>;
+  using V = typename Mesh::Vertex_index;
+  using E = typename Mesh::Edge_index;
+  using H = typename Mesh::Halfedge_index;
+  using Uv = CGAL::Epick::Point_2;
+  const std::size_t no_index = Refined_mesh_property_names::no_index;
+  Chart_alignment_report report;
+  bool found_e = false, found_f = false, found_hard = false;
+  const auto rc_edge = internal::find_refined_mesh_property<E, std::size_t>(refined_cut, Refined_mesh_property_names::input_edge, found_e);
+  const auto rc_face = internal::find_refined_mesh_property<typename Mesh::Face_index, std::size_t>(
+    refined_cut, Refined_mesh_property_names::input_face, found_f);
+  if (!found_e || !found_f) throw std::invalid_argument("align_to_hard_features: the cut mesh has no refined-mesh properties");
+  const auto input_hard = internal::find_feature_property<E, bool>(input, Feature_property_names::hard, found_hard);
+  auto uv = halfedge_uv_map(refined_cut);
+  const auto edge_ancestor = cut.edge_ancestor_map();
+  const auto component_of_cut_face = cut.face_component_map();
+  auto component = [&](typename Mesh::Face_index f) {
+    return get(component_of_cut_face, typename Mesh::Face_index(static_cast<typename Mesh::size_type>(get(rc_face, f))));
+  };
+
+  // the uv vector from the first to the last point of a side, summed over its segments
+  auto side_vector = [&](const std::vector<H>& segments) {
+    double dx = 0., dy = 0.;
+    for (H g : segments) {
+      const Uv a = get(uv, refined_cut.prev(g)), b = get(uv, g);
+      dx += b.x() - a.x();
+      dy += b.y() - a.y();
+    }
+    return std::make_pair(dx, dy);
+  };
+
+  // the hard sides: cut edge -> its segments (interior halfedges along the border)
+  std::map<std::size_t, std::vector<H>> hard_sides;
+  if (found_hard) {
+    for (H b : refined_cut.halfedges()) {
+      if (!refined_cut.is_border(b)) continue;
+      const std::size_t c = get(rc_edge, refined_cut.edge(b));
+      if (c == no_index) continue;
+      const E e = get(edge_ancestor, E(static_cast<typename Mesh::size_type>(c)));
+      if (!input.is_border(e) && get(input_hard, e)) hard_sides[c].push_back(refined_cut.opposite(b));
+    }
+  }
+  // the longest hard side of every chart
+  std::map<std::size_t, std::pair<double, std::size_t>> longest; // component -> (length, cut edge)
+  std::vector<char> has_faces(cut.number_of_components, 0);
+  for (auto f : refined_cut.faces()) has_faces[component(f)] = 1;
+  for (char c : has_faces) report.charts += c;
+  for (const auto& side : hard_sides) {
+    const auto [dx, dy] = side_vector(side.second);
+    const std::size_t k = component(refined_cut.face(side.second.front()));
+    const double length = std::hypot(dx, dy);
+    auto it = longest.find(k);
+    if (it == longest.end() || length > it->second.first) longest[k] = {length, side.first};
+  }
+  report.charts_with_hard = longest.size();
+
+  std::vector<std::vector<typename Mesh::Face_index>> chart_faces(cut.number_of_components);
+  for (auto f : refined_cut.faces()) chart_faces[component(f)].push_back(f);
+  const double quarter = CGAL_PI / 2;
+  for (const auto& entry : longest) {
+    const std::vector<H>& segments = hard_sides[entry.second.second];
+    // the side's first point (a segment whose source is no other segment's target) is the pivot
+    std::map<std::size_t, int> is_target;
+    for (H g : segments) is_target[std::size_t(refined_cut.target(g))] = 1;
+    H first = segments.front();
+    for (H g : segments)
+      if (!is_target.count(std::size_t(refined_cut.source(g)))) first = g;
+    const Uv pivot = get(uv, refined_cut.prev(first));
+    const auto [dx, dy] = side_vector(segments);
+    const double alpha = std::atan2(dy, dx);
+    const double axis = std::round(alpha / quarter);
+    const double theta = axis * quarter - alpha;
+    const double c = std::cos(theta), s = std::sin(theta);
+    if (theta != 0.) {
+      ++report.rotated;
+      report.max_rotation = (std::max)(report.max_rotation, std::abs(theta));
+      for (auto f : chart_faces[entry.first])
+        for (H h : CGAL::halfedges_around_face(refined_cut.halfedge(f), refined_cut)) {
+          const Uv p = get(uv, h);
+          const double x = p.x() - pivot.x(), y = p.y() - pivot.y();
+          put(uv, h, Uv(pivot.x() + c * x - s * y, pivot.y() + s * x + c * y));
+        }
+    }
+  }
+
+  // Every side aligned to the tolerance gets exactly one constant coordinate. Sides that share a
+  // point and run along the same axis lie on one line, so the constant is chosen per line: the
+  // points (chart corners of one uv value) are joined per axis, and each line takes the mean of its
+  // points' coordinate. A point moves by about the alignment error times the side's length.
+  std::map<std::pair<std::size_t, std::pair<double, double>>, std::size_t> node_of; // (vertex, uv) -> node
+  std::vector<std::pair<V, Uv>> nodes;
+  std::vector<std::size_t> chart_of_node;
+  auto node = [&](V v, const Uv& p, std::size_t chart) {
+    const auto key = std::make_pair(std::size_t(v), std::make_pair(p.x(), p.y()));
+    const auto it = node_of.find(key);
+    if (it != node_of.end()) return it->second;
+    node_of.emplace(key, nodes.size());
+    nodes.push_back({v, p});
+    chart_of_node.push_back(chart);
+    return nodes.size() - 1;
+  };
+  std::array<std::vector<std::size_t>, 2> parent; // per axis (0: horizontal lines, 1: vertical)
+  auto find = [&](int axis, std::size_t x) {
+    while (parent[axis][x] != x) x = parent[axis][x] = parent[axis][parent[axis][x]];
+    return x;
+  };
+  std::map<std::size_t, std::vector<H>> sides; // every feature side, hard or soft
+  for (H b : refined_cut.halfedges()) {
+    if (!refined_cut.is_border(b)) continue;
+    const std::size_t c = get(rc_edge, refined_cut.edge(b));
+    if (c == no_index) continue;
+    const E e = get(edge_ancestor, E(static_cast<typename Mesh::size_type>(c)));
+    if (!input.is_border(e)) sides[c].push_back(refined_cut.opposite(b));
+  }
+  std::vector<std::pair<int, std::vector<std::size_t>>> lines; // (axis, nodes) per aligned side
+  for (const auto& side : sides) {
+    const auto [dx, dy] = side_vector(side.second);
+    const double angle = std::atan2(dy, dx);
+    if (!(std::abs(angle - quarter * std::round(angle / quarter)) <= tolerance)) continue;
+    const int axis = std::abs(dx) >= std::abs(dy) ? 0 : 1;
+    const std::size_t chart = component(refined_cut.face(side.second.front()));
+    std::vector<std::size_t> points;
+    for (H g : side.second) {
+      points.push_back(node(refined_cut.source(g), get(uv, refined_cut.prev(g)), chart));
+      points.push_back(node(refined_cut.target(g), get(uv, g), chart));
+    }
+    lines.push_back({axis, points});
+    ++report.aligned_sides;
+  }
+  for (int axis = 0; axis < 2; ++axis) {
+    parent[axis].resize(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i) parent[axis][i] = i;
+  }
+  std::array<std::vector<char>, 2> on_line{std::vector<char>(nodes.size(), 0), std::vector<char>(nodes.size(), 0)};
+  for (const auto& line : lines)
+    for (std::size_t p : line.second) {
+      on_line[line.first][p] = 1;
+      parent[line.first][find(line.first, p)] = find(line.first, line.second.front());
+    }
+  // Line by line: the constant is the mean of its points' coordinate (v on a horizontal line, u on a
+  // vertical one). A line whose move would make a uv triangle non-positive (exact predicate) keeps its
+  // points where they are; its sides then stay aligned to the tolerance only.
+  std::map<std::pair<int, std::size_t>, std::vector<std::size_t>> line_nodes;
+  for (int axis = 0; axis < 2; ++axis)
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      if (on_line[axis][i]) line_nodes[{axis, find(axis, i)}].push_back(i);
+  std::vector<Uv> current(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) current[i] = nodes[i].second;
+  auto move_corners = [&](std::size_t i, const Uv& from, const Uv& to, std::vector<typename Mesh::Face_index>* touched) {
+    for (H h : CGAL::halfedges_around_target(refined_cut.halfedge(nodes[i].first), refined_cut)) {
+      if (refined_cut.is_border(h) || component(refined_cut.face(h)) != chart_of_node[i]) continue;
+      if (get(uv, h) != from) continue; // other corners of the vertex are another chart piece
+      put(uv, h, to);
+      if (touched) touched->push_back(refined_cut.face(h));
+    }
+  };
+  for (const auto& line : line_nodes) {
+    const int axis = line.first.first;
+    double mean = 0.;
+    for (std::size_t i : line.second) mean += axis == 0 ? current[i].y() : current[i].x();
+    mean /= double(line.second.size());
+    std::vector<Uv> moved;
+    std::vector<typename Mesh::Face_index> touched;
+    for (std::size_t i : line.second) {
+      moved.push_back(axis == 0 ? Uv(current[i].x(), mean) : Uv(mean, current[i].y()));
+      move_corners(i, current[i], moved.back(), &touched);
+    }
+    bool positive = true;
+    for (auto f : touched) {
+      const H h0 = refined_cut.halfedge(f), h1 = refined_cut.next(h0), h2 = refined_cut.next(h1);
+      positive = positive && CGAL::orientation(get(uv, h0), get(uv, h1), get(uv, h2)) == CGAL::POSITIVE;
+    }
+    for (std::size_t k = 0; k < line.second.size(); ++k) {
+      const std::size_t i = line.second[k];
+      if (!positive) {
+        move_corners(i, moved[k], current[i], nullptr);
+        continue;
+      }
+      report.max_snap = (std::max)(report.max_snap, std::hypot(moved[k].x() - current[i].x(), moved[k].y() - current[i].y()));
+      current[i] = moved[k];
+    }
+    ++(positive ? report.snapped_lines : report.unsnapped_lines);
+  }
+  return report;
+}
+
+} // namespace Penner_parameterization
+} // namespace CGAL
+
+#endif // CGAL_PENNER_PARAMETERIZATION_LAYOUT_ALIGN_TO_HARD_FEATURES_H

@@ -1,0 +1,187 @@
+// The feature-aligned map of CGAL's CAD meshes, end to end (label `large`: Release suite only).
+// The tool writes the OBJ; an independent reader here checks every uv triangle with the exact
+// orientation predicate, every seam (rotation by k pi/2 and equal length) and every hard 'l' edge
+// (parallel to an axis). The library call is checked for rotation invariance.
+
+#include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
+
+#include <CGAL/Aff_transformation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+#include <sys/wait.h>
+
+namespace {
+
+namespace PP = CGAL::Penner_parameterization;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+std::string temp_path(const std::string& name)
+{
+  return ::testing::TempDir() + "penner_large_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
+}
+
+std::string read_all(const std::string& path)
+{
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+double json_number(const std::string& json, const std::string& section, const std::string& key)
+{
+  const std::size_t s = json.find("\"" + section + "\"");
+  const std::size_t at = json.find("\"" + key + "\": ", s);
+  if (s == std::string::npos || at == std::string::npos) return std::nan("");
+  return std::stod(json.substr(at + key.size() + 4));
+}
+
+// What an OBJ reader that knows nothing of the package sees.
+struct Obj_map
+{
+  std::vector<std::array<double, 2>> vt;
+  std::vector<std::array<std::size_t, 3>> v, t; // per face: vertex and texture indices (0-based)
+  std::vector<std::array<std::size_t, 2>> hard_lines;
+};
+
+Obj_map read_obj(const std::string& path)
+{
+  Obj_map m;
+  std::ifstream in(path);
+  std::string line;
+  bool hard = false;
+  while (std::getline(in, line)) {
+    if (line == "# hard feature edges") hard = true;
+    else if (line.rfind("# soft feature edges", 0) == 0) hard = false;
+    std::istringstream s(line);
+    std::string tag;
+    s >> tag;
+    if (tag == "vt") {
+      std::array<double, 2> p;
+      s >> p[0] >> p[1];
+      m.vt.push_back(p);
+    } else if (tag == "f") {
+      std::array<std::size_t, 3> v, t;
+      for (int k = 0; k < 3; ++k) {
+        std::string corner;
+        s >> corner;
+        const std::size_t slash = corner.find('/');
+        v[k] = std::stoul(corner.substr(0, slash)) - 1;
+        t[k] = std::stoul(corner.substr(slash + 1)) - 1;
+      }
+      m.v.push_back(v);
+      m.t.push_back(t);
+    } else if (tag == "l" && hard) {
+      std::array<std::size_t, 2> e;
+      s >> e[0] >> e[1];
+      m.hard_lines.push_back({e[0] - 1, e[1] - 1});
+    }
+  }
+  return m;
+}
+
+double distance_to_quarter_turn(double angle)
+{
+  const double q = CGAL_PI / 2;
+  return std::abs(angle - q * std::round(angle / q));
+}
+
+} // namespace
+
+TEST(FeatureMapsLarge, CadMeshesGiveValidFeatureAlignedObjFiles)
+{
+  for (const char* name : {"fandisk", "joint", "part", "blade"}) {
+    const std::string obj = temp_path(std::string(name) + ".obj"), report = temp_path(std::string(name) + ".json");
+    const std::string command = std::string(CGAL_PENNER_TEST_TOOL) + " '" + CGAL::data_file_path(std::string("meshes/") + name + ".off") +
+                                "' -q -o '" + obj + "' --report '" + report + "'";
+    const int raw = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << name;
+    const std::string json = read_all(report);
+    EXPECT_LE(json_number(json, "layout", "max_cone_error"), 1e-10) << name;
+    EXPECT_LE(json_number(json, "layout", "hard_max_error"), 1e-10) << name;
+    EXPECT_GT(json_number(json, "layout", "hard_edges"), 0.) << name;
+
+    const Obj_map m = read_obj(obj);
+    ASSERT_FALSE(m.v.empty()) << name;
+    // exact orientation of every uv triangle
+    std::size_t not_positive = 0;
+    for (const auto& t : m.t) {
+      const CGAL::Epick::Point_2 a(m.vt[t[0]][0], m.vt[t[0]][1]), b(m.vt[t[1]][0], m.vt[t[1]][1]), c(m.vt[t[2]][0], m.vt[t[2]][1]);
+      not_positive += CGAL::orientation(a, b, c) == CGAL::POSITIVE ? 0 : 1;
+    }
+    EXPECT_EQ(not_positive, 0u) << name;
+    // seams: the two uv images of every interior edge differ by a rotation by k pi/2, lengths agree
+    std::map<std::pair<std::size_t, std::size_t>, std::array<double, 2>> image; // oriented edge -> uv vector
+    for (std::size_t f = 0; f < m.v.size(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const auto& p = m.vt[m.t[f][k]];
+        const auto& q = m.vt[m.t[f][(k + 1) % 3]];
+        image[{m.v[f][k], m.v[f][(k + 1) % 3]}] = {q[0] - p[0], q[1] - p[1]};
+      }
+    double seam_angle = 0., seam_length = 0.;
+    std::size_t interior = 0;
+    for (const auto& e : image) {
+      const auto other = image.find({e.first.second, e.first.first});
+      if (other == image.end() || e.first.first > e.first.second) continue;
+      ++interior;
+      const double x0 = e.second[0], y0 = e.second[1], x1 = -other->second[0], y1 = -other->second[1];
+      seam_angle = std::max(seam_angle, distance_to_quarter_turn(std::atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1)));
+      seam_length = std::max(seam_length, std::abs(std::hypot(x0, y0) - std::hypot(x1, y1)));
+    }
+    EXPECT_GT(interior, m.v.size()) << name;
+    EXPECT_LE(seam_angle, 1e-10) << name;
+    EXPECT_LE(seam_length, 1e-10) << name;
+    // hard feature lines: parallel to an axis in every face that has them
+    ASSERT_FALSE(m.hard_lines.empty()) << name;
+    double hard_error = 0.;
+    for (const auto& l : m.hard_lines)
+      for (const auto& key : {std::make_pair(l[0], l[1]), std::make_pair(l[1], l[0])}) {
+        const auto it = image.find(key);
+        if (it != image.end()) hard_error = std::max(hard_error, distance_to_quarter_turn(std::atan2(it->second[1], it->second[0])));
+      }
+    EXPECT_LE(hard_error, 1e-10) << name;
+  }
+}
+
+TEST(FeatureMapsLarge, ARotatedInputGivesTheSameAlignment)
+{
+  Mesh mesh;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/joint.off"), mesh));
+  // A rotation that is exact in floating point (a quarter turn about z after a cyclic permutation of
+  // the axes), so that feature detection, whose threshold a generic rotation's round-off can cross,
+  // sees the same edges; the field, the solve and the layout still see other coordinates.
+  Mesh rotated = mesh;
+  const CGAL::Aff_transformation_3<Kernel> rotation(0, -1, 0, 0, 0, 1, 1, 0, 0);
+  for (auto v : rotated.vertices()) rotated.point(v) = rotation.transform(rotated.point(v));
+  Mesh refined, refined_rotated;
+  const auto r = PP::compute_feature_aligned_parameterization(mesh, refined);
+  const auto q = PP::compute_feature_aligned_parameterization(rotated, refined_rotated);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_TRUE(q.ok()) << q.message;
+  EXPECT_EQ(r.validation.hard_feature_edges, q.validation.hard_feature_edges);
+  EXPECT_EQ(r.validation.soft_met, q.validation.soft_met);
+  EXPECT_EQ(r.validation.soft_misaligned, q.validation.soft_misaligned);
+  ASSERT_EQ(r.validation.feature_edge_alignments.size(), q.validation.feature_edge_alignments.size());
+  for (std::size_t i = 0; i < r.validation.feature_edge_alignments.size(); ++i) {
+    const auto& a = r.validation.feature_edge_alignments[i];
+    const auto& b = q.validation.feature_edge_alignments[i];
+    EXPECT_EQ(a.input_edge, b.input_edge);
+    EXPECT_EQ(a.hard, b.hard);
+    // the same classification, and errors that differ by round-off only
+    EXPECT_EQ(a.error <= 1e-10, b.error <= 1e-10) << "edge " << a.input_edge;
+    EXPECT_NEAR(a.error, b.error, 1e-9) << "edge " << a.input_edge;
+  }
+}
