@@ -35,7 +35,7 @@ using penner_tool::Json;
 
 namespace {
 
-enum Exit_status { exit_ok = 0, exit_usage = 1, exit_bad_input = 2, exit_failure = 3 };
+enum Exit_status { exit_ok = 0, exit_usage = 1, exit_bad_input = 2, exit_failure = 3, exit_above_tolerance = 4 };
 
 const char* const usage_text =
   "Usage: penner_parameterize [INPUT] [options]\n"
@@ -59,6 +59,12 @@ const char* const usage_text =
   "  --precision MODE       auto (default): double, MPFR if the double layout fails its checks;\n"
   "                         double: never MPFR; high: MPFR layout directly\n"
   "  --no-simplify          keep every vertex the overlay inserted on the input edges\n"
+  "  --repair               mend the input first: merge duplicate points, drop duplicate and\n"
+  "                         zero-area faces, split non-manifold edges and vertices, orient it\n"
+  "                         (CGAL's polygon-soup repair); every change is a notice and in the report\n"
+  "  --min-component-faces N  with --repair, drop components with fewer than N faces\n"
+  "  --time-limit S         stop after S seconds (checked at every stage and solver step; a stage\n"
+  "                         in progress, such as a layout, finishes first): exit 3, nothing written\n"
   "  --features MODE        auto (default): sharp edges, cleaned up; none: no features;\n"
   "                         FILE: one edge a line as two 0-based vertex indices\n"
   "  --feature-angle DEG    dihedral angle defect above which an edge is sharp (default 60)\n"
@@ -70,7 +76,9 @@ const char* const usage_text =
   "  -q, --quiet            print errors only\n"
   "  -h, --help             show this help\n"
   "\n"
-  "Exit status: 0 success, 1 usage error, 2 invalid input, 3 other failure.\n";
+  "Exit status: 0 success, 1 usage error, 2 invalid input, 3 other failure (nothing written),\n"
+  "4 map written, above tolerance: every uv triangle is positive (exact predicates) but a seam,\n"
+  "cone or hard-feature error exceeds 1e-10; the report and the message give the errors.\n";
 
 struct Options
 {
@@ -87,6 +95,8 @@ struct Options
   PP::Layout_options::Precision precision = PP::Layout_options::Precision::automatic;
   bool simplify = true;
   bool quiet = false;
+  double time_limit = 0.; // seconds, 0: none
+  PP::Input_repair_options repair;
 };
 
 struct Usage_error : std::runtime_error
@@ -128,6 +138,21 @@ Options parse_arguments(int argc, char** argv, bool& help)
       options.misaligned = value_of(i);
     } else if (arg == "--no-simplify") {
       options.simplify = false;
+    } else if (arg == "--time-limit") {
+      const std::string value = value_of(i);
+      char* end = nullptr;
+      options.time_limit = std::strtod(value.c_str(), &end);
+      if (end == value.c_str() || *end != '\0' || !(options.time_limit > 0.) || !std::isfinite(options.time_limit))
+        throw Usage_error("--time-limit expects a positive number of seconds, got '" + value + "'");
+    } else if (arg == "--repair") {
+      options.repair.repair = true;
+    } else if (arg == "--min-component-faces") {
+      const std::string value = value_of(i);
+      char* end = nullptr;
+      const long n = std::strtol(value.c_str(), &end, 10);
+      if (end == value.c_str() || *end != '\0' || n < 0)
+        throw Usage_error("--min-component-faces expects a count of faces, got '" + value + "'");
+      options.repair.min_component_faces = static_cast<std::size_t>(n);
     } else if (arg == "--precision") {
       const std::string value = value_of(i);
       if (value == "auto") options.precision = PP::Layout_options::Precision::automatic;
@@ -147,6 +172,8 @@ Options parse_arguments(int argc, char** argv, bool& help)
     }
   }
   if (options.input.empty()) options.input = CGAL::data_file_path("meshes/fandisk.off");
+  if (options.repair.min_component_faces > 0 && !options.repair.repair)
+    throw Usage_error("--min-component-faces is part of the repair: add --repair");
   if (!options.cones.empty() && options.features != "none")
     throw Usage_error("--cones prescribes the angles of a mesh without features: add --features none");
   if (!options.cones.empty() && !options.read_field.empty())
@@ -157,6 +184,19 @@ Options parse_arguments(int argc, char** argv, bool& help)
 double seconds_since(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Json repair_to_json(const PP::Input_notices::Repair& repair)
+{
+  Json j = Json::object();
+  j["merged_points"] = repair.merged_points;
+  j["removed_polygons"] = repair.removed_polygons;
+  j["removed_degenerate"] = repair.removed_degenerate;
+  j["reoriented_faces"] = repair.reoriented_faces;
+  j["duplicated_points"] = repair.duplicated_points;
+  j["duplicated_vertices"] = repair.duplicated_vertices;
+  j["removed_components"] = repair.removed_components;
+  return j;
 }
 
 Json statistics_to_json(const PP::Mesh_statistics& stats)
@@ -288,6 +328,9 @@ Json solve_to_json(const PP::Metric_result& r)
   j["loop_constraints"] = r.number_of_loop_constraints;
   j["max_error"] = r.max_error;
   j["max_vertex_error"] = r.max_vertex_error;
+  j["angle_error_sum"] = r.angle_error_sum;
+  j["extended_angle_error_sum"] = r.extended_angle_error_sum;
+  j["extended_max_error"] = r.extended_max_error;
   j["min_angle"] = r.min_angle;
   j["flips"] = r.flips;
   j["seconds_per_solve"] = r.seconds_per_solve;
@@ -395,10 +438,11 @@ int main(int argc, char** argv)
   try {
     auto stage_start = std::chrono::steady_clock::now();
     Mesh mesh;
-    const PP::Input_notices notices = PP::read_triangle_mesh(options.input, mesh);
+    const PP::Input_notices notices = PP::read_triangle_mesh(options.input, mesh, options.repair);
     const PP::Mesh_statistics stats = PP::compute_mesh_statistics(mesh);
     timings["input"] = seconds_since(stage_start);
     report["input"] = statistics_to_json(stats);
+    if (notices.repair.ran) report["input"]["repair"] = repair_to_json(notices.repair);
     if (!options.quiet) {
       std::cout << "input: " << options.input << ": " << stats.vertices << " vertices, " << stats.faces << " faces, "
                 << stats.components.size() << " component(s)\n";
@@ -435,11 +479,21 @@ int main(int argc, char** argv)
     pipeline.layout.simplify = options.simplify;
 
     PP::Parameterization_visitor visitor;
+    // --time-limit: every callback of the pipeline may stop it
+    std::string stage_name = "input";
+    bool timed_out = false;
+    auto within_time = [&]() {
+      if (options.time_limit > 0. && seconds_since(start) > options.time_limit) timed_out = true;
+      return !timed_out;
+    };
     visitor.stage_started = [&](PP::Pipeline_stage s) {
+      stage_name = PP::to_string(s);
+      if (!within_time()) return false;
       if (!options.quiet) std::cout << "[" << PP::to_string(s) << "]\n";
       return true;
     };
     visitor.feature_solve = [&](const PP::Feature_iteration_record& r) {
+      if (!within_time()) return false;
       if (options.quiet) return true;
       using Phase = PP::Feature_iteration_record::Phase;
       std::cout << "  " << PP::to_string(r.phase) << " " << r.iteration << ": ";
@@ -452,6 +506,7 @@ int main(int argc, char** argv)
       return true;
     };
     visitor.newton = [&](const PP::Newton_iteration_record& r) {
+      if (!within_time()) return false;
       if (!options.quiet)
         std::cout << "  newton " << r.iteration << ": max error " << r.max_error << ", step " << r.step_size
                   << ", flips " << r.flips << "\n";
@@ -498,6 +553,13 @@ int main(int argc, char** argv)
                   << " constraints (" << solve.number_of_loop_constraints << " loops)\n";
     }
     using Status = PP::Feature_aligned_parameterization_result<Mesh::Point>::Status;
+    if (timed_out) {
+      std::ostringstream m;
+      m << "time limit of " << options.time_limit << " s reached in stage " << stage_name << " after "
+        << seconds_since(start) << " s";
+      report["timed_out"] = true;
+      throw std::runtime_error(m.str());
+    }
     if (result.status == Status::solve_failed || result.status == Status::cancelled) throw std::runtime_error(result.message);
     timings["overlay"] = result.seconds.overlay;
     timings["layout"] = result.seconds.layout;
@@ -519,7 +581,12 @@ int main(int argc, char** argv)
                   << " rad; soft edges " << check.soft_met << " met, " << check.soft_misaligned << " misaligned; "
                   << result.stitching.stitched_edges << " edges stitched (" << result.stitching.insertions << " points inserted)\n";
     }
-    if (!result.ok()) throw std::runtime_error(result.message + " (tolerance " + std::to_string(pipeline.tolerance) + ")");
+    if (!result.has_map()) throw std::runtime_error(result.message);
+    if (!result.ok()) {
+      std::cerr << "penner_parameterize: warning: map written, above tolerance: " << result.message << "\n";
+      report["error"] = result.message;
+      status = exit_above_tolerance;
+    }
     if (!options.output.empty()) {
       PP::IO::write_file_atomically(options.output, [&](std::ostream& out) {
         PP::IO::write_parameterized_obj(out, refined, PP::halfedge_uv_map(refined), &check);
@@ -540,9 +607,14 @@ int main(int argc, char** argv)
                 << std::size_t(result.feature_mesh.vertex(e, 1)) << " " << a.error << "\n";
           }
       });
-    report["status"] = "parameterized";
+    report["status"] = result.ok() ? "parameterized" : "above_tolerance";
   } catch (const PP::Input_error& e) {
-    std::cerr << "penner_parameterize: error: " << e.what() << "\n";
+    // what the repair mends says so
+    const std::string what = e.what();
+    const bool repairable = !options.repair.repair &&
+                            (what.find("non-manifold") != std::string::npos || what.find("not orientable") != std::string::npos ||
+                             what.find("degenerate") != std::string::npos);
+    std::cerr << "penner_parameterize: error: " << what << (repairable ? " (--repair mends this)" : "") << "\n";
     report["status"] = "failed";
     report["error"] = e.what();
     status = exit_bad_input;

@@ -9,7 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include <CGAL/boost/graph/IO/OFF.h>
+#include <CGAL/boost/graph/helpers.h>
+
 #include <cstdio>
+#include <sstream>
 #include <fstream>
 #include <string>
 
@@ -203,4 +207,98 @@ TEST(Input, CgalDataMeshes)
     EXPECT_EQ(stats.components[0].genus, e.genus) << e.name;
     EXPECT_EQ(stats.components[0].boundary_loops, e.boundary_loops) << e.name;
   }
+}
+
+// --repair (Input_repair_options): the soups the plain reader rejects become manifold meshes, each
+// change counted. The tool test Tool.RepairedSoupsParameterize runs the whole chain on the same soups.
+namespace {
+
+const std::string two_tetrahedra_at_a_vertex = // a bow tie of two closed surfaces at vertex 0
+  "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0.3 0.3 1\n-1 0 0\n0 -1 0\n-0.3 -0.3 -1\n"
+  "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 0 5 4\n3 0 4 6\n3 4 5 6\n3 0 6 5\n";
+const std::string tetrahedron_with_a_fin = // edge (0, 1) has three faces
+  "OFF\n5 5 0\n" + tetrahedron_vertices + "0.5 -1 0.2\n" + tetrahedron_faces + "3 0 1 4\n";
+const std::string tetrahedron_with_a_duplicate_face = "OFF\n4 5 0\n" + tetrahedron_vertices + tetrahedron_faces + "3 1 2 3\n";
+const std::string tetrahedron_with_a_flipped_face = "OFF\n4 4 0\n" + tetrahedron_vertices + "3 0 1 2\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+
+PP::Input_notices read_repaired(const std::string& name, const std::string& off, Mesh& mesh, std::size_t min_faces = 0)
+{
+  PP::Input_repair_options options;
+  options.repair = true;
+  options.min_component_faces = min_faces;
+  const PP::Input_notices notices = PP::read_triangle_mesh(write_temp(name, off), mesh, options);
+  EXPECT_TRUE(notices.repair.ran);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh));
+  // the mesh passes the plain reader's checks: write it and read it back without repair
+  std::ostringstream out;
+  out.precision(17);
+  CGAL::IO::write_OFF(out, mesh);
+  Mesh again;
+  EXPECT_NO_THROW(PP::read_triangle_mesh(write_temp(name + ".again.off", out.str()), again));
+  EXPECT_EQ(again.number_of_faces(), mesh.number_of_faces());
+  return notices;
+}
+
+bool has_message(const PP::Input_notices& notices, const std::string& part)
+{
+  for (const std::string& m : notices.messages)
+    if (m.find(part) != std::string::npos) return true;
+  return false;
+}
+
+} // namespace
+
+TEST(Input_repair, BowTieVertexIsSplit)
+{
+  expect_input_error(write_temp("bowtie_plain.off", two_tetrahedra_at_a_vertex), "non-manifold vertex 0");
+  Mesh mesh;
+  const PP::Input_notices n = read_repaired("bowtie.off", two_tetrahedra_at_a_vertex, mesh);
+  EXPECT_EQ(mesh.number_of_faces(), 8u);
+  EXPECT_EQ(mesh.number_of_vertices(), 8u); // vertex 0 split in two
+  EXPECT_EQ(n.repair.duplicated_points + n.repair.duplicated_vertices, 1u);
+  EXPECT_TRUE(CGAL::is_closed(mesh));
+  EXPECT_TRUE(has_message(n, "repair:"));
+}
+
+TEST(Input_repair, EdgeWithThreeFacesIsSplit)
+{
+  expect_input_error(write_temp("fin_plain.off", tetrahedron_with_a_fin), "non-manifold edge (0, 1)");
+  Mesh mesh;
+  const PP::Input_notices n = read_repaired("fin.off", tetrahedron_with_a_fin, mesh);
+  EXPECT_EQ(mesh.number_of_faces(), 5u);
+  EXPECT_EQ(n.repair.duplicated_points, 2u); // the fin gets its own copies of 0 and 1
+  EXPECT_TRUE(has_message(n, "non-manifold"));
+  // and the fin, a component of one face, can be dropped
+  Mesh large;
+  const PP::Input_notices m = read_repaired("fin_dropped.off", tetrahedron_with_a_fin, large, 2);
+  EXPECT_EQ(m.repair.removed_components, 1u);
+  EXPECT_EQ(large.number_of_faces(), 4u);
+  EXPECT_TRUE(CGAL::is_closed(large));
+}
+
+TEST(Input_repair, DuplicateFaceIsRemoved)
+{
+  expect_input_error(write_temp("duplicate_plain.off", tetrahedron_with_a_duplicate_face), "non-manifold");
+  Mesh mesh;
+  const PP::Input_notices n = read_repaired("duplicate.off", tetrahedron_with_a_duplicate_face, mesh);
+  EXPECT_EQ(n.repair.removed_polygons, 1u);
+  EXPECT_EQ(mesh.number_of_faces(), 4u);
+  EXPECT_TRUE(CGAL::is_closed(mesh));
+  EXPECT_TRUE(has_message(n, "duplicate faces removed"));
+}
+
+TEST(Input_repair, InconsistentOrientationAndDegenerateFace)
+{
+  Mesh mesh;
+  const PP::Input_notices n = read_repaired("flipped_repair.off", tetrahedron_with_a_flipped_face, mesh);
+  // one face, or the three others: either way the orientation is consistent
+  EXPECT_TRUE(n.repair.reoriented_faces == 1u || n.repair.reoriented_faces == 3u) << n.repair.reoriented_faces;
+  EXPECT_TRUE(n.reoriented);
+  EXPECT_TRUE(CGAL::is_closed(mesh));
+  // a zero-area face is removed instead of rejected
+  Mesh open;
+  const PP::Input_notices d = read_repaired(
+    "degenerate_repair.off", "OFF\n6 3 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n3 0 0\n1 1 0\n3 0 1 2\n3 1 3 4\n3 1 5 2\n", open);
+  EXPECT_EQ(d.repair.removed_degenerate, 1u);
+  EXPECT_EQ(open.number_of_faces(), 2u);
 }

@@ -28,9 +28,17 @@ Solver_run solve_with_field(const Mesh& mesh, Triangulation& t)
   EXPECT_EQ(run.result.status, PP::Metric_result::Status::converged) << PP::to_string(run.result.status);
   EXPECT_LE(run.result.max_error, 1e-10);
   EXPECT_EQ(run.result.log.size(), run.result.newton_iterations + 1);
-  // one factorization per Newton step, and at most one more for a rejected polishing step
+  // one factorization per Newton step, at most one more for a rejected polishing step and one for the
+  // extended-precision refinement
   EXPECT_GE(run.result.linear_solves, run.result.newton_iterations);
-  EXPECT_LE(run.result.linear_solves, run.result.newton_iterations + 1);
+  EXPECT_LE(run.result.linear_solves, run.result.newton_iterations + 2);
+  // the refinement (Newton_options::extended_precision_steps) brings the sum of the angle errors, the
+  // bound on the layout's seam and cone errors, to the round-off of long double sums
+  EXPECT_GE(run.result.extended_angle_error_sum, 0.);
+  EXPECT_LE(run.result.extended_angle_error_sum, (std::max)(1e-14, run.result.angle_error_sum));
+  EXPECT_LT(run.result.extended_max_error, 1e-14);
+  EXPECT_EQ(run.result.lambda_correction.size(), static_cast<std::size_t>(t.number_of_edges()));
+  for (const double c : run.result.lambda_correction) EXPECT_LT(std::abs(c), 1e-11);
   run.measured = measure_constraints(t, run.field.targets, run.result.lambda);
   EXPECT_TRUE(run.measured.delaunay);
   // every vertex, the one dropped per component included, meets 1e-10 once the solution is polished

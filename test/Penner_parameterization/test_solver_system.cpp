@@ -134,6 +134,54 @@ TEST(Solver_system, JacobianMatchesFiniteDifferences)
   EXPECT_GE(flipped_cases, 4u);
 }
 
+// The long double residual of Metric_constraint_system::extended_precision_values(): with no correction it
+// is the double F to round-off; a correction c of the current edge coordinates moves it by
+// (dF/dlambda~) c to first order (the Jacobian of the current edges, not chained through the flips);
+// and the angle error sum, the seam bound of Newton_options::polish_sum_tolerance, sums |F|.
+TEST(Solver_system, ExtendedPrecisionResidual)
+{
+  for (const char* name : {"sphere.off", "eight.off"}) {
+    SCOPED_TRACE(name);
+    const Mesh mesh = penner_test::load_mesh(name);
+    Triangulation t(mesh);
+    const Field_targets ft = field_targets(mesh, t);
+    PP::Metric_constraint_system system(t, ft.targets);
+    Eigen::VectorXd F, Fx, Fc;
+    ASSERT_TRUE(system.evaluate(penner_test::perturbed(t, 0.2, 3), F).delaunay_succeeded);
+    const double dropped = system.extended_precision_values({}, Fx);
+    ASSERT_EQ(Fx.size(), F.size());
+    EXPECT_LT((Fx - F).cwiseAbs().maxCoeff(), 1e-13);
+    EXPECT_NEAR(dropped, system.max_dropped_vertex_error(), 1e-13);
+    EXPECT_NEAR(system.angle_error_sum(F), F.head(system.number_of_vertex_rows() + system.number_of_loop_rows()).cwiseAbs().sum() +
+                                              system.max_dropped_vertex_error(), 1e-12); // one dropped vertex per component
+
+    // first order in a correction of the current edge coordinates
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> uniform(-1., 1.);
+    const double size = 1e-7;
+    std::vector<double> correction(static_cast<std::size_t>(t.number_of_edges()));
+    Eigen::VectorXd c(t.number_of_edges());
+    for (int e = 0; e < t.number_of_edges(); ++e) c[e] = correction[static_cast<std::size_t>(e)] = size * uniform(random);
+    system.extended_precision_values(correction, Fc);
+    // dF/dlambda~ of the angle rows: the corner-angle Jacobian of the current edges summed per row
+    const Eigen::SparseMatrix<double> dangle = t.corner_angle_jacobian_current();
+    const Eigen::VectorXd dcorner = dangle * c;
+    std::vector<double> dsum(static_cast<std::size_t>(t.number_of_vertices()), 0.);
+    for (int h = 0; h < t.number_of_halfedges(); ++h)
+      dsum[static_cast<std::size_t>(t.connectivity().target(t.connectivity().next(h)))] += dcorner[h];
+    // each vertex row against its prediction: first order, the rest is second order in c (1e-14)
+    double largest_predicted = 0., largest_mismatch = 0.;
+    for (int v = 0; v < t.number_of_vertices(); ++v) {
+      const int r = system.vertex_rows()[static_cast<std::size_t>(v)];
+      if (r < 0) continue; // dropped
+      largest_predicted = (std::max)(largest_predicted, std::abs(dsum[static_cast<std::size_t>(v)]));
+      largest_mismatch = (std::max)(largest_mismatch, std::abs(Fc[r] - Fx[r] - dsum[static_cast<std::size_t>(v)]));
+    }
+    EXPECT_GT(largest_predicted, 1e-8); // the test moves the rows
+    EXPECT_LT(largest_mismatch, 1e-13);
+  }
+}
+
 TEST(Solver_system, SeveralComponentsInOneCall)
 {
   const Mesh mesh = disjoint_union({tetrahedron(), penner_test::load_mesh("eight.off"), penner_test::load_mesh("nefertiti.off")});

@@ -110,6 +110,48 @@ TEST(Tool, BadInputsExitWithStatus2)
                    "non-manifold vertex");
 }
 
+// --repair: the soups the reader rejects become maps, each change a notice and in the report; without
+// the option the error names it (test_input.cpp checks the counts of the repair itself).
+TEST(Tool, RepairedSoupsParameterize)
+{
+  const std::string tetra = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n", faces = "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+  const std::pair<const char*, std::string> soups[] = {
+    {"bowtie.off", "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0.3 0.3 1\n-1 0 0\n0 -1 0\n-0.3 -0.3 -1\n"
+                   "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 0 5 4\n3 0 4 6\n3 4 5 6\n3 0 6 5\n"},
+    {"fin.off", "OFF\n5 5 0\n" + tetra + "0.5 -1 0.2\n" + faces + "3 0 1 4\n"},
+    {"duplicate.off", "OFF\n4 5 0\n" + tetra + faces + "3 1 2 3\n"},
+    {"flipped.off", "OFF\n4 4 0\n" + tetra + "3 0 1 2\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"}};
+  for (const auto& soup : soups) {
+    SCOPED_TRACE(soup.first);
+    const std::string input = write_temp(soup.first, soup.second);
+    const std::string output = temp_path(std::string(soup.first) + ".obj"), report = temp_path(std::string(soup.first) + ".json");
+    const Tool_run run = run_tool("'" + input + "' --repair -o '" + output + "' --report '" + report + "'");
+    EXPECT_EQ(run.status, 0) << run.err;
+    EXPECT_NE(run.out.find("notice: "), std::string::npos) << run.out;
+    EXPECT_TRUE(exists(output));
+    EXPECT_NE(read_all(report).find("\"repair\""), std::string::npos);
+    if (std::string(soup.first) != "flipped.off") { // the plain reader reorients by itself
+      const Tool_run plain = run_tool("'" + input + "' -o '" + output + ".plain'");
+      EXPECT_EQ(plain.status, 2);
+      EXPECT_NE(plain.err.find("--repair"), std::string::npos) << plain.err;
+    }
+  }
+  EXPECT_EQ(run_tool("--min-component-faces 3").status, 1); // needs --repair
+}
+
+TEST(Tool, TimeLimitStopsTheRun)
+{
+  const std::string output = temp_path("timed_out.obj"), report = temp_path("timed_out.json");
+  std::remove(output.c_str());
+  const Tool_run run = run_tool("--time-limit 0.001 -q -o '" + output + "' --report '" + report + "'");
+  EXPECT_EQ(run.status, 3) << run.err;
+  EXPECT_NE(run.err.find("time limit of 0.001 s reached in stage"), std::string::npos) << run.err;
+  EXPECT_FALSE(exists(output));
+  EXPECT_NE(read_all(report).find("\"timed_out\": true"), std::string::npos);
+  EXPECT_EQ(run_tool("--time-limit -1").status, 1);
+  EXPECT_EQ(run_tool("--time-limit abc").status, 1);
+}
+
 TEST(Tool, ReportsInputCounts)
 {
   const std::string report = temp_path("joint.json");

@@ -108,7 +108,10 @@ struct Feature_aligned_parameterization_result
     success,       ///< the map passed every check
     solve_failed,  ///< no metric (see `message`, `metric`, `seamless_solve`)
     layout_failed, ///< the layout or the stitching threw (see `message`)
-    invalid_map,   ///< the map failed a check (see `validation`)
+    invalid_map,   ///< a uv triangle is inverted or degenerate, or a uv is not finite (see `validation`)
+    /// the map is valid (every uv triangle positive by exact predicates, every uv finite) but a seam,
+    /// cone, sector or hard-feature error is above the tolerance (see `validation`, `message`)
+    above_tolerance,
     cancelled      ///< the visitor stopped the run
   };
   Status status = Status::solve_failed;
@@ -142,6 +145,8 @@ struct Feature_aligned_parameterization_result
            validation = 0., total = 0.;
   } seconds;
   bool ok() const { return status == Status::success; }
+  /// whether `refined` holds a valid map: `ok()`, or valid with errors above the tolerance
+  bool has_map() const { return status == Status::success || status == Status::above_tolerance; }
 };
 
 namespace internal {
@@ -176,6 +181,59 @@ std::vector<double> stitched_cone_targets(const CGAL::Surface_mesh<P>& stitched,
     else out[std::size_t(v)] = per_input[s];
   }
   return out;
+}
+
+// The largest sector-angle error of the laid-out feature-cut charts against the rows the metric was
+// solved for (section 7.1): a sector alone where F^h has it alone, and the sum over each group of
+// sectors joined by soft edges (Feature_constraints::joined_groups), whose sectors the relaxed system
+// does not fix one by one: at a misaligned soft edge, the sectors on its two sides trade angle. A
+// chart vertex is a vertex of the triangulation (first sheet); a symmetry-line vertex sums both
+// sheets of the double cover, so one chart holds half of its target.
+template <typename P>
+double chart_sector_error(CGAL::Surface_mesh<P>& charts, const Penner_triangulation& tri,
+                          const std::vector<double>& vertex_angles, const Feature_constraints& constraints)
+{
+  using Mesh = CGAL::Surface_mesh<P>;
+  bool found = false;
+  const auto input_vertex = internal::find_refined_mesh_property<typename Mesh::Vertex_index, std::size_t>(
+    charts, Refined_mesh_property_names::input_vertex, found);
+  if (!found) throw std::invalid_argument("chart_sector_error: the charts have no input-vertex property");
+  const auto uv = halfedge_uv_map(charts);
+  std::vector<double> sum(vertex_angles.size(), 0.);
+  std::vector<char> seen(vertex_angles.size(), 0);
+  for (auto f : charts.faces()) {
+    const auto h0 = charts.halfedge(f), h1 = charts.next(h0), h2 = charts.next(h1);
+    const typename Mesh::Halfedge_index hs[3] = {h0, h1, h2};
+    const CGAL::Orientation o = CGAL::orientation(get(uv, h0), get(uv, h1), get(uv, h2));
+    for (int i = 0; i < 3; ++i) {
+      const std::size_t s = get(input_vertex, charts.target(hs[i]));
+      if (s == Refined_mesh_property_names::no_index || s >= sum.size()) continue;
+      const auto& a = get(uv, hs[i]);
+      const auto& b = get(uv, hs[(i + 1) % 3]);
+      const auto& c = get(uv, hs[(i + 2) % 3]);
+      const double angle = internal::unsigned_angle(b.x() - a.x(), b.y() - a.y(), c.x() - a.x(), c.y() - a.y());
+      sum[s] += o == CGAL::NEGATIVE ? -angle : angle;
+      seen[s] = 1;
+    }
+  }
+  auto target = [&](int t) { return tri.is_symmetry_line_vertex(t) ? vertex_angles[std::size_t(t)] / 2 : vertex_angles[std::size_t(t)]; };
+  std::vector<char> joined(vertex_angles.size(), 0);
+  double error = 0.;
+  for (const Joined_sector_group& group : constraints.joined_groups) {
+    double angle = 0., goal = 0.;
+    bool complete = true;
+    for (const int t : group.vertices) {
+      if (t < 0 || std::size_t(t) >= sum.size()) continue;
+      joined[std::size_t(t)] = 1;
+      complete = complete && seen[std::size_t(t)];
+      angle += sum[std::size_t(t)];
+      goal += target(t);
+    }
+    if (complete) error = (std::max)(error, std::abs(angle - goal));
+  }
+  for (std::size_t t = 0; t < sum.size(); ++t)
+    if (seen[t] && !joined[t]) error = (std::max)(error, std::abs(sum[t] - target(static_cast<int>(t))));
+  return error;
 }
 
 } // namespace internal
@@ -286,8 +344,10 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
       return finish();
     }
     if (result.metric.path != Feature_solve_path::feature_free && !(result.metric.solve.max_hard_error <= options.tolerance)) {
-      result.message = "the feature-aligned metric misses its hard constraints: max |F^h| " +
-                       std::to_string(result.metric.solve.max_hard_error);
+      std::ostringstream m;
+      m << "the feature-aligned metric misses its hard constraints: max |F^h| " << result.metric.solve.max_hard_error
+        << " (tolerance " << options.tolerance << ")";
+      result.message = m.str();
       return finish();
     }
     triangulation = result.metric.triangulation;
@@ -303,8 +363,10 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
     if (!result.seamless_solve.ok()) {
       result.status = result.seamless_solve.status == Metric_result::Status::aborted_by_visitor ? Result::Status::cancelled
                                                                                                  : Result::Status::solve_failed;
-      result.message = std::string("the seamless metric solve did not converge (") + to_string(result.seamless_solve.status) +
-                       "): max error " + std::to_string(result.seamless_solve.max_error);
+      std::ostringstream m;
+      m << "the seamless metric solve did not converge (" << to_string(result.seamless_solve.status)
+        << "): max error " << result.seamless_solve.max_error;
+      result.message = m.str();
       return finish();
     }
     lambda = result.seamless_solve.lambda;
@@ -313,16 +375,19 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
   // Layout, alignment, stitching, simplification, validation. With `Precision::automatic` a map that
   // fails its checks in double is made again with MPFR: the layout's own rerun test sees the charts
   // only, whose sector angles and hard alignment it does not know (CGAL's blade needs it).
-  auto make_map = [&](const Layout_options& layout_options) -> bool {
+  const std::vector<double> no_correction;
+  const std::vector<double>& solver_correction =
+    stitch ? result.metric.solve.lambda_correction
+           : result.has_features ? result.metric.feature_free.lambda_correction : result.seamless_solve.lambda_correction;
+  auto make_map = [&](const Layout_options& layout_options, const std::vector<double>& correction) -> bool {
     Mesh charts; // the laid-out feature-cut mesh (with features)
     try {
       if (stitch) {
         const Feature_cut_mesh<P>& cut = *result.metric.cut;
-        result.layout = compute_seamless_layout(cut.mesh, *triangulation, lambda, charts, layout_options);
+        result.layout = compute_seamless_layout(cut.mesh, *triangulation, lambda, charts, layout_options, correction);
         result.alignment = align_to_hard_features(work, cut, charts, options.tolerance);
-        Validation_options<P> sectors;
-        sectors.target_cone_angles = refined_cone_targets(charts, *triangulation, result.targets.vertex_angles);
-        result.max_sector_error = validate_parameterization(charts, halfedge_uv_map(charts), sectors).max_cone_error;
+        result.max_sector_error =
+          internal::chart_sector_error(charts, *triangulation, result.targets.vertex_angles, result.metric.constraints);
         if (!enter(Pipeline_stage::stitching)) return false;
         stage = Clock::now();
         result.stitching = stitch_feature_edges(work, cut, charts, refined, options.stitching);
@@ -334,7 +399,7 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
           result.seconds.simplification = result.layout.seconds_simplification + internal::seconds_since(stage);
         }
       } else {
-        result.layout = compute_seamless_layout(work, *triangulation, lambda, refined, layout_options);
+        result.layout = compute_seamless_layout(work, *triangulation, lambda, refined, layout_options, correction);
         result.seconds.simplification = result.layout.seconds_simplification;
         auto hard = edge_is_hard_map(refined); // the feature-free map has no hard feature
         for (auto e : refined.edges()) put(hard, e, false);
@@ -363,8 +428,10 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
     result.validation = validate_parameterization(refined, halfedge_uv_map(refined), check);
     result.seconds.validation = internal::seconds_since(stage);
     const bool sectors_ok = !(result.max_sector_error > options.tolerance);
-    result.status = result.validation.is_valid(options.tolerance) && sectors_ok ? Result::Status::success
-                                                                                 : Result::Status::invalid_map;
+    const Parameterization_validation& v = result.validation;
+    result.status = v.is_valid(options.tolerance) && sectors_ok                   ? Result::Status::success
+                    : v.inverted == 0 && v.degenerate == 0 && v.non_finite_uv == 0 ? Result::Status::above_tolerance
+                                                                                    : Result::Status::invalid_map;
     result.message.clear();
     if (!result.ok()) {
       std::ostringstream m;
@@ -377,13 +444,23 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
     return true;
   };
   if (!enter(Pipeline_stage::layout)) return finish();
-  if (!make_map(options.layout)) return finish();
+  if (!make_map(options.layout, solver_correction)) return finish();
+  Layout_options high = options.layout;
+  high.precision = Layout_options::Precision::high;
   if (!result.ok() && options.layout.precision == Layout_options::Precision::automatic && !result.layout.used_high_precision) {
     const std::string reason = result.message;
-    Layout_options high = options.layout;
-    high.precision = Layout_options::Precision::high;
-    if (!make_map(high)) return finish();
+    if (!make_map(high, solver_correction)) return finish();
     result.layout.high_precision_reason = "the double map: " + reason;
+  }
+  // The solver's extended-precision correction moves the final edge coordinates by about 1e-12 at
+  // most; where a chart has a triangle that thin (CGAL's cheese), that can flip it, and the MPFR map
+  // of the uncorrected metric is the other candidate.
+  if (!result.ok() && !solver_correction.empty() && result.layout.used_high_precision &&
+      options.layout.precision != Layout_options::Precision::double_only) {
+    const std::string reason = result.message, first = result.layout.high_precision_reason;
+    if (!make_map(high, no_correction)) return finish();
+    result.layout.high_precision_reason = first + "; the MPFR map of the extended-precision metric: " + reason +
+                                          "; laid out without its correction";
   }
   // faces of the input mesh itself, through the feature refinement
   {

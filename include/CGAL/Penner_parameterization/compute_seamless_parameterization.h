@@ -37,7 +37,9 @@ struct Seamless_parameterization_result
   {
     success,       ///< the map passed every check
     solve_failed,  ///< the metric solve did not converge (see `solve`)
-    invalid_map    ///< the map failed a check (see `validation`)
+    invalid_map,   ///< a uv triangle is inverted or degenerate, or a uv is not finite (see `validation`)
+    /// the map is valid but a seam or cone error is above the tolerance (see `validation`)
+    above_tolerance
   };
   Status status = Status::solve_failed;
   std::size_t cones = 0;             ///< interior vertices with a target other than 2 pi
@@ -45,6 +47,8 @@ struct Seamless_parameterization_result
   Layout_report layout;
   Parameterization_validation validation;
   bool ok() const { return status == Status::success; }
+  /// whether `refined` holds a valid map: `ok()`, or valid with errors above the tolerance
+  bool has_map() const { return status == Status::success || status == Status::above_tolerance; }
 };
 
 /// \ingroup PkgPennerParameterizationRef
@@ -81,6 +85,7 @@ compute_seamless_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL::Surfa
   result.validation = r.validation;
   result.status = r.status == Status::success      ? Seamless_parameterization_result::Status::success
                   : r.status == Status::invalid_map ? Seamless_parameterization_result::Status::invalid_map
+                  : r.status == Status::above_tolerance ? Seamless_parameterization_result::Status::above_tolerance
                                                     : Seamless_parameterization_result::Status::solve_failed;
   if (r.status == Status::layout_failed) throw std::runtime_error("layout: " + r.message);
   return result;

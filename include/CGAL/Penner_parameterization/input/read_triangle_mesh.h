@@ -10,7 +10,10 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
@@ -40,8 +43,34 @@ struct Input_notices
   std::size_t isolated_vertices_removed = 0;
   /// faces whose orientation was flipped to make the surface consistently oriented
   bool reoriented = false;
+  /// what the repair of `Input_repair_options` changed (all 0 without it)
+  struct Repair
+  {
+    bool ran = false;
+    std::size_t merged_points = 0;        ///< duplicate and isolated points removed (`repair_polygon_soup()`)
+    std::size_t removed_polygons = 0;     ///< invalid and duplicate polygons removed (`repair_polygon_soup()`)
+    std::size_t removed_degenerate = 0;   ///< zero-area triangles removed (exact predicate)
+    std::size_t reoriented_faces = 0;     ///< faces turned round to orient the surface (`orient_polygon_soup()`)
+    std::size_t duplicated_points = 0;    ///< points duplicated to make edges and vertices manifold (`orient_polygon_soup()`)
+    std::size_t duplicated_vertices = 0;  ///< further non-manifold vertices split (`duplicate_non_manifold_vertices()`)
+    std::size_t removed_components = 0;   ///< components below `Input_repair_options::min_component_faces`
+  } repair;
   /// one human-readable line per notice
   std::vector<std::string> messages;
+};
+
+/// \ingroup PkgPennerParameterizationInput
+/// Opt-in repair of a polygon soup before validation, as the paper's data pipeline does with its
+/// inputs (section 8): CGAL's `repair_polygon_soup()` (duplicate points merged, invalid and duplicate
+/// polygons removed), zero-area triangles removed, `orient_polygon_soup()` (orientation made
+/// consistent, points duplicated where an edge has more than two faces or a vertex several fans),
+/// `duplicate_non_manifold_vertices()` on the mesh, and optionally the removal of small components.
+/// Every change is counted in `Input_notices::repair` and given a notice line.
+struct Input_repair_options
+{
+  bool repair = false;
+  /// with `repair`, connected components with fewer faces than this are dropped (0: none)
+  std::size_t min_component_faces = 0;
 };
 
 namespace internal {
@@ -143,9 +172,14 @@ void check_manifold_soup(std::vector<Point>& points, std::vector<std::vector<std
 ///
 /// \throws Input_error with a one-line message naming the problem and the first offending element.
 /// On error `mesh` is left empty.
+/// With `options.repair`, the soup is repaired first (see `Input_repair_options`): non-manifold edges
+/// and vertices, inconsistent orientation, duplicate points and faces and zero-area faces no longer
+/// fail but are mended and reported.
 template <class Point>
-Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Point>& mesh)
+Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Point>& mesh,
+                                 const Input_repair_options& options = Input_repair_options())
 {
+  namespace PMP = CGAL::Polygon_mesh_processing;
   using Kernel = typename CGAL::Kernel_traits<Point>::Kernel;
   mesh.clear();
   Input_notices notices;
@@ -181,6 +215,20 @@ Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Poi
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(CGAL::to_double(points[v][k])))
         throw Input_error("vertex " + std::to_string(v) + " has a non-finite coordinate");
+  if (options.repair) {
+    for (std::size_t f = 0; f < polygons.size(); ++f)
+      for (std::size_t v : polygons[f])
+        if (v >= points.size())
+          throw Input_error("face " + std::to_string(f) + " uses vertex index " + std::to_string(v) +
+                            " out of range [0, " + std::to_string(points.size()) + ")");
+    notices.repair.ran = true;
+    const std::size_t points_before = points.size(), polygons_before = polygons.size();
+    PMP::repair_polygon_soup(points, polygons);
+    // (the count includes isolated points, which repair_polygon_soup drops too)
+    notices.repair.merged_points = points_before - points.size();
+    notices.repair.removed_polygons = polygons_before - polygons.size();
+    if (polygons.empty()) throw Input_error("'" + path + "' has no valid face left after the repair");
+  }
   for (std::size_t f = 0; f < polygons.size(); ++f) {
     if (polygons[f].size() < 3)
       throw Input_error("face " + std::to_string(f) + " has fewer than 3 vertices");
@@ -224,15 +272,43 @@ Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Poi
 
   // Zero area means the three corners are collinear (or coincide); decided with exact predicates.
   typename Kernel::Collinear_3 collinear = Kernel().collinear_3_object();
+  std::size_t kept = 0;
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     if (collinear(points[triangles[t][0]], points[triangles[t][1]], points[triangles[t][2]])) {
       const std::size_t f = source_face[t];
+      if (options.repair) {
+        ++notices.repair.removed_degenerate;
+        continue;
+      }
       throw Input_error("face " + std::to_string(f) + (polygons[f].size() > 3 ? " (after triangulation)" : "") +
                         " is degenerate (zero area)");
     }
+    triangles[kept] = triangles[t];
+    source_face[kept++] = source_face[t];
   }
+  triangles.resize(kept);
+  source_face.resize(kept);
+  if (triangles.empty()) throw Input_error("'" + path + "' has no valid face left after the repair");
 
-  internal::check_manifold_soup(points, triangles, notices);
+  if (options.repair) {
+    const std::size_t before = points.size();
+    const std::vector<std::vector<std::size_t>> unoriented = triangles;
+    PMP::orient_polygon_soup(points, triangles);
+    notices.repair.duplicated_points = points.size() - before;
+    // a face turned round has its vertices in the other cyclic order (duplicated points aside)
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+      const auto& a = unoriented[t];
+      const auto& b = triangles[t];
+      bool same = false;
+      for (int r = 0; r < 3 && !same; ++r) same = a[0] == b[r] && a[1] == b[(r + 1) % 3] && a[2] == b[(r + 2) % 3];
+      bool reversed = false;
+      for (int r = 0; r < 3 && !reversed; ++r) reversed = a[0] == b[r] && a[1] == b[(r + 2) % 3] && a[2] == b[(r + 1) % 3];
+      if (reversed && !same) ++notices.repair.reoriented_faces;
+    }
+    notices.reoriented = notices.repair.reoriented_faces > 0;
+  } else {
+    internal::check_manifold_soup(points, triangles, notices);
+  }
 
   // Drop isolated vertices, keeping the order of the others.
   std::vector<std::size_t> new_index(points.size(), std::size_t(-1));
@@ -256,6 +332,28 @@ Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Poi
   if (mesh.number_of_faces() != triangles.size() || !CGAL::is_valid_polygon_mesh(mesh)) {
     mesh.clear();
     throw Input_error("'" + path + "' could not be turned into a valid halfedge mesh");
+  }
+  if (options.repair) {
+    notices.repair.duplicated_vertices = PMP::duplicate_non_manifold_vertices(mesh);
+    if (options.min_component_faces > 0) {
+      notices.repair.removed_components = PMP::keep_large_connected_components(mesh, options.min_component_faces);
+      mesh.collect_garbage();
+      if (mesh.is_empty()) throw Input_error("'" + path + "': every component has fewer than " +
+                                             std::to_string(options.min_component_faces) + " faces");
+    }
+    const Input_notices::Repair& r = notices.repair;
+    auto note = [&](std::size_t n, const char* what) {
+      if (n > 0) notices.messages.push_back("repair: " + std::to_string(n) + " " + what);
+    };
+    note(r.merged_points, "duplicate or isolated points removed");
+    note(r.removed_polygons, "invalid or duplicate faces removed");
+    note(r.removed_degenerate, "zero-area faces removed");
+    note(r.reoriented_faces, "faces reoriented");
+    note(r.duplicated_points, "points duplicated to split non-manifold edges and vertices or to orient the surface");
+    note(r.duplicated_vertices, "non-manifold vertices split");
+    note(r.removed_components, "small components removed");
+    if (notices.messages.empty() || notices.messages.back().rfind("repair:", 0) != 0)
+      notices.messages.push_back("repair: nothing to repair");
   }
   return notices;
 }

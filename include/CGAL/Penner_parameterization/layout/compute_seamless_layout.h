@@ -82,8 +82,8 @@ void seamless_layout_in(const CGAL::Surface_mesh<P>& input, const Halfedge_conne
                         const std::vector<double>& initial_lambda, const Flip_sequence& flips,
                         const std::vector<int>& output_face, const std::vector<int>& source_vertex,
                         const std::vector<int>& source_edge, const std::vector<int>& source_face,
-                        const std::vector<double>& reference_lambda, CGAL::Surface_mesh<P>& refined,
-                        Layout_report& report)
+                        const std::vector<double>& reference_lambda, const std::vector<double>& lambda_correction,
+                        CGAL::Surface_mesh<P>& refined, Layout_report& report)
 {
   using Mesh = CGAL::Surface_mesh<P>;
   using Clock = std::chrono::steady_clock;
@@ -111,7 +111,11 @@ void seamless_layout_in(const CGAL::Surface_mesh<P>& input, const Halfedge_conne
   // The final triangles are drawn with the coordinates of the triangulation's own flips: the solver
   // met the targets on those, and long flip chains make them differ from a replay in another
   // precision by more than the seam tolerance allows (1e-10 in angle sums on CGAL's lion).
-  const std::vector<FT> chart_lambda(reference_lambda.begin(), reference_lambda.end());
+  // The solver's extended-precision correction (far below the double spacing of lambda) only
+  // counts in a number type that holds it.
+  std::vector<FT> chart_lambda(reference_lambda.begin(), reference_lambda.end());
+  if (sizeof(FT) > sizeof(double) && lambda_correction.size() == chart_lambda.size())
+    for (std::size_t e = 0; e < chart_lambda.size(); ++e) chart_lambda[e] += FT(lambda_correction[e]);
   const Overlay_soup<FT> soup = build_overlay_soup(initial, tracker, output_face, source_vertex, source_edge,
                                                    source_face, points, &chart_lambda);
   report.regions = soup.regions;
@@ -331,10 +335,15 @@ void seamless_layout_in(const CGAL::Surface_mesh<P>& input, const Halfedge_conne
 /// map has a non-finite value, a seam error above `seam_tolerance`, an inverted or degenerate
 /// triangle, or a numerical order violation; `report.used_high_precision` says so. Without MPFR the
 /// rerun is impossible and a `std::runtime_error` names the reason.
+///
+/// `lambda_correction`, when given with one value per edge of Del(M, lambda), is added to the final
+/// edge coordinates of the MPFR layout: the extended-precision refinement of the solver
+/// (`Metric_result::lambda_correction`), which the double layout cannot hold.
 template <typename P>
 Layout_report compute_seamless_layout(const CGAL::Surface_mesh<P>& input, Penner_triangulation& tri,
                                       const Eigen::VectorXd& lambda, CGAL::Surface_mesh<P>& refined,
-                                      const Layout_options& options = Layout_options())
+                                      const Layout_options& options = Layout_options(),
+                                      const std::vector<double>& lambda_correction = {})
 {
   tri.reset(lambda);
   const internal::Halfedge_connectivity initial = tri.connectivity();
@@ -357,7 +366,7 @@ Layout_report compute_seamless_layout(const CGAL::Surface_mesh<P>& input, Penner
 #ifdef CGAL_PENNER_HAS_MPFR
       internal::seamless_layout_in<internal::Layout_high_precision>(input, initial, initial_lambda, flips, output_face,
                                                                     source_vertex, source_edge, source_face,
-                                                                    tri.lambdas(), refined, report);
+                                                                    tri.lambdas(), lambda_correction, refined, report);
 #else
       throw std::runtime_error("layout: high precision is needed (" + report.high_precision_reason +
                                ") but the package was built without MPFR");
@@ -365,7 +374,7 @@ Layout_report compute_seamless_layout(const CGAL::Surface_mesh<P>& input, Penner
       report.used_high_precision = true;
     } else {
       internal::seamless_layout_in<double>(input, initial, initial_lambda, flips, output_face, source_vertex,
-                                           source_edge, source_face, tri.lambdas(), refined, report);
+                                           source_edge, source_face, tri.lambdas(), lambda_correction, refined, report);
     }
   };
   auto simplify = [&]() {

@@ -311,6 +311,67 @@ public:
     for (std::size_t p = 0; p < m_length_value.size(); ++p, ++r) F[r] = m_length_value[p];
   }
 
+  /// F of the active rows at the current triangulation (that of the last evaluation) with its edge
+  /// coordinates shifted by `correction` (one value per current edge, or empty), its angle rows computed
+  /// in `long double`: corner angles, their sums and the targets, whose multiples of pi/2 are taken in
+  /// `long double` too. The length rows keep their double values. In double, an angle sum carries a
+  /// round-off of about 1e-15, and the k pi/2 targets one of their own; the seams of a layout sum such
+  /// errors over many vertices (see `angle_error_sum()`). The refinement of `newton_solve()` drives
+  /// these values, which resolve a correction far below the double spacing of lambda, to zero.
+  /// The largest error of the dropped vertices, computed the same way, is returned.
+  double extended_precision_values(const std::vector<double>& correction, Eigen::VectorXd& F) const
+  {
+    using Long = long double;
+    const Penner_triangulation& t = *m_t;
+    const internal::Halfedge_connectivity& c = t.connectivity();
+    const Index nh = t.number_of_halfedges();
+    std::vector<Long> angle(static_cast<std::size_t>(nh));
+    for (Index f = 0; f < t.number_of_faces(); ++f) {
+      const Index h[3] = {c.face_halfedge(f), c.next(c.face_halfedge(f)), c.prev(c.face_halfedge(f))};
+      Long la[3], a[3], cot[3];
+      for (int i = 0; i < 3; ++i) {
+        const Index e = internal::Halfedge_connectivity::edge(h[i]);
+        la[i] = Long(t.lambda(e)) + (correction.empty() ? Long(0) : Long(correction[static_cast<std::size_t>(e)]));
+      }
+      internal::triangle_angles(la, a, cot);
+      for (int i = 0; i < 3; ++i) angle[static_cast<std::size_t>(h[i])] = a[i];
+    }
+    std::vector<Long> sum(static_cast<std::size_t>(t.number_of_vertices()), Long(0));
+    for (Index h = 0; h < nh; ++h) sum[static_cast<std::size_t>(c.target(c.next(h)))] += angle[static_cast<std::size_t>(h)];
+    // a target k pi/2 (to 1e-12) as k pi/2 in long double
+    const Long quarter = Long(3.14159265358979323846264338327950288L) / Long(2);
+    auto exact_target = [&](double target) -> Long {
+      const double k = std::round(target / 1.5707963267948966);
+      return std::abs(target - k * 1.5707963267948966) <= 1e-12 ? Long(k) * quarter : Long(target);
+    };
+    const Vertex_row_set& set = m_sets[static_cast<int>(m_active)];
+    F.resize(static_cast<Eigen::Index>(set.rows.size() + m_shared_rows.size()));
+    Eigen::Index r = 0;
+    for (std::size_t k = 0; k < set.rows.size(); ++k, ++r) {
+      Long value = Long(0);
+      for (Index i = set.start[k]; i < set.start[k + 1]; ++i) {
+        const Index v = set.vertices[static_cast<std::size_t>(i)];
+        value += sum[static_cast<std::size_t>(v)] - exact_target(m_vertex_target[static_cast<std::size_t>(v)]);
+      }
+      F[r] = static_cast<double>(value);
+    }
+    for (std::size_t l = 0; l < m_loop_value.size(); ++l, ++r) {
+      Long value = Long(0);
+      m_loops.for_each_segment(static_cast<int>(l), [&](const Dual_segment& segment) {
+        const Holonomy_term term = holonomy_term(c, segment);
+        value += Long(term.sign) * angle[static_cast<std::size_t>(term.corner)];
+      });
+      F[r] = static_cast<double>(value - exact_target(m_shared_rows[l].target));
+    }
+    for (std::size_t p = 0; p < m_length_value.size(); ++p, ++r) F[r] = m_length_value[p];
+    double dropped = 0.;
+    for (Index v : m_dropped_vertices)
+      if (static_cast<std::size_t>(v) < sum.size())
+        dropped = (std::max)(dropped, std::abs(static_cast<double>(
+                                        sum[static_cast<std::size_t>(v)] - exact_target(m_vertex_target[static_cast<std::size_t>(v)]))));
+    return dropped;
+  }
+
   /// the largest angle-sum error at the dropped vertices (last evaluation): their rows are left out of F,
   /// and their residual is minus the sum of all the others of their component
   double max_dropped_vertex_error() const
@@ -319,6 +380,18 @@ public:
     for (Index v : m_dropped_vertices)
       if (static_cast<std::size_t>(v) < m_vertex_sum.size())
         e = (std::max)(e, std::abs(m_vertex_sum[v] - m_vertex_target[v]));
+    return e;
+  }
+  /// the sum of |F| over the angle rows of `residual` (vertex and loop rows of the active set) and
+  /// of the errors of the dropped vertices. The rotation error of a loop of the layout is the sum of
+  /// the errors of the vertices it encloses (paper section 5, eq. 8), so this bounds the seam and
+  /// cone errors of the map, which the largest |F| alone does not.
+  double angle_error_sum(const Eigen::VectorXd& residual) const
+  {
+    const Eigen::Index rows = (std::min)(static_cast<Eigen::Index>(number_of_vertex_rows() + number_of_loop_rows()), residual.size());
+    double e = residual.head(rows).cwiseAbs().sum();
+    for (Index v : m_dropped_vertices)
+      if (static_cast<std::size_t>(v) < m_vertex_sum.size()) e += std::abs(m_vertex_sum[v] - m_vertex_target[v]);
     return e;
   }
   /// the angle sum of every vertex at the last evaluation

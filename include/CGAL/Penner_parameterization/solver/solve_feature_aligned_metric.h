@@ -126,6 +126,11 @@ struct Feature_metric_result
   std::size_t regularized_solves = 0;   ///< steps (on F^a or F^h) that needed a regularization
   double max_full_error = 0.;           ///< max |F^a| at the result
   double max_hard_error = 0.;           ///< max |F^h| at the result, the dropped vertices included
+  /// the extended-precision refinement of the result (`Newton_options::extended_precision_steps`): per
+  /// edge of the final triangulation the shift the MPFR layout adds (empty if it did not run), and the
+  /// sum of the angle errors with it, in long double (-1 if it did not run)
+  std::vector<double> lambda_correction;
+  double extended_angle_error_sum = -1.;
   /// the row of F^a with the largest error at the result (its index in `Metric_constraint_system::rows()`
   /// of the full set, kind, target and element), and that error; -1 when F^a is empty
   int worst_full_row = -1;
@@ -263,6 +268,19 @@ inline Feature_metric_result solve_feature_aligned_metric(Metric_constraint_syst
     result.multi_segment_paths = e.multi_segment_paths;
   };
   auto finish = [&](Status status, Stop stop = Stop::none) {
+    // the seams of the charts are bounded by the sum of the angle errors (see
+    // Newton_options::extended_precision_steps): refine on the rows the metric meets
+    if (!aborted && options.newton.extended_precision_steps > 0 &&
+        (status == Status::all_constraints_met || status == Status::hard_constraints_met) && result.lambda.size() > 0) {
+      system.use_rows(status == Status::all_constraints_met ? Row_set::full : Row_set::hard);
+      internal::Min_norm_step& step = status == Status::all_constraints_met ? full_step : hard_step;
+      Eigen::SparseMatrix<double, Eigen::RowMajor> J;
+      Metric_result refinement;
+      internal::refine_in_extended_precision(system, options.newton, result.lambda, J, step, refinement);
+      result.lambda_correction = std::move(refinement.lambda_correction);
+      result.extended_angle_error_sum = refinement.extended_angle_error_sum;
+      (status == Status::all_constraints_met ? result.outer_solves : result.projection_solves) += refinement.linear_solves;
+    }
     result.regularized_solves = full_step.regularized_solves() + hard_step.regularized_solves();
     result.status = aborted ? Status::aborted_by_visitor : status;
     result.stop = stop;
@@ -286,11 +304,16 @@ inline Feature_metric_result solve_feature_aligned_metric(Metric_constraint_syst
     if (aborted) return finish(Status::aborted_by_visitor);
     if (w.lambda.allFinite()) lambda = w.lambda;
     if (w.status == Metric_result::Status::converged) {
-      result.warm_start_converged = true;
       Eigen::VectorXd F;
       const Metric_evaluation e = system.evaluate(lambda, F);
       measure(lambda, e);
-      return finish(Status::all_constraints_met, Stop::relaxed_constraints_met);
+      // F^a leaves one vertex per component out (Gauss-Bonnet); its error, minus the sum of all the
+      // others, can stay above the tolerance when polishing cannot lower it (CGAL's mpi: 5.5e-10).
+      // Algorithm 1 then goes on from this start, whose projections meet 1e-12.
+      if (result.max_full_error <= options.error_tolerance) {
+        result.warm_start_converged = true;
+        return finish(Status::all_constraints_met, Stop::relaxed_constraints_met);
+      }
     }
   }
 

@@ -61,6 +61,18 @@ struct Newton_options
   /// with max |F| = 1e-13 on a large mesh can leave it, and the seams of the layout, above 1e-10.
   std::size_t polish_steps = 3;
   double polish_tolerance = 1e-12;
+  /// then, without length rows (the feature-free solve), up to this many refinement steps on the
+  /// residual computed in `long double` (`Metric_constraint_system::extended_precision_values()`),
+  /// reusing the last factorization. They give `Metric_result::lambda_correction`, a shift of the final
+  /// edge coordinates far below their double spacing, which the MPFR layout adds.
+  /// Why: the seam and cone errors of the layout are bounded by the *sum* of the angle errors
+  /// (`Metric_constraint_system::angle_error_sum()`), not by the largest. The unfolding closes each
+  /// loop around a region with the rotation and translation the region's vertex errors add up to, and
+  /// leaves that on one triangle. On CGAL's diplodocus (24,000 vertices), max |F| = 2e-14 but a sum
+  /// of 5e-11 gave seam and cone errors of 3.9e-10. Double precision cannot do better: a corner angle
+  /// carries a round-off of 1e-16 and a k pi/2 target one of its own. After the refinement the sum is
+  /// about 1e-14, and the errors about 1e-13. 0 turns it off.
+  std::size_t extended_precision_steps = 3;
   /// prints one line per iteration to `std::cerr`
   bool verbose = false;
 };
@@ -115,6 +127,15 @@ struct Metric_result
   double max_error = 0.;               ///< max |F| of the final metric
   /// largest angle-sum error over all vertices, the ones left out of F included (set on convergence)
   double max_vertex_error = 0.;
+  /// the sum of the angle errors of every vertex and loop at the end, in double (see
+  /// `Newton_options::extended_precision_steps`), a bound on the seam and cone errors of the layout
+  double angle_error_sum = 0.;
+  /// per edge of the final triangulation, the shift of its coordinate found by the extended-precision
+  /// refinement (see `Newton_options::extended_precision_steps`; empty if it did not run)
+  std::vector<double> lambda_correction;
+  /// the sum of the angle errors and the largest one, in `long double`, with `lambda_correction`
+  /// (-1 if the refinement did not run)
+  double extended_angle_error_sum = -1., extended_max_error = -1.;
   double min_angle = 0.;               ///< smallest corner angle of the final Delaunay metric
   std::size_t flips = 0;               ///< atomic flips of the final Delaunay metric
   double seconds = 0.;                 ///< total time
@@ -170,6 +191,61 @@ inline std::size_t interpolate_toward_regular(Metric_constraint_system& system, 
     ++steps;
   }
   return steps;
+}
+
+/// the extended-precision refinement of a converged metric (`Newton_options::extended_precision_steps`):
+/// min-norm steps on the residual computed in `long double`, with the factorization of one J J^T,
+/// mapped to the final edges by the flip Jacobian D and accumulated in `result.lambda_correction`. A
+/// step is kept while it lowers the sum of the angle errors.
+inline void refine_in_extended_precision(Metric_constraint_system& system, const Newton_options& options,
+                                         const Eigen::VectorXd& lambda, Eigen::SparseMatrix<double, Eigen::RowMajor>& J,
+                                         Min_norm_step& step, Metric_result& result)
+{
+  Eigen::VectorXd F;
+  const Metric_evaluation evaluation = system.evaluate(lambda, F, nullptr, true); // the flip Jacobian at lambda
+  if (!evaluation.delaunay_succeeded) return;
+  system.assemble_jacobian(J);
+  const Penner_triangulation& t = system.triangulation();
+  const Eigen::SparseMatrix<double> D = t.flip_jacobian();
+  std::vector<double> correction(static_cast<std::size_t>(t.number_of_edges()), 0.), trial_correction;
+  Eigen::VectorXd Fx, Fx_trial, d;
+  auto measure = [&](const std::vector<double>& c, Eigen::VectorXd& values, double& largest) {
+    const double dropped = system.extended_precision_values(c, values);
+    largest = (std::max)(dropped, values.size() ? values.cwiseAbs().maxCoeff() : 0.);
+    return system.angle_error_sum(values) - system.max_dropped_vertex_error() + dropped;
+  };
+  double largest = 0., sum = measure(correction, Fx, largest);
+  // Near a solution J J^T can be ill-conditioned enough (CGAL's blade: a loop row nearly dependent on
+  // the vertex rows) that the normal equations are solved to 1e-3 only; such a step still lowers the
+  // residual, which is all that is asked of it here, as every step is kept only if it does.
+  const double tolerance = step.residual_tolerance();
+  step.set_residual_tolerance(1e-1);
+  bool factored = false;
+  for (std::size_t k = 0; k < options.extended_precision_steps && sum > 0.; ++k) {
+    bool solved;
+    if (!factored) {
+      ++result.linear_solves;
+      solved = step.compute(J, Fx, d);
+      factored = solved;
+    } else {
+      solved = step.resolve(J, Fx, d);
+    }
+    if (!solved) break;
+    const Eigen::VectorXd shift = D * d;
+    trial_correction = correction;
+    for (std::size_t e = 0; e < trial_correction.size(); ++e) trial_correction[e] += shift[static_cast<Eigen::Index>(e)];
+    double trial_largest = 0.;
+    const double trial_sum = measure(trial_correction, Fx_trial, trial_largest);
+    if (!(trial_sum < sum)) break;
+    correction.swap(trial_correction);
+    Fx.swap(Fx_trial);
+    sum = trial_sum;
+    largest = trial_largest;
+  }
+  step.set_residual_tolerance(tolerance);
+  result.lambda_correction = std::move(correction);
+  result.extended_angle_error_sum = sum;
+  result.extended_max_error = largest;
 }
 
 /// the Newton iteration of `solve_seamless_metric()` on the active rows of `system`, from `start` (empty:
@@ -282,6 +358,9 @@ inline Metric_result newton_solve(Metric_constraint_system& system, const Newton
         if (visitor && !visitor(record)) return finish(Status::aborted_by_visitor);
       }
       result.max_vertex_error = current;
+      result.angle_error_sum = system.angle_error_sum(F);
+      if (options.extended_precision_steps > 0 && system.number_of_length_rows() == 0)
+        internal::refine_in_extended_precision(system, options, lambda, J, step, result);
       return finish(Status::converged);
     }
     if (max_error == previous_max_error) return finish(Status::stalled);

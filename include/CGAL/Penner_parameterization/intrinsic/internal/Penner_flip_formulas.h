@@ -66,13 +66,14 @@ inline double delaunay_value(double le, double la, double lb, double lc, double 
 /// Kahan's slacks of a triangle with side lengths (any order): `slack[i]` = sum of the two other sides
 /// minus side i, computed after sorting so that the subtraction of close numbers is exact
 /// (Sterbenz), together with the perimeter. Returns false for a broken triangle (some slack <= 0).
-inline bool triangle_slacks(const double l[3], double slack[3], double& perimeter)
+template <typename T>
+inline bool triangle_slacks(const T l[3], T slack[3], T& perimeter)
 {
   int order[3] = {0, 1, 2}; // order[0] longest
   if (l[order[0]] < l[order[1]]) std::swap(order[0], order[1]);
   if (l[order[1]] < l[order[2]]) std::swap(order[1], order[2]);
   if (l[order[0]] < l[order[1]]) std::swap(order[0], order[1]);
-  const double a = l[order[0]], b = l[order[1]], c = l[order[2]];
+  const T a = l[order[0]], b = l[order[1]], c = l[order[2]];
   slack[order[0]] = c - (a - b);
   slack[order[1]] = c + (a - b);
   slack[order[2]] = a + (b - c);
@@ -85,37 +86,41 @@ inline bool triangle_slacks(const double l[3], double slack[3], double& perimete
 /// alpha_i = 2 atan2(s_j s_k, sqrt(P s_i s_j s_k)) with s the doubled Kahan slacks and P the perimeter,
 /// accurate for needle and cap triangles alike. A broken triangle (triangle inequality violated or
 /// degenerate) gets pi at the corner opposite its longest side and 0 elsewhere; its cotangents are
-/// +-`cot_infinity`. Returns false for a broken triangle.
-inline bool triangle_angles(const double lambda[3], double angle[3], double cotangent[3],
-                            double cot_infinity = 1e10)
+/// +-`cot_infinity`. Returns false for a broken triangle. T is `double`, or `long double` for the
+/// extended-precision residual of `Metric_constraint_system::extended_precision_values()`.
+template <typename T>
+inline bool triangle_angles(const T lambda[3], T angle[3], T cotangent[3], T cot_infinity = T(1e10))
 {
+  using std::atan2;
+  using std::exp;
+  using std::sqrt;
   // Angles are scale invariant: normalize by the largest side so exp cannot overflow.
-  const double lmax = (std::max)(lambda[0], (std::max)(lambda[1], lambda[2]));
-  double l[3];
-  for (int i = 0; i < 3; ++i) l[i] = std::exp(0.5 * (lambda[i] - lmax));
-  double s[3], perimeter = 0.;
+  const T lmax = (std::max)(lambda[0], (std::max)(lambda[1], lambda[2]));
+  T l[3];
+  for (int i = 0; i < 3; ++i) l[i] = exp(T(0.5) * (lambda[i] - lmax));
+  T s[3], perimeter = 0.;
   const bool valid = triangle_slacks(l, s, perimeter);
   if (!valid) {
     int longest = 0;
     for (int i = 1; i < 3; ++i)
       if (l[i] > l[longest]) longest = i;
     for (int i = 0; i < 3; ++i) {
-      angle[i] = (i == longest) ? penner_pi : 0.;
+      angle[i] = (i == longest) ? T(penner_pi) : T(0);
       const int j = (i + 1) % 3, k = (i + 2) % 3;
-      const double numerator = l[j] * l[j] + l[k] * l[k] - l[i] * l[i];
-      cotangent[i] = std::copysign(cot_infinity, numerator);
+      const T numerator = l[j] * l[j] + l[k] * l[k] - l[i] * l[i];
+      cotangent[i] = numerator < T(0) ? -cot_infinity : cot_infinity;
     }
     return false;
   }
   // 4 * area = sqrt(P s0 s1 s2) (Heron with doubled slacks)
-  const double four_area = std::sqrt(perimeter * s[0] * s[1] * s[2]);
+  const T four_area = sqrt(perimeter * s[0] * s[1] * s[2]);
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3, k = (i + 2) % 3;
-    angle[i] = 2. * std::atan2(s[j] * s[k], std::sqrt(perimeter * s[i] * s[j] * s[k]));
+    angle[i] = T(2) * atan2(s[j] * s[k], sqrt(perimeter * s[i] * s[j] * s[k]));
     // cot alpha_i = (l_j^2 + l_k^2 - l_i^2) / (4 A); with doubled slacks the numerator is
     // (P s_i - s_j s_k) / 2, which has no cancellation beyond that already in the slacks.
-    cotangent[i] = four_area > 0. ? 0.5 * (perimeter * s[i] - s[j] * s[k]) / four_area
-                                  : std::copysign(cot_infinity, perimeter * s[i] - s[j] * s[k]);
+    cotangent[i] = four_area > T(0) ? T(0.5) * (perimeter * s[i] - s[j] * s[k]) / four_area
+                   : perimeter * s[i] - s[j] * s[k] < T(0) ? -cot_infinity : cot_infinity;
   }
   return true;
 }

@@ -88,6 +88,17 @@ public:
     return finish(start, false);
   }
 
+  /// the step for a new residual `F` with the factorization of the last successful `compute()` on the
+  /// same `J` (no new factorization); returns false if there is none or the solve fails.
+  bool resolve(const Row_major_matrix& J, const Eigen::VectorXd& F, Eigen::VectorXd& step)
+  {
+    if (m_outer.empty() || m_solver.info() != Eigen::Success || F.size() != m_normal.rows()) return false;
+    m_mu = m_solver.solve(-F);
+    if (m_solver.info() != Eigen::Success || !m_mu.allFinite()) return false;
+    step = J.transpose() * m_mu;
+    return step.allFinite();
+  }
+
   /// regularized solves so far (see `compute()`)
   std::size_t regularized_solves() const { return m_regularized_solves; }
   /// the shift mu of the last `compute()` (0 for an unregularized step)
@@ -98,6 +109,7 @@ public:
 
   /// relative residual ||J J^T mu + F|| / ||F|| above which a solve counts as failed
   void set_residual_tolerance(double tolerance) { m_residual_tolerance = tolerance; }
+  double residual_tolerance() const { return m_residual_tolerance; }
   /// number of symbolic analyses done so far
   std::size_t analyses() const { return m_analyses; }
   /// seconds spent in the last `compute()` (normal matrix, analysis, factorization, solves)
