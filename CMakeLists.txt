@@ -14,6 +14,7 @@ option(CGAL_PENNER_BUILD_BENCHMARK "Build the benchmarks" OFF)
 option(CGAL_PENNER_WITH_MPFR "Use MPFR for the high-precision layout fallback" ON)
 option(CGAL_PENNER_WITH_CHOLMOD "Use SuiteSparse CHOLMOD for the Newton systems" ON)
 option(CGAL_PENNER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CGAL_PENNER_LIBFUZZER "Build the libFuzzer targets of test/fuzz (needs clang)" OFF)
 
 # CGAL's data set (Debian's libcgal-demo) is unpacked into data/ by scripts/setup.sh.
 # CGAL only guesses CGAL_DATA_DIR when it is unset, and the guess is empty on Debian,
@@ -78,6 +79,7 @@ endif()
 if(CGAL_PENNER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test/Penner_parameterization)
+  add_subdirectory(test/fuzz)
 endif()
 if(CGAL_PENNER_BUILD_BENCHMARK)
   add_subdirectory(benchmark/Penner_parameterization)

@@ -296,6 +296,7 @@ Json layout_to_json(const PP::Feature_aligned_parameterization_result<Mesh::Poin
   j["min_uv_angle"] = v.min_uv_angle;
   j["overlay_vertices_inserted"] = l.inserted_before_simplification;
   j["removed_by_simplification"] = l.removed_by_simplification + r.simplification.removed;
+  j["simplification_pass_limit"] = r.simplification.reached_pass_limit;
   j["used_high_precision"] = l.used_high_precision;
   if (l.used_high_precision) j["high_precision_reason"] = l.high_precision_reason;
   return j;

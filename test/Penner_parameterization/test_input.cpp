@@ -302,3 +302,54 @@ TEST(Input_repair, InconsistentOrientationAndDegenerateFace)
   EXPECT_EQ(d.repair.removed_degenerate, 1u);
   EXPECT_EQ(open.number_of_faces(), 2u);
 }
+
+// Found by fuzzing (test/fuzz): CGAL 5.5's PLY reader calls back() on an empty vector when a property
+// comes before any element; the header is checked first. And a header claiming more elements than
+// the file can hold is not handed to the reader, which would reserve them.
+TEST(Input, InputsCgalReadersMishandleAreRejectedFirst)
+{
+  expect_input_error(write_temp("property_first.ply", "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n"),
+                     "a property before any element");
+  expect_input_error(write_temp("huge_count.ply", "ply\nformat ascii 1.0\nelement vertex 100000000000\nproperty float x\nend_header\n"),
+                     "cannot fit");
+  expect_input_error(write_temp("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"), "no 'end_header'");
+  // a coordinate CGAL's reader would read through a failed cast
+  expect_input_error(write_temp("int_coordinate.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                                      "property int32 y\nproperty float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n"),
+                     "vertex coordinate 'y' of type 'int32'");
+  expect_input_error(write_temp("list_coordinate.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty list uchar int x\n"
+                                                       "end_header\n1 0\n"),
+                     "vertex coordinate 'x' of type 'list'");
+  expect_input_error(write_temp("halfedge.ply", "ply\nformat ascii 1.0\nelement halfedge 1\nproperty float source\n"
+                                                "end_header\n0\n"),
+                     "halfedge property 'source'");
+}
+
+// Text OFF is read by the package (internal/input/read_text_off.h), since CGAL 5.5's scanner converts
+// negative or huge face sizes and indices from doubles (undefined behaviour, found by fuzzing); the
+// regressions of test/fuzz/corpus/mesh_reader hold the fuzzed files. Each message names the line.
+TEST(Input, TextOffProblemsAreNamed)
+{
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n";
+  expect_input_error(write_temp("negative.off", "OFF\n3 1 0\n" + vertices + "3 0 -1 2\n"),
+                     "face 0 (line 6) uses vertex index -1 out of range [0, 3)");
+  expect_input_error(write_temp("huge_index.off", "OFF\n3 1 0\n" + vertices + "3 0 1 44444444444444444444444\n"),
+                     "uses vertex index 44444444444444444444444 out of range");
+  expect_input_error(write_temp("negative_size.off", "OFF\n3 1 0\n" + vertices + "-3 0 1 2\n"), "bad vertex count '-3'");
+  expect_input_error(write_temp("huge_size.off", "OFF\n3 1 0\n" + vertices + "1e30 0 1 2\n"), "bad vertex count");
+  expect_input_error(write_temp("short_face.off", "OFF\n3 1 0\n" + vertices + "4 0 1 2\n"), "lists 3 vertex indices, 4 declared");
+  expect_input_error(write_temp("fraction.off", "OFF\n3 1 0\n" + vertices + "3 0 1.5 2\n"), "unreadable vertex index '1.5'");
+  expect_input_error(write_temp("huge_count.off", "OFF\n100000000000 1 0\n" + vertices), "malformed OFF header counts (line 2)");
+  expect_input_error(write_temp("no_header.off", "3 1 0\n" + vertices + "3 0 1 2\n"), "missing OFF header");
+  expect_input_error(write_temp("two_coordinates.off", "OFF\n3 1 0\n0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+                     "vertex 0 (line 3) has fewer than 3 coordinates");
+
+  // what the reader accepts: counts on the header line, comments, colours, integral decimals, COFF
+  Mesh mesh;
+  PP::read_triangle_mesh(write_temp("variants.off", "OFF 3 1 0 # counts here\n# a comment\n0 0 0\n1 0 0 # x\n\n0 1 0\n"
+                                                    "3.0 0 1 2 255 0 0\n"),
+                         mesh);
+  EXPECT_EQ(mesh.number_of_faces(), 1u);
+  PP::read_triangle_mesh(write_temp("colored.off", "COFF\n3 1 0\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n0 1 0 0 0 1 1\n3 0 1 2\n"), mesh);
+  EXPECT_EQ(mesh.number_of_vertices(), 3u);
+}

@@ -770,8 +770,11 @@ TEST(LayoutSimplification, CapAndMissingProperties)
   EXPECT_EQ(none.passes, 0u);
   EXPECT_EQ(none.removed, 0u);
   EXPECT_EQ(none.inserted_after, none.inserted_before);
+  EXPECT_GT(none.inserted_before, 0u);
+  EXPECT_TRUE(none.reached_pass_limit);
   const PP::Simplification_report all = PP::simplify_parameterization(r.mesh);
   EXPECT_GE(all.passes, 2u); // the last pass removes nothing
+  EXPECT_FALSE(all.reached_pass_limit);
   EXPECT_EQ(all.inserted_after, 0u);
   EXPECT_TRUE(is_consistent(r, r.mesh));
 

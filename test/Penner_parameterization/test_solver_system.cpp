@@ -148,12 +148,15 @@ TEST(Solver_system, ExtendedPrecisionResidual)
     PP::Metric_constraint_system system(t, ft.targets);
     Eigen::VectorXd F, Fx, Fc;
     ASSERT_TRUE(system.evaluate(penner_test::perturbed(t, 0.2, 3), F).delaunay_succeeded);
-    const double dropped = system.extended_precision_values({}, Fx);
+    const auto dropped = system.extended_precision_values({}, Fx);
     ASSERT_EQ(Fx.size(), F.size());
     EXPECT_LT((Fx - F).cwiseAbs().maxCoeff(), 1e-13);
-    EXPECT_NEAR(dropped, system.max_dropped_vertex_error(), 1e-13);
-    EXPECT_NEAR(system.angle_error_sum(F), F.head(system.number_of_vertex_rows() + system.number_of_loop_rows()).cwiseAbs().sum() +
-                                              system.max_dropped_vertex_error(), 1e-12); // one dropped vertex per component
+    EXPECT_NEAR(dropped.max, system.max_dropped_vertex_error(), 1e-13);
+    const double row_sum = F.head(system.number_of_vertex_rows() + system.number_of_loop_rows()).cwiseAbs().sum();
+    EXPECT_NEAR(system.angle_row_error_sum(F), row_sum, 1e-14);
+    // the sum over the dropped vertices (one per component) in long double and in double
+    EXPECT_NEAR(system.angle_error_sum(F), row_sum + dropped.sum, 1e-12);
+    EXPECT_GE(dropped.sum, dropped.max);
 
     // first order in a correction of the current edge coordinates
     std::mt19937 random(11);

@@ -169,7 +169,7 @@ std::vector<double> stitched_cone_targets(const CGAL::Surface_mesh<P>& stitched,
   const auto ancestor = cut.vertex_ancestor_map();
   for (auto c : cut.mesh.vertices()) {
     const int t = static_cast<int>(std::size_t(c));
-    per_input[std::size_t(get(ancestor, c))] += tri.is_symmetry_line_vertex(t) ? vertex_angles[t] / 2 : vertex_angles[t];
+    per_input[std::size_t(get(ancestor, c))] += one_sheet_target(tri, vertex_angles, t);
   }
   bool found = false;
   const auto input_vertex = internal::find_refined_mesh_property<typename Mesh::Vertex_index, std::size_t>(
@@ -208,15 +208,11 @@ double chart_sector_error(CGAL::Surface_mesh<P>& charts, const Penner_triangulat
     for (int i = 0; i < 3; ++i) {
       const std::size_t s = get(input_vertex, charts.target(hs[i]));
       if (s == Refined_mesh_property_names::no_index || s >= sum.size()) continue;
-      const auto& a = get(uv, hs[i]);
-      const auto& b = get(uv, hs[(i + 1) % 3]);
-      const auto& c = get(uv, hs[(i + 2) % 3]);
-      const double angle = internal::unsigned_angle(b.x() - a.x(), b.y() - a.y(), c.x() - a.x(), c.y() - a.y());
-      sum[s] += o == CGAL::NEGATIVE ? -angle : angle;
+      sum[s] += internal::signed_corner_angle(get(uv, hs[i]), get(uv, hs[(i + 1) % 3]), get(uv, hs[(i + 2) % 3]), o);
       seen[s] = 1;
     }
   }
-  auto target = [&](int t) { return tri.is_symmetry_line_vertex(t) ? vertex_angles[std::size_t(t)] / 2 : vertex_angles[std::size_t(t)]; };
+  auto target = [&](int t) { return one_sheet_target(tri, vertex_angles, t); };
   std::vector<char> joined(vertex_angles.size(), 0);
   double error = 0.;
   for (const Joined_sector_group& group : constraints.joined_groups) {

@@ -7,6 +7,7 @@
 #include <CGAL/Penner_parameterization/input/Input_error.h>
 #include <CGAL/Penner_parameterization/input/mesh_statistics.h>
 #include <CGAL/Penner_parameterization/internal/input/diagnose_text_mesh.h>
+#include <CGAL/Penner_parameterization/internal/input/read_text_off.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -193,21 +194,31 @@ Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Poi
   if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
     throw Input_error("'" + path + "': unsupported file extension '" + ext + "' (expected .off, .obj, .ply or .stl)");
 
+  // what CGAL's readers would meet with undefined behaviour is rejected before they run
+  if (ext == "ply") {
+    const std::string problem = internal::describe_ply_header_problem(path);
+    if (!problem.empty()) throw Input_error("cannot read '" + path + "': " + problem);
+  }
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
-  bool read_ok = false;
-  {
-    // CGAL's readers print their own diagnostics to std::cerr; keep them out of our one-line error.
-    std::ostringstream silenced;
-    std::streambuf* saved = std::cerr.rdbuf(silenced.rdbuf());
-    read_ok = CGAL::IO::read_polygon_soup(path, points, polygons);
-    std::cerr.rdbuf(saved);
+  internal::Text_off_result off = internal::Text_off_result::not_text_off;
+  if (ext == "off") {
+    std::string problem;
+    off = internal::read_text_off(path, points, polygons, problem);
+    if (off == internal::Text_off_result::failed) throw Input_error("cannot read '" + path + "': " + problem);
   }
-  if (!read_ok) {
-    std::string detail = "malformed or truncated file";
-    if (ext == "off") detail = internal::describe_off_problem(path);
-    if (ext == "obj") detail = internal::describe_obj_problem(path);
-    throw Input_error("cannot read '" + path + "': " + detail);
+  if (off == internal::Text_off_result::not_text_off) {
+    bool read_ok = false;
+    {
+      // CGAL's readers print their own diagnostics to std::cerr; keep them out of our one-line error.
+      std::ostringstream silenced;
+      std::streambuf* saved = std::cerr.rdbuf(silenced.rdbuf());
+      read_ok = CGAL::IO::read_polygon_soup(path, points, polygons);
+      std::cerr.rdbuf(saved);
+    }
+    if (!read_ok)
+      throw Input_error("cannot read '" + path + "': " +
+                        (ext == "obj" ? internal::describe_obj_problem(path) : std::string("malformed or truncated file")));
   }
 
   if (polygons.empty()) throw Input_error("'" + path + "' contains no faces");
@@ -215,12 +226,12 @@ Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Poi
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(CGAL::to_double(points[v][k])))
         throw Input_error("vertex " + std::to_string(v) + " has a non-finite coordinate");
+  for (std::size_t f = 0; f < polygons.size(); ++f)
+    for (std::size_t v : polygons[f])
+      if (v >= points.size())
+        throw Input_error("face " + std::to_string(f) + " uses vertex index " + std::to_string(v) +
+                          " out of range [0, " + std::to_string(points.size()) + ")");
   if (options.repair) {
-    for (std::size_t f = 0; f < polygons.size(); ++f)
-      for (std::size_t v : polygons[f])
-        if (v >= points.size())
-          throw Input_error("face " + std::to_string(f) + " uses vertex index " + std::to_string(v) +
-                            " out of range [0, " + std::to_string(points.size()) + ")");
     notices.repair.ran = true;
     const std::size_t points_before = points.size(), polygons_before = polygons.size();
     PMP::repair_polygon_soup(points, polygons);
@@ -232,10 +243,6 @@ Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Poi
   for (std::size_t f = 0; f < polygons.size(); ++f) {
     if (polygons[f].size() < 3)
       throw Input_error("face " + std::to_string(f) + " has fewer than 3 vertices");
-    for (std::size_t v : polygons[f])
-      if (v >= points.size())
-        throw Input_error("face " + std::to_string(f) + " uses vertex index " + std::to_string(v) +
-                          " out of range [0, " + std::to_string(points.size()) + ")");
     std::vector<std::size_t> sorted = polygons[f];
     std::sort(sorted.begin(), sorted.end());
     if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())

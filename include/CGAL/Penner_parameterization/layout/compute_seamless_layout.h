@@ -421,6 +421,16 @@ Layout_report compute_seamless_layout(const CGAL::Surface_mesh<P>& input, Penner
   return report;
 }
 
+namespace internal {
+/// the target angle of vertex `t` of `tri` on one sheet: `vertex_angles` holds, at a symmetry-line
+/// vertex of a double cover, the angle of both sheets
+inline double one_sheet_target(const Penner_triangulation& tri, const std::vector<double>& vertex_angles, int t)
+{
+  const double angle = vertex_angles[static_cast<std::size_t>(t)];
+  return tri.is_symmetry_line_vertex(t) ? angle / 2 : angle;
+}
+} // namespace internal
+
 /// \ingroup PkgPennerParameterizationLayout
 /// the one-sided target angle at every vertex of a refined mesh, for `validate_parameterization()`:
 /// an input vertex gets its target from `vertex_angles` (indexed by the vertices of `tri`, where a
@@ -443,7 +453,7 @@ std::vector<double> refined_cone_targets(const CGAL::Surface_mesh<P>& refined, c
       out[v.idx()] = refined.is_border(v, true) ? two_pi / 2 : two_pi;
     } else {
       const int t = static_cast<int>(s); // source vertex s is vertex s of the triangulation
-      out[v.idx()] = tri.is_symmetry_line_vertex(t) ? vertex_angles[s] / 2 : vertex_angles[s];
+      out[v.idx()] = internal::one_sheet_target(tri, vertex_angles, t);
     }
   }
   return out;

@@ -51,6 +51,9 @@ struct Simplification_report
   std::size_t inserted_before = 0, removed = 0, inserted_after = 0;
   /// passes run; the last one removed nothing, unless `Simplification_options::max_passes` was reached.
   std::size_t passes = 0;
+  /// `Simplification_options::max_passes` passes ran and the last one still removed vertices: more
+  /// could go (the map is valid either way, every pass keeps it seamless and aligned)
+  bool reached_pass_limit = false;
 };
 
 namespace internal {
@@ -415,6 +418,7 @@ Simplification_report simplify_parameterization(CGAL::Surface_mesh<P>& refined,
   for (typename Mesh::Vertex_index v : refined.vertices())
     if (simplifier.is_inserted(v)) ++report.inserted_before;
 
+  std::size_t removed_last = report.inserted_before; // before any pass: all of them may go
   while (report.passes < options.max_passes) {
     ++report.passes;
     const std::vector<typename Mesh::Vertex_index> vertices(refined.vertices().begin(), refined.vertices().end());
@@ -422,8 +426,10 @@ Simplification_report simplify_parameterization(CGAL::Surface_mesh<P>& refined,
     for (typename Mesh::Vertex_index v : vertices)
       if (!refined.is_removed(v) && simplifier.try_remove(v)) ++removed;
     report.removed += removed;
+    removed_last = removed;
     if (removed == 0) break;
   }
+  report.reached_pass_limit = removed_last > 0 && report.passes == options.max_passes;
 
   report.inserted_after = report.inserted_before - report.removed;
   if (options.collect_garbage) refined.collect_garbage();

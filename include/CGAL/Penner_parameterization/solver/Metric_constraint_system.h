@@ -318,8 +318,13 @@ public:
   /// round-off of about 1e-15, and the k pi/2 targets one of their own; the seams of a layout sum such
   /// errors over many vertices (see `angle_error_sum()`). The refinement of `newton_solve()` drives
   /// these values, which resolve a correction far below the double spacing of lambda, to zero.
-  /// The largest error of the dropped vertices, computed the same way, is returned.
-  double extended_precision_values(const std::vector<double>& correction, Eigen::VectorXd& F) const
+  /// The errors of the dropped vertices, computed the same way, are returned.
+  struct Dropped_vertex_errors
+  {
+    double max = 0.; ///< the largest |angle sum - target| of a dropped vertex
+    double sum = 0.; ///< the sum of these errors over the dropped vertices (one per component)
+  };
+  Dropped_vertex_errors extended_precision_values(const std::vector<double>& correction, Eigen::VectorXd& F) const
   {
     using Long = long double;
     const Penner_triangulation& t = *m_t;
@@ -364,11 +369,14 @@ public:
       F[r] = static_cast<double>(value - exact_target(m_shared_rows[l].target));
     }
     for (std::size_t p = 0; p < m_length_value.size(); ++p, ++r) F[r] = m_length_value[p];
-    double dropped = 0.;
+    Dropped_vertex_errors dropped;
     for (Index v : m_dropped_vertices)
-      if (static_cast<std::size_t>(v) < sum.size())
-        dropped = (std::max)(dropped, std::abs(static_cast<double>(
-                                        sum[static_cast<std::size_t>(v)] - exact_target(m_vertex_target[static_cast<std::size_t>(v)]))));
+      if (static_cast<std::size_t>(v) < sum.size()) {
+        const double e = std::abs(static_cast<double>(sum[static_cast<std::size_t>(v)] -
+                                                      exact_target(m_vertex_target[static_cast<std::size_t>(v)])));
+        dropped.max = (std::max)(dropped.max, e);
+        dropped.sum += e;
+      }
     return dropped;
   }
 
@@ -388,11 +396,16 @@ public:
   /// cone errors of the map, which the largest |F| alone does not.
   double angle_error_sum(const Eigen::VectorXd& residual) const
   {
-    const Eigen::Index rows = (std::min)(static_cast<Eigen::Index>(number_of_vertex_rows() + number_of_loop_rows()), residual.size());
-    double e = residual.head(rows).cwiseAbs().sum();
+    double e = angle_row_error_sum(residual);
     for (Index v : m_dropped_vertices)
       if (static_cast<std::size_t>(v) < m_vertex_sum.size()) e += std::abs(m_vertex_sum[v] - m_vertex_target[v]);
     return e;
+  }
+  /// the sum of |F| over the angle rows of `residual` alone (vertex and loop rows of the active set)
+  double angle_row_error_sum(const Eigen::VectorXd& residual) const
+  {
+    const Eigen::Index rows = (std::min)(static_cast<Eigen::Index>(number_of_vertex_rows() + number_of_loop_rows()), residual.size());
+    return residual.head(rows).cwiseAbs().sum();
   }
   /// the angle sum of every vertex at the last evaluation
   const std::vector<double>& vertex_angle_sums() const { return m_vertex_sum; }

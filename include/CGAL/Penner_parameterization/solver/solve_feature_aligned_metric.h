@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -214,6 +215,9 @@ inline Feature_metric_result solve_feature_aligned_metric(Metric_constraint_syst
   auto seconds_since = [](Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); };
   auto max_abs = [](const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.; };
 
+  internal::check_newton_options(options.newton, "solve_feature_aligned_metric");
+  if (!(options.min_step_size > 0.) || !std::isfinite(options.min_step_size))
+    throw std::invalid_argument("solve_feature_aligned_metric: Feature_solve_options::min_step_size must be positive and finite");
   Feature_metric_result result;
   Penner_triangulation& t = system.triangulation();
   bool aborted = false;

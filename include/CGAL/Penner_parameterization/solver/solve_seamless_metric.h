@@ -61,10 +61,12 @@ struct Newton_options
   /// with max |F| = 1e-13 on a large mesh can leave it, and the seams of the layout, above 1e-10.
   std::size_t polish_steps = 3;
   double polish_tolerance = 1e-12;
-  /// then, without length rows (the feature-free solve), up to this many refinement steps on the
-  /// residual computed in `long double` (`Metric_constraint_system::extended_precision_values()`),
-  /// reusing the last factorization. They give `Metric_result::lambda_correction`, a shift of the final
-  /// edge coordinates far below their double spacing, which the MPFR layout adds.
+  /// then up to this many refinement steps on the residual computed in `long double`
+  /// (`Metric_constraint_system::extended_precision_values()`; the angle rows in long double, length
+  /// rows as they are), reusing the last factorization, in the feature-free solve and, on the rows its
+  /// metric meets, at the end of `solve_feature_aligned_metric()`. They give
+  /// `Metric_result::lambda_correction` (`Feature_metric_result::lambda_correction`), a shift of the
+  /// final edge coordinates far below their double spacing, which the MPFR layout adds.
   /// Why: the seam and cone errors of the layout are bounded by the *sum* of the angle errors
   /// (`Metric_constraint_system::angle_error_sum()`), not by the largest. The unfolding closes each
   /// loop around a region with the rotation and translation the region's vertex errors add up to, and
@@ -172,6 +174,21 @@ using Newton_visitor = std::function<bool(const Newton_iteration_record&)>;
 
 namespace internal {
 
+/// throws std::invalid_argument for settings under which a loop of the solver would not end: the
+/// line search halves its step until `min_step_size`, the step range until `max_step_range`
+inline void check_newton_options(const Newton_options& options, const char* caller)
+{
+  auto fail = [caller](const std::string& what) {
+    throw std::invalid_argument(std::string(caller) + ": Newton_options::" + what);
+  };
+  if (!(options.min_step_size > 0.) || !std::isfinite(options.min_step_size))
+    fail("min_step_size must be positive and finite");
+  if (!(options.max_step_range > 0.)) fail("max_step_range must be positive");
+  if (!(options.interpolation_factor > 0.) || !(options.interpolation_factor < 1.))
+    fail("interpolation_factor must lie in (0, 1)");
+  if (std::isnan(options.max_seconds)) fail("max_seconds must be a number");
+}
+
 /// the preprocessing of Capouellez and Zorin (2024, `regularize_metric`): while the Delaunay mesh of
 /// lambda has a face with R/r above the threshold, pull lambda toward 0 (the regular metric, all
 /// triangles equilateral in every Delaunay triangulation) by a factor, then add back the lost mean. The
@@ -210,9 +227,9 @@ inline void refine_in_extended_precision(Metric_constraint_system& system, const
   std::vector<double> correction(static_cast<std::size_t>(t.number_of_edges()), 0.), trial_correction;
   Eigen::VectorXd Fx, Fx_trial, d;
   auto measure = [&](const std::vector<double>& c, Eigen::VectorXd& values, double& largest) {
-    const double dropped = system.extended_precision_values(c, values);
-    largest = (std::max)(dropped, values.size() ? values.cwiseAbs().maxCoeff() : 0.);
-    return system.angle_error_sum(values) - system.max_dropped_vertex_error() + dropped;
+    const auto dropped = system.extended_precision_values(c, values);
+    largest = (std::max)(dropped.max, values.size() ? values.cwiseAbs().maxCoeff() : 0.);
+    return system.angle_row_error_sum(values) + dropped.sum;
   };
   double largest = 0., sum = measure(correction, Fx, largest);
   // Near a solution J J^T can be ill-conditioned enough (CGAL's blade: a loop row nearly dependent on
@@ -262,6 +279,7 @@ inline Metric_result newton_solve(Metric_constraint_system& system, const Newton
   const auto t0 = Clock::now();
   auto seconds_since = [](Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); };
 
+  internal::check_newton_options(options, "newton_solve");
   Metric_result result;
   Penner_triangulation& t = system.triangulation();
   result.number_of_constraints = static_cast<std::size_t>(system.number_of_rows());

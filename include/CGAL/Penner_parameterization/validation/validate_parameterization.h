@@ -183,6 +183,17 @@ inline double unsigned_angle(double ax, double ay, double bx, double by)
   return std::atan2(std::abs(ax * by - ay * bx), ax * bx + ay * by);
 }
 
+/// the uv angle at corner `apex` of a face whose other corners are `to_next` and `to_prev`, with the
+/// sign of the exact orientation `o` of the face: a rounded cross product could give -π instead of π
+/// at the flat corner of a (nearly) degenerate face, a 2π error in a cone sum
+template <class Point_2>
+double signed_corner_angle(const Point_2& apex, const Point_2& to_next, const Point_2& to_prev, CGAL::Orientation o)
+{
+  const double angle = unsigned_angle(to_next.x() - apex.x(), to_next.y() - apex.y(), to_prev.x() - apex.x(),
+                                      to_prev.y() - apex.y());
+  return o == CGAL::NEGATIVE ? -angle : angle;
+}
+
 } // namespace internal
 
 /// \ingroup PkgPennerParameterizationValidation
@@ -267,15 +278,8 @@ Parameterization_validation validate_parameterization(const CGAL::Surface_mesh<P
     const CGAL::Orientation o = CGAL::orientation(uv_of(h0), uv_of(h1), uv_of(h2));
     if (o == CGAL::NEGATIVE) ++result.inverted;
     else if (o == CGAL::ZERO) ++result.degenerate;
-    // The sign of the angles is that of the exact orientation: a rounded cross product could give
-    // -π instead of π at the flat corner of a (nearly) degenerate face, a 2π error in a cone sum.
-    const double sign = o == CGAL::NEGATIVE ? -1. : 1.;
     for (Halfedge_index h : {h0, h1, h2}) {
-      const Point_2& apex = uv_of(h);
-      const Point_2& to_next = uv_of(mesh.next(h));
-      const Point_2& to_prev = uv_of(mesh.prev(h));
-      const double angle = sign * internal::unsigned_angle(to_next.x() - apex.x(), to_next.y() - apex.y(),
-                                                           to_prev.x() - apex.x(), to_prev.y() - apex.y());
+      const double angle = internal::signed_corner_angle(uv_of(h), uv_of(mesh.next(h)), uv_of(mesh.prev(h)), o);
       corner_angle[std::size_t(h)] = angle;
       result.min_uv_angle = (std::min)(result.min_uv_angle, angle);
     }

@@ -16,9 +16,9 @@ namespace CGAL {
 namespace Penner_parameterization {
 namespace internal {
 
-// CGAL's OFF and OBJ readers only answer "false" on a bad file. These scanners run after such a
-// failure and name the first problem (non-finite coordinate, index out of range, truncation), so
-// that the user gets an actionable message. They never decide whether a file is accepted.
+// CGAL's OBJ reader only answers "false" on a bad file. describe_obj_problem() runs after such a
+// failure and names the first problem (non-finite coordinate, index out of range), so that the user
+// gets an actionable message; it never decides whether a file is accepted.
 
 inline bool parse_finite_double(const std::string& token, double& value)
 {
@@ -36,74 +36,6 @@ inline bool parse_long(const std::string& token, long& value)
   errno = 0;
   value = std::strtol(begin, &end, 10);
   return end != begin && errno != ERANGE && (*end == '\0' || *end == '/');
-}
-
-inline std::string describe_off_problem(const std::string& path)
-{
-  std::ifstream in(path);
-  std::vector<std::string> tokens;
-  std::vector<std::size_t> token_lines;
-  std::string line;
-  std::size_t line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const std::size_t hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    std::istringstream words(line);
-    std::string word;
-    while (words >> word) {
-      tokens.push_back(word);
-      token_lines.push_back(line_number);
-    }
-  }
-  if (tokens.empty()) return "the file holds no data";
-  std::size_t pos = 0;
-  const std::string& header = tokens[pos];
-  if (header.size() < 3 || header.compare(header.size() - 3, 3, "OFF") != 0)
-    return "missing OFF header";
-  ++pos;
-  // nOFF inserts a dimension token; the other variants (COFF, NOFF, STOFF, ...) only append
-  // per-vertex data on the vertex's own line, which the scan below skips.
-  if (header.find('n') != std::string::npos) return "malformed " + header + " file";
-  long nv = 0, nf = 0, ne = 0;
-  if (pos + 3 > tokens.size() || !parse_long(tokens[pos], nv) || !parse_long(tokens[pos + 1], nf) ||
-      !parse_long(tokens[pos + 2], ne) || nv < 0 || nf < 0)
-    return "malformed OFF header counts";
-  pos += 3;
-  for (long v = 0; v < nv; ++v) {
-    if (pos + 3 > tokens.size())
-      return "truncated file: " + std::to_string(nv) + " vertices declared, only " + std::to_string(v) + " found";
-    for (int k = 0; k < 3; ++k) {
-      double x;
-      if (!parse_finite_double(tokens[pos + k], x))
-        return "vertex " + std::to_string(v) + " (line " + std::to_string(token_lines[pos + k]) +
-               ") has a non-finite or unreadable coordinate '" + tokens[pos + k] + "'";
-    }
-    // Coordinates of one vertex are on one line; skip any extra per-vertex data (colors, normals).
-    const std::size_t vertex_line = token_lines[pos];
-    while (pos < tokens.size() && token_lines[pos] == vertex_line) ++pos;
-  }
-  for (long f = 0; f < nf; ++f) {
-    long size = 0;
-    if (pos >= tokens.size())
-      return "truncated file: " + std::to_string(nf) + " faces declared, only " + std::to_string(f) + " found";
-    if (!parse_long(tokens[pos], size) || size < 1)
-      return "face " + std::to_string(f) + " (line " + std::to_string(token_lines[pos]) + ") has a bad vertex count";
-    const std::size_t face_line = token_lines[pos];
-    ++pos;
-    for (long k = 0; k < size; ++k) {
-      long index = 0;
-      if (pos >= tokens.size()) return "truncated file: face " + std::to_string(f) + " is incomplete";
-      if (!parse_long(tokens[pos], index))
-        return "face " + std::to_string(f) + " (line " + std::to_string(face_line) + ") has an unreadable vertex index";
-      if (index < 0 || index >= nv)
-        return "face " + std::to_string(f) + " (line " + std::to_string(face_line) + ") uses vertex index " +
-               std::to_string(index) + " out of range [0, " + std::to_string(nv) + ")";
-      ++pos;
-    }
-    while (pos < tokens.size() && token_lines[pos] == face_line) ++pos;
-  }
-  return "malformed OFF file";
 }
 
 inline std::string describe_obj_problem(const std::string& path)
@@ -144,6 +76,63 @@ inline std::string describe_obj_problem(const std::string& path)
       return "face on line " + std::to_string(r.line) + " uses vertex " + std::to_string(r.index + 1) +
              " out of range [1, " + std::to_string(vertices) + "]";
   return "malformed OBJ file";
+}
+
+// CGAL 5.5's PLY reader has undefined behaviour on some malformed headers, found by fuzzing
+// (test/fuzz): a `property` line before any `element` line calls back() on an empty vector, and a
+// vertex coordinate that is not float or double (or a halfedge end that is not uint) is read through
+// a failed dynamic_cast. It also reserves whatever element count the header claims. This check runs *before* that reader and rejects such a
+// header; it returns the problem, or an empty string for a header the reader may be given.
+inline std::string describe_ply_header_problem(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(0, std::ios::end);
+  const std::streamoff file_size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  std::string line;
+  if (!std::getline(in, line) || line.substr(0, 3) != "ply") return "the file does not start with 'ply'";
+  bool element = false;
+  std::string element_name;
+  for (std::size_t number = 2; std::getline(in, line); ++number) {
+    if (line.find('\0') != std::string::npos) return "header line " + std::to_string(number) + " holds a NUL byte";
+    std::istringstream words(line);
+    std::string keyword;
+    if (!(words >> keyword)) continue;
+    if (keyword == "end_header") return std::string();
+    if (keyword == "element") {
+      std::string name, count;
+      long n = 0;
+      if (!(words >> name >> count) || !parse_long(count, n) || n < 0)
+        return "header line " + std::to_string(number) + ": 'element' needs a name and a count";
+      // every element takes at least one byte, in ASCII as in binary
+      if (static_cast<std::streamoff>(n) > file_size)
+        return "header line " + std::to_string(number) + ": " + std::to_string(n) + " " + name +
+               " elements cannot fit in a file of " + std::to_string(file_size) + " bytes";
+      element = true;
+      element_name = name;
+    } else if (keyword == "property" && !element) {
+      return "header line " + std::to_string(number) + ": a property before any element";
+    } else if (keyword == "property") {
+      // CGAL reads these properties with one type and dereferences a failed cast for any other
+      std::string type, property;
+      words >> type;
+      const bool list = type == "list";
+      if (list) words >> type >> type;
+      words >> property;
+      const bool coordinate = (element_name == "vertex" || element_name == "vertices") &&
+                              (property == "x" || property == "y" || property == "z");
+      const bool halfedge_end = element_name == "halfedge" && (property == "source" || property == "target");
+      const bool floating = type == "float" || type == "float32" || type == "double" || type == "float64";
+      const bool unsigned_int = type == "uint" || type == "uint32";
+      if (coordinate && (list || !floating))
+        return "header line " + std::to_string(number) + ": vertex coordinate '" + property + "' of type '" +
+               (list ? "list" : type) + "' (CGAL's PLY reader takes float or double)";
+      if (halfedge_end && (list || !unsigned_int))
+        return "header line " + std::to_string(number) + ": halfedge property '" + property + "' of type '" +
+               (list ? "list" : type) + "' (CGAL's PLY reader takes uint)";
+    }
+  }
+  return "the header has no 'end_header' line";
 }
 
 } // namespace internal
