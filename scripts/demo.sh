@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the package (Release) and runs penner_parameterize on CGAL's fandisk: once with its sharp
 # features (the feature-aligned map: hard features on iso-lines) and once without them (a seamless
-# map that ignores the features).
+# map that ignores the features), then draws the uv layout and a checkerboard rendering of the first.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/setup.sh" "$root/build"
@@ -10,5 +10,12 @@ mkdir -p "$root/out"
   -o "$root/out/fandisk.obj" --misaligned "$root/out/fandisk_misaligned.txt" --report "$root/out/fandisk.json" "$@"
 "$root/build/src/penner_parameterize" "$root/data/meshes/fandisk.off" --features none \
   -o "$root/out/fandisk_uv.obj" --face-map "$root/out/fandisk_uv.faces" --report "$root/out/fandisk_uv.json" "$@"
+# pictures of the feature-aligned map (scripts/pictures.py; PNG with Debian's python3-matplotlib)
+python3 "$root/scripts/pictures.py" layout "$root/out/fandisk.obj" "$root/out/fandisk_layout.svg" \
+  --misaligned "$root/out/fandisk_misaligned.txt"
+python3 "$root/scripts/pictures.py" layout "$root/out/fandisk.obj" "$root/out/fandisk_layout.png" \
+  --misaligned "$root/out/fandisk_misaligned.txt"
+python3 "$root/scripts/pictures.py" checker "$root/out/fandisk.obj" "$root/out/fandisk_checker.png"
 echo "demo: feature-aligned uv map in $root/out/fandisk.obj, aligned features as 'l' lines (report $root/out/fandisk.json);"
 echo "demo: seamless uv map in $root/out/fandisk_uv.obj (report $root/out/fandisk_uv.json)"
+echo "demo: pictures in $root/out/fandisk_layout.svg, fandisk_layout.png and fandisk_checker.png"

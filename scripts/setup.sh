@@ -7,7 +7,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="$1"; shift
 
 packages=(g++ cmake make libcgal-dev libcgal-demo libeigen3-dev libboost-dev libboost-graph-dev
-          libgmp-dev libmpfr-dev libsuitesparse-dev libgtest-dev)
+          libgmp-dev libmpfr-dev libsuitesparse-dev libgtest-dev python3 python3-numpy python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -13,6 +13,7 @@
 #include <CGAL/Penner_parameterization/input/Input_error.h>
 #include <CGAL/Penner_parameterization/input/mesh_statistics.h>
 #include <CGAL/Penner_parameterization/input/read_triangle_mesh.h>
+#include <CGAL/Penner_parameterization/validation/measure_distortion.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -319,6 +320,19 @@ void add_loops_to_json(Json& j, const PP::Metric_targets& targets)
   j["component_angles"] = quarter_turn_histogram(component_angles);
 }
 
+Json quality_to_json(const PP::Distortion_statistics& d, double min_uv_angle)
+{
+  Json j;
+  j["symmetric_dirichlet_mean"] = d.symmetric_dirichlet_mean;
+  j["symmetric_dirichlet_p99"] = d.symmetric_dirichlet_p99;
+  j["symmetric_dirichlet_max"] = d.symmetric_dirichlet_max;
+  j["conformal_above_2_share"] = d.conformal_above_2_share;
+  j["conformal_max"] = d.conformal_max;
+  j["min_uv_angle_degrees"] = min_uv_angle * 180 / CGAL_PI;
+  j["uv_scale"] = d.uv_scale;
+  return j;
+}
+
 Json solve_to_json(const PP::Metric_result& r)
 {
   Json j = Json::object();
@@ -570,6 +584,8 @@ int main(int argc, char** argv)
     if (result.status == Status::layout_failed) throw std::runtime_error("layout: " + result.message);
     const PP::Parameterization_validation& check = result.validation;
     report["layout"] = layout_to_json(result, check);
+    const PP::Distortion_statistics quality = PP::measure_distortion(refined, PP::halfedge_uv_map(refined));
+    report["quality"] = quality_to_json(quality, check.min_uv_angle);
     if (!options.quiet) {
       std::cout << "layout: " << check.faces << " faces, " << num_vertices(refined) << " vertices ("
                 << result.layout.crossings << " crossings, " << result.layout.removed_by_simplification + result.simplification.removed
@@ -577,6 +593,9 @@ int main(int argc, char** argv)
                 << check.degenerate << ", max seam error " << std::max(check.max_seam_angle_error, check.max_seam_length_error)
                 << ", max cone error " << std::max(check.max_cone_error, result.max_sector_error)
                 << (result.layout.used_high_precision ? ", MPFR (" + result.layout.high_precision_reason + ")" : std::string()) << "\n";
+      std::cout << "quality: symmetric Dirichlet mean " << quality.symmetric_dirichlet_mean << ", p99 "
+                << quality.symmetric_dirichlet_p99 << ", max " << quality.symmetric_dirichlet_max << " (4: isometric); "
+                << 100 * quality.conformal_above_2_share << "% of the area with conformal distortion above 2\n";
       if (result.has_features)
         std::cout << "features in uv: " << check.hard_feature_edges << " hard edges aligned to " << check.max_hard_alignment_error
                   << " rad; soft edges " << check.soft_met << " met, " << check.soft_misaligned << " misaligned; "

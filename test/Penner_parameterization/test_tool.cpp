@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -167,15 +168,21 @@ TEST(Tool, ReportsInputCounts)
 
 namespace {
 
-// Reads a top-level integer member of a section of the report, e.g. ("features", "hard").
-long json_integer(const std::string& json, const std::string& section, const std::string& key)
+// Reads a top-level number member of a section of the report, e.g. ("quality", "symmetric_dirichlet_p99");
+// -1 when it is missing.
+double json_number(const std::string& json, const std::string& section, const std::string& key)
 {
   const std::size_t start = json.find("\"" + section + "\": {");
   if (start == std::string::npos) return -1;
   const std::size_t end = json.find("\n  }", start); // the section's closing brace (2-space indent)
   const std::size_t at = json.find("\"" + key + "\": ", start);
   if (at == std::string::npos || at > end) return -1;
-  return std::stol(json.substr(at + key.size() + 4));
+  return std::stod(json.substr(at + key.size() + 4));
+}
+
+long json_integer(const std::string& json, const std::string& section, const std::string& key)
+{
+  return std::lround(json_number(json, section, key));
 }
 
 struct Obj_counts
@@ -222,6 +229,11 @@ TEST(Tool, WritesTheFeatureAlignedMapWithFeatureLinesAndConsistentReport)
   EXPECT_GE(long(obj.soft), soft);
   EXPECT_EQ(long(obj.faces), json_integer(json, "layout", "faces"));
   EXPECT_EQ(json_integer(json, "solve", "length_constraints"), 12);
+  // the cube unfolds isometrically: every face has the symmetric Dirichlet energy 4
+  EXPECT_NEAR(json_number(json, "quality", "symmetric_dirichlet_max"), 4., 1e-9) << json;
+  EXPECT_NEAR(json_number(json, "quality", "symmetric_dirichlet_p99"), 4., 1e-9);
+  EXPECT_EQ(json_number(json, "quality", "conformal_above_2_share"), 0.);
+  EXPECT_NEAR(json_number(json, "quality", "min_uv_angle_degrees"), json_number(json, "layout", "min_uv_angle") * 180 / CGAL_PI, 1e-9);
   std::ifstream list(misaligned);
   ASSERT_TRUE(list.good());
   std::string line;

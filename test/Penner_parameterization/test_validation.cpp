@@ -1,5 +1,6 @@
 // Validation stage: validate_parameterization() on hand-built uv maps with known errors.
 
+#include <CGAL/Penner_parameterization/validation/measure_distortion.h>
 #include <CGAL/Penner_parameterization/validation/validate_parameterization.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -477,4 +478,59 @@ TEST(Validation, EmptyMeshIsTriviallyValid)
   EXPECT_EQ(r.max_cone_error_vertex, PP::Parameterization_validation::no_element);
   EXPECT_EQ(r.min_uv_angle, std::numeric_limits<double>::infinity());
   EXPECT_TRUE(r.valid);
+}
+
+// measure_distortion(): an isometry, also scaled and rotated, has energy 4 everywhere; the stretch
+// u = s x, v = y has singular values (sqrt s, 1/sqrt s) after the area normalization by 1/sqrt s,
+// so energy s + 1/s + 1/s + s and conformal distortion s on all of the area.
+TEST(Validation, DistortionOfIsometricAndStretchedMaps)
+{
+  Grid grid(5);
+  const PP::Distortion_statistics identity = PP::measure_distortion(grid.mesh, grid.uv);
+  EXPECT_EQ(identity.faces, 32u);
+  EXPECT_NEAR(identity.symmetric_dirichlet_mean, 4., 1e-12);
+  EXPECT_NEAR(identity.symmetric_dirichlet_p99, 4., 1e-12);
+  EXPECT_NEAR(identity.symmetric_dirichlet_max, 4., 1e-12);
+  EXPECT_NEAR(identity.conformal_max, 1., 1e-12);
+  EXPECT_EQ(identity.conformal_above_2_share, 0.);
+  EXPECT_NEAR(identity.uv_scale, 1., 1e-15);
+
+  // a similarity: the uv scale is free, so the energy stays 4
+  grid.set_uv([](const Point_3& p, Face_index) { return Point_2(3 * (0.6 * p.x() - 0.8 * p.y()), 3 * (0.8 * p.x() + 0.6 * p.y())); });
+  const PP::Distortion_statistics similar = PP::measure_distortion(grid.mesh, grid.uv);
+  EXPECT_NEAR(similar.symmetric_dirichlet_max, 4., 1e-12);
+  EXPECT_NEAR(similar.uv_scale, 1. / 3, 1e-15);
+
+  // u = 3x, v = y: after the area normalization sigma = (sqrt 3, 1/sqrt 3)
+  grid.set_uv([](const Point_3& p, Face_index) { return Point_2(3 * p.x(), p.y()); });
+  const PP::Distortion_statistics stretched = PP::measure_distortion(grid.mesh, grid.uv);
+  const double expected = 3 + 1. / 3 + 1. / 3 + 3;
+  EXPECT_NEAR(stretched.symmetric_dirichlet_mean, expected, 1e-12);
+  EXPECT_NEAR(stretched.symmetric_dirichlet_p99, expected, 1e-12);
+  EXPECT_NEAR(stretched.conformal_max, 3., 1e-12);
+  EXPECT_NEAR(stretched.conformal_above_2_share, 1., 1e-15);
+}
+
+// The 99th percentile is area-weighted: one stretched face out of 32 (1/32 of the area, above 1%)
+// sets it, and an inverted face gives an infinite maximum.
+TEST(Validation, DistortionPercentileAndInvertedFace)
+{
+  Grid grid(5);
+  const Face_index stretched = grid.lower_face(1, 1);
+  grid.set_uv([stretched](const Point_3& p, Face_index f) {
+    return f == stretched ? Point_2(p.x(), 1 + 4 * (p.y() - 1)) : Point_2(p.x(), p.y());
+  });
+  const PP::Distortion_statistics one = PP::measure_distortion(grid.mesh, grid.uv);
+  EXPECT_GT(one.symmetric_dirichlet_p99, 4.5);
+  EXPECT_NEAR(one.symmetric_dirichlet_p99, one.symmetric_dirichlet_max, 1e-12);
+  EXPECT_LT(one.symmetric_dirichlet_mean, one.symmetric_dirichlet_p99);
+  EXPECT_NEAR(one.conformal_above_2_share, 1. / 32, 1e-12);
+
+  grid.set_uv([stretched](const Point_3& p, Face_index f) {
+    return f == stretched ? Point_2(p.x(), 2 - p.y()) : Point_2(p.x(), p.y());
+  });
+  const PP::Distortion_statistics inverted = PP::measure_distortion(grid.mesh, grid.uv);
+  EXPECT_TRUE(std::isinf(inverted.symmetric_dirichlet_max));
+  EXPECT_TRUE(std::isinf(inverted.symmetric_dirichlet_mean));
+  EXPECT_TRUE(std::isinf(inverted.conformal_max));
 }
