@@ -223,7 +223,7 @@ def write_layout_png(path, primitives, size):
     from matplotlib.collections import LineCollection, PolyCollection
     triangles, segments, cones, _ = primitives
     x0, y0, x1, y1 = bounds(triangles)
-    aspect = (y1 - y0) / max(x1 - x0, 1e-300)
+    aspect = (y1 - y0) / max(x1 - x0, 1e-300)  # of the picture, padding aside
     fig = plt.figure(figsize=(size / 100., max(2., size / 100. * aspect)), dpi=100)
     ax = fig.add_axes([0, 0, 1, 1])
     ax.add_collection(PolyCollection(triangles, facecolors="#eef2f7", edgecolors="#9aa5b1", linewidths=0.2))
@@ -235,8 +235,9 @@ def write_layout_png(path, primitives, size):
         colour = "#6a3d9a" if positive else "#17becf"
         ax.plot([p[0]], [p[1]], "o", color=colour, markersize=4)
         ax.annotate(quarter_turn_label(angle), p, xytext=(3, 3), textcoords="offset points", fontsize=7, color=colour)
-    ax.set_xlim(x0, x1)
-    ax.set_ylim(y0, y1)
+    pad = 0.02 * max(x1 - x0, y1 - y0)  # room for the cone markers on the border
+    ax.set_xlim(x0 - pad, x1 + pad)
+    ax.set_ylim(y0 - pad, y1 + pad)
     ax.set_aspect("equal")
     ax.axis("off")
     fig.savefig(path, dpi=100, facecolor="white")

@@ -195,7 +195,7 @@ TEST(Input, ReadsObjPlyAndStl)
 
 TEST(Input, CgalDataMeshes)
 {
-  // Genus and boundary counts of a few of CGAL's data meshes (see shared/design/cgal_test_meshes.md).
+  // Genus and boundary counts of a few of CGAL's data meshes (from the Euler characteristic of each).
   struct Expected { const char* name; std::size_t faces; long genus; std::size_t boundary_loops; };
   for (const Expected& e : {Expected{"meshes/fandisk.off", 12946, 0, 0}, Expected{"meshes/elephant.off", 5558, 3, 0},
                             Expected{"meshes/joint.off", 446, 2, 0}, Expected{"meshes/mushroom.off", 4608, 0, 1}}) {

@@ -155,7 +155,7 @@ TEST(IntrinsicDelaunay, PennerCoordinatesOfTheInputKeepItsAngleSums)
     expect_all_delaunay(t);
     expect_gauss_bonnet(t, 1e-8);
     if (std::string(name) == "helmet.off") {
-      // on a non-Delaunay input the Penner coordinates are not the log lengths (notes 2.1 pitfall),
+      // on a non-Delaunay input the Penner coordinates are not the log lengths (manual, section PennerInitialCoordinates),
       // and the angle sums on the input connectivity are not those of the metric
       double diff = 0.;
       for (std::size_t v = 0; v < before.size(); ++v) diff = std::max(diff, std::abs(before[v] - embedded[v]));

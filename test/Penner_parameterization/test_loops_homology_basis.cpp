@@ -108,7 +108,7 @@ TEST_P(Loops_homology_basis, WeightedShortestPathBasisIsABasis)
   EXPECT_EQ(z2_homology_rank(c, loops, all_loops(loops)), 2 * GetParam().genus);
 }
 
-// With the circumcentre dual lengths of the mesh metric (the reference's default weighting).
+// With the circumcentre dual lengths of the mesh metric (the weighting the package uses, manual section PennerDualLoops).
 TEST_P(Loops_homology_basis, CircumcentreWeightedBasisIsABasis)
 {
   const Triangle_soup soup = load_mesh(GetParam().file);

@@ -283,7 +283,7 @@ int numerical_rank(const Eigen::MatrixXd& m)
 
 // The Jacobian of the angle system in Penner coordinates, J = C * d alpha / d lambda0, has full row rank
 // with the loops of this package (V - 1 vertex rows, 2g sheet loops, N_b - 1 feature-component loops),
-// which Newton's (J J^T) solve needs (notes 12, item 6); adding the mirrored sheet loops (the "4g
+// which Newton's (J J^T) solve needs (manual, section PennerDualLoops); adding the mirrored sheet loops (the "4g
 // instead of 2g" mistake) or boundary-following loops makes it rank deficient.
 TEST(Loops_penner_triangulation, ConstraintJacobianHasFullRowRank)
 {

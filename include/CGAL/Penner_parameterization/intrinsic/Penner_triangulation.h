@@ -30,7 +30,7 @@ namespace CGAL {
 namespace Penner_parameterization {
 
 /// \ingroup PkgPennerParameterizationIntrinsic
-/// Types of the halfedges of a symmetric double cover (algorithm notes 1.2), as returned by
+/// Types of the halfedges of a symmetric double cover (manual, section PennerHalfedgeTypes), as returned by
 /// `Penner_triangulation::halfedge_type()`. A closed input uses `closed_halfedge` everywhere.
 enum Halfedge_type : char {
   closed_halfedge = 0,     ///< closed mesh, no reflection
@@ -97,7 +97,7 @@ struct Delaunay_result
   bool reached_flip_limit = false;       ///< the cap stopped the algorithm
   std::size_t flips = 0;                 ///< atomic flips (ccw or cw)
   std::size_t symmetric_flips = 0;       ///< flips of the work loop, each with its mirror and follow-ups
-  std::size_t refused_flips = 0;         ///< symmetric configurations that need no flip (notes 2.3)
+  std::size_t refused_flips = 0;         ///< symmetric configurations that need no flip (manual, PennerSymmetricFlips)
   std::size_t unexpected_configurations = 0; ///< non-Delaunay edges the symmetric table cannot flip
   std::size_t delaunay_tests = 0;        ///< evaluations of eq. (7)
 };
@@ -111,7 +111,7 @@ struct Delaunay_result
 ///   edges (reduced coordinates), so that lambda(R e) == lambda(e) holds by construction.
 ///
 /// The coordinates of the input are its true Penner coordinates: the embedded metric is made Delaunay
-/// with Euclidean flips, which are then undone with Ptolemy flips (algorithm notes 2.1).
+/// with Euclidean flips, which are then undone with Ptolemy flips (manual, section PennerInitialCoordinates).
 ///
 /// `reset(lambda0)` returns to the initial connectivity with reduced coordinates `lambda0`;
 /// `make_delaunay()` runs Weeks' flip algorithm to Del(M, lambda0) with Ptolemy flips, optionally with
@@ -222,7 +222,7 @@ public:
     return 0;
   }
 
-  /// checks the reflection structure (algorithm notes 2.3): R∘R = id, R∘opp = opp∘R, types 1 <-> 2
+  /// checks the reflection structure (manual, section PennerHalfedgeTypes): R∘R = id, R∘opp = opp∘R, types 1 <-> 2
   /// under R, types 3 and 4 fixed by R; returns an empty string when valid, else the first problem.
   std::string check_reflection_structure() const
   {
@@ -256,7 +256,7 @@ public:
   bool flip_cw(Index h) { return atomic_flip(h, true, -1, Flip_kind::ptolemy, true); }
 
   /// symmetric Ptolemy flip of edge `e` of a double cover: `e`, its mirror and the follow-up flips of
-  /// the symmetric case table (algorithm notes 2.3); a plain ccw flip on a closed mesh. Returns false
+  /// the symmetric case table (manual, section PennerSymmetricFlips); a plain ccw flip on a closed mesh. Returns false
   /// when no flip was done (refused or unexpected configuration, self-adjacent edge).
   bool flip_symmetric(Index e)
   {
@@ -276,13 +276,13 @@ public:
 
   /// called before every atomic flip (Delaunay, replay, undo) with the flipped halfedge and the
   /// direction, on the unflipped connectivity: the hook for data that must follow the flips, such as
-  /// dual loops, which are updated before the mesh flip with stable halfedge ids (notes 4).
+  /// dual loops, which are updated before the mesh flip with stable halfedge ids (manual, section PennerDualLoops).
   using Flip_observer = std::function<void(Index halfedge, bool clockwise)>;
   void set_flip_observer(Flip_observer observer) { m_observer = std::move(observer); }
 
   /// undoes the recorded flips in reverse order with Ptolemy flips, restoring types and reflection;
   /// the sequence is emptied. (With Euclidean flips recorded, this yields the Penner coordinates of
-  /// the Euclidean metric, notes 2.1.)
+  /// the Euclidean metric: manual, section PennerInitialCoordinates.)
   void undo_flips()
   {
     for (std::size_t i = m_sequence.flips.size(); i-- > 0;) {
@@ -316,7 +316,7 @@ public:
   // --- Delaunay ----------------------------------------------------------------------------------
 
   /// whether edge `e` is Delaunay in the sense used by the flip algorithm: it passes eq. (7), or it
-  /// fails it but its flipped edge would fail too (tie-break of notes 2.2, which stops endless flips
+  /// fails it but its flipped edge would fail too (the tie-break of the manual's section PennerDelaunayTest, which stops endless flips
   /// of cocircular quads). Virtual diagonals always count as Delaunay.
   bool is_delaunay(Index e) const { return !is_non_delaunay(e, Flip_kind::ptolemy); }
 
@@ -355,7 +355,7 @@ public:
   // --- angles ------------------------------------------------------------------------------------
 
   /// corner angles and cotangents per halfedge (the corner opposite `h`, at `target(next(h))`),
-  /// stable for near-degenerate triangles (notes 3); a broken triangle gets pi and 0.
+  /// stable for near-degenerate triangles (manual, section PennerCornerAngles); a broken triangle gets pi and 0.
   /// Returns the number of broken triangles.
   std::size_t corner_angles(std::vector<double>& angle, std::vector<double>* cotangent = nullptr) const
   {
@@ -387,7 +387,7 @@ public:
     return sums;
   }
 
-  /// d alpha / d lambda~ with respect to the current edge coordinates (notes 3):
+  /// d alpha / d lambda~ with respect to the current edge coordinates (manual, section PennerCornerAngles):
   /// for alpha_i opposite edge jk, d alpha_i/d lambda_jk = (cot alpha_j + cot alpha_k)/2,
   /// d alpha_i/d lambda_ij = -cot alpha_j / 2 and d alpha_i/d lambda_ki = -cot alpha_k / 2.
   /// Broken triangles have locally constant angles (pi, 0, 0), hence zero rows.
@@ -522,7 +522,7 @@ private:
     const std::string r = check_reflection_structure();
     if (!r.empty()) throw std::logic_error("Penner_triangulation: invalid double cover: " + r);
 
-    // True Penner coordinates of the embedded metric (notes 2.1): Euclidean flips to the intrinsic
+    // True Penner coordinates of the embedded metric (manual, section PennerInitialCoordinates): Euclidean flips to the intrinsic
     // Delaunay triangulation, then the same flips undone with Ptolemy flips. Raw log lengths of a
     // non-Delaunay mesh would be the coordinates of a different metric.
     m_track_jacobian = false;
@@ -580,7 +580,7 @@ private:
       if (copy_from_edge >= 0) {
         m_jacobian.copy_row(e, copy_from_edge);
       } else {
-        // derivative of eq. (8) in log coordinates (notes 2.4); a cw flip has the same diagonal
+        // derivative of eq. (8) in log coordinates (manual, section PennerFlipJacobian); a cw flip has the same diagonal
         const double w = internal::ptolemy_pair_weight(la, lb, lc, ld);
         const Index source[5] = {e, q.ea, q.ec, q.eb, q.ed};
         const double weight[5] = {-1., w, w, 1. - w, 1. - w};
@@ -614,7 +614,7 @@ private:
                                          m_lambda[q.ed]);
   }
 
-  // Eq. (7) with the tie-break of notes 2.2: non-Delaunay only if e fails and its flip passes.
+  // Eq. (7) with the tie-break of the manual's section PennerDelaunayTest: non-Delaunay only if e fails and its flip passes.
   bool is_non_delaunay(Index e, Flip_kind kind) const
   {
     if (m_type[2 * e] == virtual_diagonal) return false;
@@ -633,7 +633,7 @@ private:
     return ((((t0 * 10 + t1) * 10 + t2) * 10 + t3) * 10 + t4) * 10 + t5;
   }
 
-  // Symmetric flip state machine (notes 2.3, CID OverlayProblem::EdgeFlip): from the types of
+  // Symmetric flip state machine (manual, section PennerSymmetricFlips): from the types of
   // (hki, hjk, hij, hji, him, hmj), read in the direction that puts the smaller end type first, decide
   // the new types and reflection of the flipped edge and the follow-up flips (slots 1, 2, 5, 6 =
   // hki, hjk, him, hmj, mirrored to 7 - slot when read reversed). `tag` 1 is the mirror flip of a

@@ -57,7 +57,7 @@ struct Metric_evaluation
 /// - with features, one length row per feature edge: B = 2 ln l(path of one side) - 2 ln l(path of the
 ///   other side), whose target is 0 (eq. 16); the paths are traced afresh after every Delaunay.
 ///
-/// F is "value minus target" (notes 3 allow either convention, this one keeps J = C dalpha/dlambda0
+/// F is "value minus target" (eq. 9; the other sign would do as well, this one keeps J = C dalpha/dlambda0
 /// with the angle derivatives of `Penner_triangulation` as they are).
 ///
 /// The loops follow the Delaunay flips of every evaluation through the triangulation's flip observer;
@@ -559,7 +559,7 @@ private:
     for (const std::vector<Index>& loop : m_loop_entries) m_loops.add_loop(m_t->connectivity(), loop);
   }
 
-  // R/r = 2abc / ((-a+b+c)(a-b+c)(a+b-c)) (notes 8.2), 1e10 for a degenerate face
+  // R/r = 2abc / ((-a+b+c)(a-b+c)(a+b-c)) (manual, section PennerNewtonDetails), 1e10 for a degenerate face
   double max_circumradius_ratio() const
   {
     const Penner_triangulation& t = *m_t;

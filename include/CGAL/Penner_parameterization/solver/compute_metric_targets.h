@@ -70,7 +70,7 @@ source_halfedge(const Penner_triangulation& t, const CGAL::Surface_mesh<Point>& 
 }
 
 // the embedded edge lengths and corner angles of the source mesh on the initial connectivity, for the
-// circumcentre dual lengths that make the homology basis short (notes 4)
+// circumcentre dual lengths that make the homology basis short (manual, section PennerDualLoops)
 template <class Point>
 std::vector<double> source_dual_edge_lengths(const Penner_triangulation& t, const CGAL::Surface_mesh<Point>& mesh)
 {
@@ -221,7 +221,7 @@ Metric_targets metric_targets_on_triangulation(Penner_triangulation& t, const CG
 /// - loops: a homology basis (2g loops per closed component), or on a double cover the 2g sheet loops
 ///   of each component and the loops joining its boundary loops (paper eq. 12), built on the initial
 ///   connectivity with the circumcentre dual lengths of the input;
-/// - loop targets kappa = holonomy of the input metric - rotation of `field` along the loop (notes 4),
+/// - loop targets kappa = holonomy of the input metric - rotation of `field` along the loop (section 6),
 ///   rounded to their multiple of pi/2 (the rounding error is reported); without a field (prescribed
 ///   cones), the multiple of pi/2 nearest to the input holonomy;
 /// - the loops of every cone-free torus of `corrections` are dropped (paper appendix C).
@@ -252,7 +252,7 @@ Metric_targets compute_metric_targets(Penner_triangulation& t, const CGAL::Surfa
 ///   sector angle; interior vertices keep their cone angles;
 /// - loops: the 2g homology loops of every component of the cut mesh (on its sheet), then the
 ///   N_b - 1 loops joining its N_b boundary loops, which cross the symmetry line at a hard feature edge
-///   or a mesh boundary edge (soft feature edges are avoided, notes 4);
+///   or a mesh boundary edge (soft feature edges are avoided: manual, section PennerDualLoops);
 /// - a homology loop's target kappa is the input holonomy minus the field rotation along it, rounded
 ///   to its multiple of pi/2; a component loop runs along a path of the cut mesh and back along its
 ///   mirror, so its value is twice the component angle kappa^fc of eq. (5), which is rounded to its

@@ -26,7 +26,7 @@ namespace CGAL {
 namespace Penner_parameterization {
 
 /// \ingroup PkgPennerParameterizationSolver
-/// Options of `solve_seamless_metric()`; the defaults are those of the reference solver (notes 8, 11).
+/// Options of `solve_seamless_metric()`; the defaults and the line search are described in the manual, section PennerNewtonDetails.
 struct Newton_options
 {
   /// stop when max |F| is at most this (radians)
@@ -36,9 +36,9 @@ struct Newton_options
   /// cap on the running time in seconds (checked before each iteration)
   double max_seconds = 1e9;
   /// a step is first shortened until step_size * (max d - min d) <= this, so that one step cannot
-  /// change log lengths by more than this range (notes 8.1, `do_reduction`)
+  /// change log lengths by more than this range (manual, section PennerNewtonDetails)
   double max_step_range = 2.5;
-  /// below this step size the line search keeps only the descent-direction test (notes 8.1)
+  /// below this step size the line search keeps only the descent-direction test (manual, section PennerNewtonDetails)
   double norm_test_threshold = 1e-8;
   /// the line search gives up below this step size
   double min_step_size = 1e-16;
@@ -51,7 +51,7 @@ struct Newton_options
   /// cap on preprocessing steps
   std::size_t max_interpolation_steps = 200;
   /// when positive, stop (`Status::degenerate_metric`) once a Delaunay face of an accepted step has
-  /// circumradius / inradius above this: the stop of the reference's projected Newton (notes 8.2),
+  /// circumradius / inradius above this: the stop of appendix C,
   /// which correlates with infeasible targets but also ends some hard feasible runs, hence off by
   /// default
   double stop_circumradius_ratio = 0.;
@@ -189,7 +189,7 @@ inline void check_newton_options(const Newton_options& options, const char* call
   if (std::isnan(options.max_seconds)) fail("max_seconds must be a number");
 }
 
-/// the preprocessing of Capouellez and Zorin (2024, `regularize_metric`): while the Delaunay mesh of
+/// the preprocessing of Capouellez and Zorin (2024): while the Delaunay mesh of
 /// lambda has a face with R/r above the threshold, pull lambda toward 0 (the regular metric, all
 /// triangles equilateral in every Delaunay triangulation) by a factor, then add back the lost mean. The
 /// constant shift is a global scale, so it changes no angle and keeps the size of the input.
@@ -393,7 +393,7 @@ inline Metric_result newton_solve(Metric_constraint_system& system, const Newton
     if (!solved) return finish(Status::linear_solver_failed);
     Jd = J * d;
 
-    // backtracking on ||F|| (notes 8.1): accept when the squared norm does not grow and the new residual
+    // backtracking on ||F|| (manual, section PennerNewtonDetails): accept when the squared norm does not grow and the new residual
     // still points against the linearized change; once the step is tiny only the second test remains
     const auto line_search_start = Clock::now();
     double beta = 1.;

@@ -32,7 +32,7 @@ inline double ptolemy_flip_lambda(double le, double la, double lb, double lc, do
   return 2. * log_sum_exp(0.5 * (la + lc), 0.5 * (lb + ld)) - le;
 }
 
-/// Weight of the pair (a, c) in the derivative of the Ptolemy flip (algorithm notes 2.4):
+/// Weight of the pair (a, c) in the derivative of the Ptolemy flip (manual, section PennerFlipJacobian):
 /// d lambda_e' = -d lambda_e + w (d lambda_a + d lambda_c) + (1 - w)(d lambda_b + d lambda_d),
 /// w = l_a l_c / (l_a l_c + l_b l_d), written as a logistic function of the log ratio so that it
 /// neither overflows nor loses the smaller weight.
@@ -49,7 +49,7 @@ inline double ptolemy_pair_weight(double la, double lb, double lc, double ld)
 
 /// Half of eq. (7) for one triangle: 2 cos(angle opposite e) = l_a/l_b + l_b/l_a - l_e^2/(l_a l_b),
 /// the form of the Delaunay test that is defined for any positive numbers, triangle inequality or not
-/// (algorithm notes 2.2). Ratios are formed in log space, so no length is ever exponentiated alone.
+/// (manual, section PennerDelaunayTest). Ratios are formed in log space, so no length is ever exponentiated alone.
 inline double two_cos_opposite(double le, double la, double lb)
 {
   const double half_diff = 0.5 * (la - lb);
@@ -81,7 +81,7 @@ inline bool triangle_slacks(const T l[3], T slack[3], T& perimeter)
   return slack[order[0]] > 0. && slack[order[1]] > 0. && slack[order[2]] > 0.;
 }
 
-/// Corner angles and cotangents of a triangle from its log coordinates (algorithm notes 3).
+/// Corner angles and cotangents of a triangle from its log coordinates (manual, section PennerCornerAngles).
 /// `lambda[i]` is the coordinate of the side opposite corner i. The angle uses the half-angle formula
 /// alpha_i = 2 atan2(s_j s_k, sqrt(P s_i s_j s_k)) with s the doubled Kahan slacks and P the perimeter,
 /// accurate for needle and cap triangles alike. A broken triangle (triangle inequality violated or
@@ -126,7 +126,7 @@ inline bool triangle_angles(const T lambda[3], T angle[3], T cotangent[3], T cot
 }
 
 /// Euclidean flip of edge e = (i, j) in a quad, for the construction of the initial Penner
-/// coordinates (algorithm notes 2.1). The triangles are (e, a, b), with a = (j, k) and b = (k, i), and
+/// coordinates (manual, section PennerInitialCoordinates). The triangles are (e, a, b), with a = (j, k) and b = (k, i), and
 /// (e, c, d), with c = (i, m) and d = (m, j). The new diagonal (k, m) is the third side of the triangle
 /// with sides b, c and the angle theta at i, the sum of the angles at i of both triangles:
 /// l'^2 = (l_b - l_c)^2 + 4 l_b l_c sin^2(theta / 2), a cancellation-free law of cosines.

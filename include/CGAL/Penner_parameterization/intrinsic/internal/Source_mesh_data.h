@@ -93,8 +93,8 @@ Source_mesh_data closed_mesh_data(const CGAL::Surface_mesh<Point>& tm)
   return d;
 }
 
-/// arrays of the symmetric double cover M^d of a mesh with boundary (paper Section 6, algorithm notes
-/// 1.2). Sheet one is the mesh itself, sheet two a mirrored copy with reversed faces, glued along the
+/// arrays of the symmetric double cover M^d of a mesh with boundary (paper Section 6; manual,
+/// section PennerHalfedgeTypes). Sheet one is the mesh itself, sheet two a mirrored copy with reversed faces, glued along the
 /// boundary, which becomes the symmetry line Sigma.
 /// - edges: first the sheet-one interior edges and the Sigma edges in source edge order, then the
 ///   sheet-two copies of the interior edges; a Sigma edge has its sheet-one halfedge 2E and its mirror

@@ -15,7 +15,7 @@ namespace CGAL {
 namespace Penner_parameterization {
 namespace internal {
 
-/// Row-sparse matrix built for the flip Jacobian D = d lambda~ / d lambda0 (algorithm notes 2.4):
+/// Row-sparse matrix built for the flip Jacobian D = d lambda~ / d lambda0 (manual, section PennerFlipJacobian):
 /// a flip replaces one row by a linear combination of five rows. Rows are immutable segments of one
 /// append-only arena; replacing a row appends its new segment, so a flip allocates nothing except
 /// the amortized growth of the arena, and copying a row (mirror flips on the double cover) only

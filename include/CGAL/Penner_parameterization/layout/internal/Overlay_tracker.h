@@ -20,8 +20,8 @@ namespace Penner_parameterization {
 namespace internal {
 
 /// Follows the edges of the initial connectivity (the *input curves*) through the Ptolemy flips that
-/// take a decorated hyperbolic surface to its Delaunay triangulation (algorithm notes 9.1; Capouellez
-/// and Zorin 2023). Every input curve stays a geodesic; it is stored as the ordered list of its
+/// take a decorated hyperbolic surface to its Delaunay triangulation (manual, section PennerOverlayDetails;
+/// Capouellez and Zorin 2023). Every input curve stays a geodesic; it is stored as the ordered list of its
 /// crossings with the current edges.
 ///
 /// Geometry. An ideal vertex carries a decorated light-like vector p in R^{2,1} with

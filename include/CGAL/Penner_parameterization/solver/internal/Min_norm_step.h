@@ -18,7 +18,7 @@ namespace CGAL {
 namespace Penner_parameterization {
 namespace internal {
 
-/// The minimum-norm Newton step d = -J^T (J J^T)^{-1} F (notes 8.1, B = identity): the smallest change
+/// The minimum-norm Newton step d = -J^T (J J^T)^{-1} F (manual, section PennerNewtonDetails): the smallest change
 /// of the reduced coordinates that solves the linearized constraints. J J^T is symmetric positive
 /// definite exactly when the rows of J are independent, which the constraint system guarantees
 /// structurally, so a Cholesky factorization applies. Where a row becomes dependent at particular
