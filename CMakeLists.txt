@@ -23,44 +23,32 @@ if(NOT CGAL_DATA_DIR)
   set(CGAL_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 endif()
 
-find_package(CGAL 5.5 REQUIRED)
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(Boost 1.74 REQUIRED COMPONENTS graph)
-include(CGAL_Eigen3_support)
+include(GNUInstallDirs)
+include(${PROJECT_SOURCE_DIR}/cmake/CGAL_Penner_parameterizationDependencies.cmake)
 
 add_library(Penner_parameterization INTERFACE)
 add_library(CGAL::Penner_parameterization ALIAS Penner_parameterization)
 target_include_directories(Penner_parameterization INTERFACE
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(Penner_parameterization INTERFACE
-  CGAL::CGAL CGAL::Eigen3_support CGAL::Data Boost::graph)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(Penner_parameterization INTERFACE cxx_std_17)
+penner_parameterization_link_dependencies(Penner_parameterization)
+# CGAL::data_file_path() of the package's own programs resolves in the source tree's data/
+target_link_libraries(Penner_parameterization INTERFACE CGAL::Data)
 
-if(CGAL_PENNER_WITH_MPFR)
-  find_path(CGAL_PENNER_MPFR_INCLUDE_DIR mpfr.h)
-  find_library(CGAL_PENNER_MPFR_LIBRARY mpfr)
-  find_library(CGAL_PENNER_GMP_LIBRARY gmp)
-  if(CGAL_PENNER_MPFR_INCLUDE_DIR AND CGAL_PENNER_MPFR_LIBRARY AND CGAL_PENNER_GMP_LIBRARY)
-    target_link_libraries(Penner_parameterization INTERFACE
-      ${CGAL_PENNER_MPFR_LIBRARY} ${CGAL_PENNER_GMP_LIBRARY})
-    target_compile_definitions(Penner_parameterization INTERFACE CGAL_PENNER_HAS_MPFR)
-    message(STATUS "Penner_parameterization: MPFR high-precision layout enabled")
-  else()
-    message(WARNING "MPFR not found: the high-precision layout fallback is unavailable")
-  endif()
-endif()
-
-if(CGAL_PENNER_WITH_CHOLMOD)
-  find_path(CGAL_PENNER_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
-  find_library(CGAL_PENNER_CHOLMOD_LIBRARY cholmod)
-  if(CGAL_PENNER_CHOLMOD_INCLUDE_DIR AND CGAL_PENNER_CHOLMOD_LIBRARY)
-    target_include_directories(Penner_parameterization SYSTEM INTERFACE ${CGAL_PENNER_CHOLMOD_INCLUDE_DIR})
-    target_link_libraries(Penner_parameterization INTERFACE ${CGAL_PENNER_CHOLMOD_LIBRARY})
-    target_compile_definitions(Penner_parameterization INTERFACE CGAL_PENNER_HAS_CHOLMOD)
-    message(STATUS "Penner_parameterization: CHOLMOD enabled")
-  else()
-    message(WARNING "CHOLMOD not found: Eigen's SimplicialLDLT is used instead")
-  endif()
-endif()
+# cmake --install: the headers, the tool (src/) and a package configuration for
+# find_package(CGAL_Penner_parameterization), which defines CGAL::Penner_parameterization
+include(CMakePackageConfigHelpers)
+set(penner_config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Penner_parameterization)
+install(DIRECTORY include/CGAL/Penner_parameterization DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/CGAL)
+configure_package_config_file(cmake/CGAL_Penner_parameterizationConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/CGAL_Penner_parameterizationConfig.cmake
+  INSTALL_DESTINATION ${penner_config_dir} PATH_VARS CMAKE_INSTALL_INCLUDEDIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/CGAL_Penner_parameterizationConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/CGAL_Penner_parameterizationConfig.cmake
+  ${PROJECT_BINARY_DIR}/CGAL_Penner_parameterizationConfigVersion.cmake
+  cmake/CGAL_Penner_parameterizationDependencies.cmake
+  DESTINATION ${penner_config_dir})
 
 # Warnings and sanitizers go on our own targets only.
 add_library(Penner_parameterization_warnings INTERFACE)

@@ -4,7 +4,8 @@
 # map that ignores the features), then draws the uv layout and a checkerboard rendering of the first.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/scripts/setup.sh" "$root/build"
+# only the tool is built: the tests and examples are scripts/test.sh's
+"$root/scripts/setup.sh" "$root/build" --target penner_parameterize
 mkdir -p "$root/out"
 "$root/build/src/penner_parameterize" "$root/data/meshes/fandisk.off" \
   -o "$root/out/fandisk.obj" --misaligned "$root/out/fandisk_misaligned.txt" --report "$root/out/fandisk.json" "$@"

@@ -3,7 +3,7 @@
 //
 // penner_parameterize: command-line front end of the Penner_parameterization package.
 
-#include "json.h"
+#include "report_json.h"
 
 #include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
 #include <CGAL/Penner_parameterization/IO/write_file_atomically.h>
@@ -18,6 +18,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/config.h>
+
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -38,9 +40,7 @@ namespace {
 
 enum Exit_status { exit_ok = 0, exit_usage = 1, exit_bad_input = 2, exit_failure = 3, exit_above_tolerance = 4 };
 
-const char* const usage_text =
-  "Usage: penner_parameterize [INPUT] [options]\n"
-  "\n"
+const char* const description =
   "Computes a feature-aligned seamless parameterization in Penner coordinates.\n"
   "It reads and validates the mesh, detects and cleans the feature edges, refines the mesh so every\n"
   "face touches at most one feature or boundary edge, chooses the hard feature edges, computes a\n"
@@ -50,36 +50,12 @@ const char* const usage_text =
   "Penner coordinates, overlays it with the input mesh, lays it out in the plane and checks the map\n"
   "with exact predicates. With features it solves for the feature-aligned metric on that double\n"
   "cover (paper Algorithm 1 with its fallbacks), lays out one chart per region between features,\n"
-  "rotates each so its hard features are axis-aligned and stitches the charts across the features.\n"
-  "\n"
-  "  INPUT                  mesh file (.off, .obj, .ply, .stl); default: CGAL's meshes/fandisk.off\n"
-  "  -o, --output FILE.obj  write the parameterized mesh (v, vt, f v/vt, then the aligned feature\n"
-  "                         edges as 'l' lines: hard ones, then the met soft ones)\n"
-  "  --face-map FILE        write the input face of every output face, one a line\n"
-  "  --misaligned FILE      list the soft feature edges the map could not align, with their errors\n"
-  "  --precision MODE       auto (default): double, MPFR if the double layout fails its checks;\n"
-  "                         double: never MPFR; high: MPFR layout directly\n"
-  "  --no-simplify          keep every vertex the overlay inserted on the input edges\n"
-  "  --repair               mend the input first: merge duplicate points, drop duplicate and\n"
-  "                         zero-area faces, split non-manifold edges and vertices, orient it\n"
-  "                         (CGAL's polygon-soup repair); every change is a notice and in the report\n"
-  "  --min-component-faces N  with --repair, drop components with fewer than N faces\n"
-  "  --time-limit S         stop after S seconds (checked at every stage and solver step; a stage\n"
-  "                         in progress, such as a layout, finishes first): exit 3, nothing written\n"
-  "  --features MODE        auto (default): sharp edges, cleaned up; none: no features;\n"
-  "                         FILE: one edge a line as two 0-based vertex indices\n"
-  "  --feature-angle DEG    dihedral angle defect above which an edge is sharp (default 60)\n"
-  "  --cones FILE           target angle per input vertex (radians, one a line) instead of a field;\n"
-  "                         needs --features none\n"
-  "  --write-field FILE     write the cross field, to repeat a run with --read-field\n"
-  "  --read-field FILE      read the cross field instead of computing it (same mesh and features)\n"
-  "  --report FILE.json     write a JSON report (counts, timings, status)\n"
-  "  -q, --quiet            print errors only\n"
-  "  -h, --help             show this help\n"
-  "\n"
+  "rotates each so its hard features are axis-aligned and stitches the charts across the features.\n";
+
+const char* const exit_status_text =
   "Exit status: 0 success, 1 usage error, 2 invalid input, 3 other failure (nothing written),\n"
   "4 map written, above tolerance: every uv triangle is positive (exact predicates) but a seam,\n"
-  "cone or hard-feature error exceeds 1e-10; the report and the message give the errors.\n";
+  "cone or hard-feature error exceeds 1e-10; the report and the message give the errors.";
 
 struct Options
 {
@@ -98,6 +74,7 @@ struct Options
   bool quiet = false;
   double time_limit = 0.; // seconds, 0: none
   PP::Input_repair_options repair;
+  bool output_by_default = false; // no -o: <input stem>_uv.obj in the current folder
 };
 
 struct Usage_error : std::runtime_error
@@ -105,73 +82,102 @@ struct Usage_error : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
+// The command line, with CLI11: every option once, its help text and its check together. A value
+// check returns the message of a usage error (exit status 1), or an empty string.
 Options parse_arguments(int argc, char** argv, bool& help)
 {
   Options options;
   help = false;
-  auto value_of = [&](int& i) -> std::string {
-    if (i + 1 >= argc) throw Usage_error(std::string("option ") + argv[i] + " needs a value");
-    return argv[++i];
+  CLI::App app(description, "penner_parameterize");
+  app.footer(exit_status_text);
+  app.set_help_flag("-h,--help", "show this help");
+  // CLI11 2.1 does not wrap the help column (it indents the lines of a text that has several): the
+  // texts are wrapped here
+  app.get_formatter()->column_width(28);
+  auto wrap = [](const std::string& text) {
+    std::string out, line, word;
+    std::istringstream words(text);
+    while (words >> word) {
+      if (!line.empty() && line.size() + 1 + word.size() > 70) {
+        out += line + "\n";
+        line.clear();
+      }
+      line += (line.empty() ? "" : " ") + word;
+    }
+    return out + line;
   };
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "-h" || arg == "--help") {
-      help = true;
-    } else if (arg == "-o" || arg == "--output") {
-      options.output = value_of(i);
-    } else if (arg == "--features") {
-      options.features = value_of(i);
-    } else if (arg == "--feature-angle") {
-      const std::string value = value_of(i);
+  auto number_check = [](const char* expected, bool (*ok)(double)) {
+    return [expected, ok](const std::string& value) -> std::string {
       char* end = nullptr;
-      options.feature_angle = std::strtod(value.c_str(), &end);
-      if (end == value.c_str() || *end != '\0' || !(options.feature_angle >= 0.) || !(options.feature_angle <= 180.))
-        throw Usage_error("--feature-angle expects a number of degrees in [0, 180], got '" + value + "'");
-    } else if (arg == "--cones") {
-      options.cones = value_of(i);
-    } else if (arg == "--write-field") {
-      options.write_field = value_of(i);
-    } else if (arg == "--read-field") {
-      options.read_field = value_of(i);
-    } else if (arg == "--face-map") {
-      options.face_map = value_of(i);
-    } else if (arg == "--misaligned") {
-      options.misaligned = value_of(i);
-    } else if (arg == "--no-simplify") {
-      options.simplify = false;
-    } else if (arg == "--time-limit") {
-      const std::string value = value_of(i);
-      char* end = nullptr;
-      options.time_limit = std::strtod(value.c_str(), &end);
-      if (end == value.c_str() || *end != '\0' || !(options.time_limit > 0.) || !std::isfinite(options.time_limit))
-        throw Usage_error("--time-limit expects a positive number of seconds, got '" + value + "'");
-    } else if (arg == "--repair") {
-      options.repair.repair = true;
-    } else if (arg == "--min-component-faces") {
-      const std::string value = value_of(i);
+      const double x = std::strtod(value.c_str(), &end);
+      if (end == value.c_str() || *end != '\0' || !ok(x)) return std::string("expects ") + expected + ", got '" + value + "'";
+      return std::string();
+    };
+  };
+  std::string precision = "auto";
+  bool no_simplify = false;
+  app.add_option("INPUT", options.input, wrap("mesh file (.off, .obj, .ply, .stl); default: CGAL's meshes/fandisk.off"))
+    ->type_name("");
+  app.add_option("-o,--output", options.output,
+                 wrap("write the parameterized mesh (v, vt, f v/vt, then the aligned feature edges as 'l' lines: hard ones, "
+                 "then the met soft ones); default: <input stem>_uv.obj in the current folder"))
+    ->type_name("FILE.obj");
+  app.add_option("--face-map", options.face_map, wrap("write the input face of every output face, one a line"))->type_name("FILE");
+  app.add_option("--misaligned", options.misaligned, wrap("list the soft feature edges the map could not align, with their errors"))
+    ->type_name("FILE");
+  app.add_option("--precision", precision,
+                 wrap("auto (default): double, MPFR if the double layout fails its checks; double: never MPFR; high: MPFR layout directly"))
+    ->type_name("MODE")
+    ->check([](const std::string& value) -> std::string {
+      return value == "auto" || value == "double" || value == "high" ? std::string()
+                                                                     : "expects auto, double or high, got '" + value + "'";
+    });
+  app.add_flag("--no-simplify", no_simplify, wrap("keep every vertex the overlay inserted on the input edges"));
+  app.add_flag("--repair", options.repair.repair,
+               wrap("mend the input first: merge duplicate points, drop duplicate and zero-area faces, split non-manifold edges "
+               "and vertices, orient it (CGAL's polygon-soup repair); every change is a notice and in the report"));
+  app.add_option("--min-component-faces", options.repair.min_component_faces,
+                 wrap("with --repair, drop components with fewer than N faces"))
+    ->type_name("N")
+    ->check([](const std::string& value) -> std::string {
       char* end = nullptr;
       const long n = std::strtol(value.c_str(), &end, 10);
-      if (end == value.c_str() || *end != '\0' || n < 0)
-        throw Usage_error("--min-component-faces expects a count of faces, got '" + value + "'");
-      options.repair.min_component_faces = static_cast<std::size_t>(n);
-    } else if (arg == "--precision") {
-      const std::string value = value_of(i);
-      if (value == "auto") options.precision = PP::Layout_options::Precision::automatic;
-      else if (value == "double") options.precision = PP::Layout_options::Precision::double_only;
-      else if (value == "high") options.precision = PP::Layout_options::Precision::high;
-      else throw Usage_error("--precision expects auto, double or high, got '" + value + "'");
-    } else if (arg == "--report") {
-      options.report = value_of(i);
-    } else if (arg == "-q" || arg == "--quiet") {
-      options.quiet = true;
-    } else if (!arg.empty() && arg[0] == '-') {
-      throw Usage_error("unknown option '" + arg + "'");
-    } else if (options.input.empty()) {
-      options.input = arg;
-    } else {
-      throw Usage_error("more than one input file ('" + options.input + "', '" + arg + "')");
-    }
+      return end == value.c_str() || *end != '\0' || n < 0
+               ? "expects a count of faces, got '" + value + "'"
+               : std::string();
+    });
+  app.add_option("--time-limit", options.time_limit,
+                 wrap("stop after S seconds (checked at every stage and solver step; a stage in progress, such as a layout, "
+                 "finishes first): exit 3, nothing written"))
+    ->type_name("S")
+    ->check(number_check("a positive number of seconds", [](double x) { return x > 0. && std::isfinite(x); }));
+  app.add_option("--features", options.features,
+                 wrap("auto (default): sharp edges, cleaned up; none: no features; FILE: one edge a line as two 0-based vertex indices"))
+    ->type_name("MODE");
+  app.add_option("--feature-angle", options.feature_angle, wrap("dihedral angle defect above which an edge is sharp (default 60)"))
+    ->type_name("DEG")
+    ->check(number_check("a number of degrees in [0, 180]", [](double x) { return x >= 0. && x <= 180.; }));
+  app.add_option("--cones", options.cones,
+                 wrap("target angle per input vertex (radians, one a line) instead of a field; needs --features none"))
+    ->type_name("FILE");
+  app.add_option("--write-field", options.write_field, wrap("write the cross field, to repeat a run with --read-field"))->type_name("FILE");
+  app.add_option("--read-field", options.read_field, wrap("read the cross field instead of computing it (same mesh and features)"))
+    ->type_name("FILE");
+  app.add_option("--report", options.report, wrap("write a JSON report (counts, timings, status)"))->type_name("FILE.json");
+  app.add_flag("-q,--quiet", options.quiet, wrap("print errors only"));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    help = true;
+    std::cout << app.help();
+    return options;
+  } catch (const CLI::ParseError& e) {
+    throw Usage_error(e.what());
   }
+  options.simplify = !no_simplify;
+  options.precision = precision == "double" ? PP::Layout_options::Precision::double_only
+                      : precision == "high" ? PP::Layout_options::Precision::high
+                                            : PP::Layout_options::Precision::automatic;
   if (options.input.empty()) options.input = CGAL::data_file_path("meshes/fandisk.off");
   if (options.repair.min_component_faces > 0 && !options.repair.repair)
     throw Usage_error("--min-component-faces is part of the repair: add --repair");
@@ -179,6 +185,14 @@ Options parse_arguments(int argc, char** argv, bool& help)
     throw Usage_error("--cones prescribes the angles of a mesh without features: add --features none");
   if (!options.cones.empty() && !options.read_field.empty())
     throw Usage_error("--cones and --read-field both set the targets: give one of them");
+  if (options.output.empty()) {
+    // the input's stem, in the current folder
+    std::string stem = options.input.substr(options.input.find_last_of("/\\") == std::string::npos ? 0 : options.input.find_last_of("/\\") + 1);
+    const std::size_t dot = stem.find_last_of('.');
+    if (dot != std::string::npos && dot > 0) stem.erase(dot);
+    options.output = stem + "_uv.obj";
+    options.output_by_default = true;
+  }
   return options;
 }
 
@@ -423,7 +437,7 @@ void print_signature(const PP::Holonomy_signature& signature, const PP::Signatur
 void write_report(const std::string& path, const Json& report)
 {
   PP::IO::write_file_atomically(path, [&](std::ostream& out) {
-    report.write(out);
+    penner_tool::write_json(out, report);
     out << "\n";
   });
 }
@@ -441,10 +455,7 @@ int main(int argc, char** argv)
     std::cerr << "penner_parameterize: error: " << e.what() << "\n" << "Try 'penner_parameterize --help'.\n";
     return exit_usage;
   }
-  if (help) {
-    std::cout << usage_text;
-    return exit_ok;
-  }
+  if (help) return exit_ok;
 
   Json report = Json::object();
   report["input_file"] = options.input;
@@ -611,7 +622,9 @@ int main(int argc, char** argv)
       PP::IO::write_file_atomically(options.output, [&](std::ostream& out) {
         PP::IO::write_parameterized_obj(out, refined, PP::halfedge_uv_map(refined), &check);
       });
-      if (!options.quiet) std::cout << "output: parameterized mesh written to " << options.output << "\n";
+      if (!options.quiet)
+        std::cout << "output: parameterized mesh written to " << options.output
+                  << (options.output_by_default ? " (the default name; -o FILE chooses another)" : "") << "\n";
     }
     if (!options.face_map.empty())
       PP::IO::write_file_atomically(options.face_map, [&](std::ostream& out) { PP::IO::write_face_map(out, refined); });

@@ -1,11 +1,12 @@
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED) # test_tool reads the tool's report back
 include(GoogleTest)
 
 # One executable per concern; every TEST becomes its own CTest entry.
 function(penner_add_test name)
   add_executable(${name} ${name}.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE CGAL::Penner_parameterization Penner_parameterization_warnings
-                        GTest::gtest GTest::gtest_main)
+                        GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE
     CGAL_PENNER_TEST_TOOL="$<TARGET_FILE:penner_parameterize>")
   # test_large_*: whole pipelines on CGAL's CAD meshes, run in the Release suite only (label `large`;
@@ -26,3 +27,13 @@ foreach(source ${penner_test_sources})
   penner_add_test(${name})
   add_dependencies(${name} penner_parameterize)
 endforeach()
+
+# The installed package used by a downstream project (test/downstream); a whole-pipeline build and
+# run, so in the Release suite only (label large)
+if(NOT CGAL_PENNER_SANITIZE)
+  add_test(NAME Package.Downstream
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${PROJECT_BINARY_DIR}/downstream -DDATA_DIR=${CGAL_DATA_DIR}
+                   -P ${PROJECT_SOURCE_DIR}/test/downstream/run_downstream.cmake)
+  set_tests_properties(Package.Downstream PROPERTIES TIMEOUT 900 LABELS large)
+endif()

@@ -5,6 +5,7 @@
 #include <CGAL/config.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
@@ -433,4 +434,41 @@ TEST(Tool, FeatureLoopsAreTheLoopsBuiltAndTheFeatureAlignedMetricIsSolved)
     EXPECT_NE(json.find("\"loop_targets\": {"), std::string::npos) << json;
     EXPECT_NE(json.find("\"status\": \"parameterized\""), std::string::npos) << json;
   }
+}
+
+// The report read back with nlohmann-json: valid JSON, the sections in their order, the numbers of a
+// run where they belong.
+TEST(Tool, ReportParsesAsJson)
+{
+  const std::string report = temp_path("joint.json"), output = temp_path("joint.obj");
+  const Tool_run run = run_tool("'" + CGAL::data_file_path("meshes/joint.off") + "' -q -o '" + output + "' --report '" + report + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_all(report));
+  std::vector<std::string> sections;
+  for (auto it = j.begin(); it != j.end(); ++it) sections.push_back(it.key());
+  EXPECT_EQ(sections, (std::vector<std::string>{"input_file", "input", "features", "field", "solve", "layout", "quality",
+                                                "status", "timings"}));
+  EXPECT_EQ(j["input"]["faces"].get<int>(), 446);
+  EXPECT_EQ(j["input"]["genus"], nlohmann::ordered_json::array({2}));
+  EXPECT_EQ(j["status"].get<std::string>(), "parameterized");
+  EXPECT_EQ(j["layout"]["inverted"].get<int>(), 0);
+  EXPECT_LE(j["layout"]["max_seam_error"].get<double>(), 1e-10);
+  EXPECT_GE(j["quality"]["symmetric_dirichlet_p99"].get<double>(), 4.);
+  EXPECT_GT(j["timings"]["total"].get<double>(), 0.);
+  EXPECT_GE(j["timings"]["total"].get<double>(), j["timings"]["solve"].get<double>());
+}
+
+// Without -o the map goes to <input stem>_uv.obj in the current folder, and the tool says so.
+TEST(Tool, DefaultOutputIsTheInputStemInTheCurrentFolder)
+{
+  const std::string folder = temp_path("cwd");
+  std::system(("mkdir -p '" + folder + "'").c_str());
+  const std::string expected = folder + "/joint_uv.obj";
+  std::remove(expected.c_str());
+  const std::string out = temp_path("stdout.txt"), err = temp_path("stderr.txt");
+  const int raw = std::system(("cd '" + folder + "' && " + std::string(CGAL_PENNER_TEST_TOOL) + " '" +
+                               CGAL::data_file_path("meshes/joint.off") + "' >'" + out + "' 2>'" + err + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << read_all(err);
+  EXPECT_TRUE(exists(expected));
+  EXPECT_NE(read_all(out).find("written to joint_uv.obj (the default name"), std::string::npos) << read_all(out);
 }

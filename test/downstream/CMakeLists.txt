@@ -1,0 +1,24 @@
+# A downstream project, as a CGAL user writes one: it finds the installed package and builds the
+# C++ example of the package's README (its first ```cpp block, extracted here so that the README
+# cannot go stale). Driven by run_downstream.cmake (ctest Package.Downstream).
+cmake_minimum_required(VERSION 3.16)
+project(Penner_parameterization_downstream LANGUAGES CXX)
+
+find_package(CGAL_Penner_parameterization 0.1 REQUIRED)
+
+if(NOT PENNER_README)
+  message(FATAL_ERROR "set PENNER_README to the package's README.md")
+endif()
+file(READ ${PENNER_README} readme)
+string(FIND "${readme}" "```cpp\n" begin)
+if(begin EQUAL -1)
+  message(FATAL_ERROR "${PENNER_README} has no ```cpp block")
+endif()
+math(EXPR begin "${begin} + 7")
+string(SUBSTRING "${readme}" ${begin} -1 rest)
+string(FIND "${rest}" "```" end)
+string(SUBSTRING "${rest}" 0 ${end} example)
+file(WRITE ${PROJECT_BINARY_DIR}/readme_example.cpp "${example}")
+
+add_executable(readme_example ${PROJECT_BINARY_DIR}/readme_example.cpp)
+target_link_libraries(readme_example PRIVATE CGAL::Penner_parameterization)
