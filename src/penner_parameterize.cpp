@@ -24,6 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -187,9 +188,7 @@ Options parse_arguments(int argc, char** argv, bool& help)
     throw Usage_error("--cones and --read-field both set the targets: give one of them");
   if (options.output.empty()) {
     // the input's stem, in the current folder
-    std::string stem = options.input.substr(options.input.find_last_of("/\\") == std::string::npos ? 0 : options.input.find_last_of("/\\") + 1);
-    const std::size_t dot = stem.find_last_of('.');
-    if (dot != std::string::npos && dot > 0) stem.erase(dot);
+    const std::string stem = std::filesystem::path(options.input).stem().string();
     options.output = stem + "_uv.obj";
     options.output_by_default = true;
   }
