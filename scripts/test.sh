@@ -7,7 +7,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   build="$root/build-sanitize"
   ctest_filter=(-LE large) # the whole-mesh pipelines run in the Release suite
   "$root/scripts/setup.sh" "$build" -DCGAL_PENNER_SANITIZE=ON -DCGAL_PENNER_BUILD_EXAMPLES=OFF \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 else

@@ -617,14 +617,13 @@ int main(int argc, char** argv)
       report["error"] = result.message;
       status = exit_above_tolerance;
     }
-    if (!options.output.empty()) {
-      PP::IO::write_file_atomically(options.output, [&](std::ostream& out) {
-        PP::IO::write_parameterized_obj(out, refined, PP::halfedge_uv_map(refined), &check);
-      });
-      if (!options.quiet)
-        std::cout << "output: parameterized mesh written to " << options.output
-                  << (options.output_by_default ? " (the default name; -o FILE chooses another)" : "") << "\n";
-    }
+    // options.output is never empty here: without -o it is the input's stem with _uv.obj
+    PP::IO::write_file_atomically(options.output, [&](std::ostream& out) {
+      PP::IO::write_parameterized_obj(out, refined, PP::halfedge_uv_map(refined), &check);
+    });
+    if (!options.quiet)
+      std::cout << "output: parameterized mesh written to " << options.output
+                << (options.output_by_default ? " (the default name; -o FILE chooses another)" : "") << "\n";
     if (!options.face_map.empty())
       PP::IO::write_file_atomically(options.face_map, [&](std::ostream& out) { PP::IO::write_face_map(out, refined); });
     if (!options.misaligned.empty())

@@ -2,30 +2,37 @@ find_package(GTest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED) # test_tool reads the tool's report back
 include(GoogleTest)
 
-# One executable per concern; every TEST becomes its own CTest entry.
-function(penner_add_test name)
-  add_executable(${name} ${name}.cpp ${ARGN})
+# One executable per stage (test_<stage>*.cpp), its files compiled as one translation unit (CMake's
+# unity build): the files of a stage instantiate mostly the same templates, which are then compiled
+# once instead of once per file; that halves the suite's build (manual: section PennerTests). Every TEST
+# is still its own CTest entry.
+set(penner_test_stages features field input intrinsic layout loops solver validation tool large)
+foreach(stage ${penner_test_stages})
+  if(CGAL_PENNER_SANITIZE AND stage STREQUAL "large")
+    continue() # whole pipelines on CGAL's CAD meshes: not run under the sanitizers (scripts/test.sh)
+  endif()
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_${stage}*.cpp)
+  set(name test_${stage})
+  add_executable(${name} ${sources})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   target_link_libraries(${name} PRIVATE CGAL::Penner_parameterization Penner_parameterization_warnings
                         GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
-  target_compile_definitions(${name} PRIVATE
-    CGAL_PENNER_TEST_TOOL="$<TARGET_FILE:penner_parameterize>")
-  # test_large_*: whole pipelines on CGAL's CAD meshes, run in the Release suite only (label `large`;
-  # the sanitizer run of scripts/test.sh leaves them out to stay within the CI budget)
-  if(name MATCHES "^test_large_")
+  if(stage STREQUAL "tool" OR stage STREQUAL "large")
+    # these run the tool; the others do not wait for it to build (the Makefile generator would hold
+    # back every object of a dependent target until then)
+    target_compile_definitions(${name} PRIVATE CGAL_PENNER_TEST_TOOL="$<TARGET_FILE:penner_parameterize>")
+    add_dependencies(${name} penner_parameterize)
+  endif()
+  # test_large*: whole pipelines on CGAL's CAD meshes, run in the Release suite only (label `large`)
+  if(stage STREQUAL "large")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS large)
+  elseif(stage STREQUAL "solver")
+    # the longest tests (minutes under the sanitizers): a fresh build tree has no timings for ctest
+    # to schedule by, so they are marked to start first
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 COST 1000)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
-endfunction()
-
-file(GLOB penner_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-foreach(source ${penner_test_sources})
-  get_filename_component(name ${source} NAME_WE)
-  if(CGAL_PENNER_SANITIZE AND name MATCHES "^test_large_")
-    continue() # not run under the sanitizers (see scripts/test.sh): not built there either
-  endif()
-  penner_add_test(${name})
-  add_dependencies(${name} penner_parameterize)
 endforeach()
 
 # The installed package used by a downstream project (test/downstream); a whole-pipeline build and

@@ -139,6 +139,20 @@ inline std::vector<std::vector<char>> primal_cycle_basis(const Connectivity& c)
 }
 
 // Number of crossings of `loop` with each edge.
+// Entry halfedges of the loop circling vertex v counter-clockwise: it enters the face of each outgoing
+// halfedge through it and leaves through the previous halfedge, in the ccw order around v.
+inline std::vector<int> vertex_loop(const Connectivity& c, int v)
+{
+  std::vector<int> entries;
+  const int h0 = c.vertex_halfedge(v);
+  int h = h0;
+  do {
+    entries.push_back(h);
+    h = c.next_around_source(h);
+  } while (h != h0);
+  return entries;
+}
+
 inline std::vector<int> crossings_per_edge(const Connectivity& c, const Dual_loop_set& loops, int loop)
 {
   std::vector<int> count(c.number_of_edges(), 0);

@@ -101,4 +101,60 @@ TEST(FeaturesCube, WorksForAnotherPointType)
   EXPECT_EQ(PP::build_feature_cut_mesh(mesh).number_of_components, 6u);
 }
 
+// The named-parameter overload is the options overload with the same values (CGAL's and the
+// package's parameters chained), and each parameter reaches the stage.
+TEST(FeaturesCube, NamedParametersSetTheOptions)
+{
+  auto same = [](const PP::Feature_report& a, const PP::Feature_report& b) {
+    EXPECT_EQ(a.detected, b.detected);
+    EXPECT_EQ(a.feature_edges, b.feature_edges);
+    EXPECT_EQ(a.hard, b.hard);
+    EXPECT_EQ(a.sectors, b.sectors);
+    EXPECT_EQ(a.refinement_vertices_added, b.refinement_vertices_added);
+  };
+  Mesh defaults = load_data_mesh("meshes/cube.off"), with_options = defaults, named = defaults;
+  same(PP::compute_feature_structure(defaults), PP::compute_feature_structure(with_options, PP::Feature_options()));
+
+  // a sharpness angle above the cube's right angles finds nothing
+  PP::Feature_options steep;
+  steep.angle_degrees = 100.;
+  Mesh a = load_data_mesh("meshes/cube.off"), b = a;
+  const PP::Feature_report by_options = PP::compute_feature_structure(a, steep);
+  const PP::Feature_report by_name = PP::compute_feature_structure(b, CGAL::parameters::sharpness_angle(100.));
+  EXPECT_EQ(by_name.detected, 0u);
+  same(by_options, by_name);
+
+  Mesh none = load_data_mesh("meshes/cube.off");
+  EXPECT_EQ(PP::compute_feature_structure(none, PP::parameters::feature_source(PP::Feature_source::none)).feature_edges, 0u);
+
+  // given flags: the four edges of the cube around one axis' face ring, as a map of the mesh itself
+  Mesh given = load_data_mesh("meshes/cube.off");
+  PP::detect_features(given, 60.);
+  auto detected = given.add_property_map<Mesh::Edge_index, bool>("e:test_detected", false).first;
+  std::size_t kept = 0;
+  for (Mesh::Edge_index e : given.edges()) {
+    const bool keep = get(PP::edge_is_feature_map(given), e) && kept < 4;
+    put(detected, e, keep);
+    kept += keep;
+  }
+  ASSERT_EQ(kept, 4u);
+  Mesh hard_given = given;
+  const PP::Feature_report from_map =
+    PP::compute_feature_structure(given, CGAL::parameters::edge_is_constrained_map(detected));
+  EXPECT_EQ(from_map.detected, 4u);
+
+  // a hard map chained after CGAL's parameters: every given feature edge is hard
+  auto hard_detected = hard_given.property_map<Mesh::Edge_index, bool>("e:test_detected").first;
+  const PP::Feature_report all_hard = PP::compute_feature_structure(
+    hard_given, PP::parameters::hard_edge_map(hard_detected, CGAL::parameters::edge_is_constrained_map(hard_detected)));
+  EXPECT_EQ(all_hard.detected, 4u);
+  std::size_t hard_features = 0, features = 0;
+  for (Mesh::Edge_index e : hard_given.edges()) {
+    features += get(PP::edge_is_feature_map(hard_given), e);
+    hard_features += get(PP::edge_is_feature_map(hard_given), e) && get(PP::edge_is_hard_map(hard_given), e);
+  }
+  EXPECT_EQ(all_hard.hard, hard_features);
+  EXPECT_EQ(hard_features, features);
+}
+
 } // namespace

@@ -199,6 +199,30 @@ TEST(Field, SalientCurvatureDirectionsOnAnisotropicSurface)
   EXPECT_LT(worst, 0.2);
 }
 
+// The named parameters reach the field: the same soft directions give the same field as the options
+// object, and they change it against the default.
+TEST(Field, NamedParametersSetTheOptions)
+{
+  const Mesh mesh = load("meshes/pipe.off");
+  PP::Cross_field_options options;
+  options.soft_directions = PP::salient_curvature_directions(mesh, No_features());
+  options.eigen_iterations = 12;
+  ASSERT_FALSE(options.soft_directions.empty());
+  const PP::Cross_field<Mesh::Point> by_options = PP::compute_cross_field(mesh, No_features(), options);
+  const PP::Cross_field<Mesh::Point> by_name = PP::compute_cross_field(
+    mesh, No_features(), PP::parameters::soft_directions(options.soft_directions, CGAL::parameters::number_of_iterations(12)));
+  const PP::Cross_field<Mesh::Point> plain = PP::compute_cross_field(mesh, No_features());
+  ASSERT_EQ(by_name.theta.size(), by_options.theta.size());
+  double difference = 0., to_plain = 0.;
+  for (std::size_t f = 0; f < by_name.theta.size(); ++f) {
+    difference = std::max(difference, std::abs(by_name.theta[f] - by_options.theta[f]));
+    to_plain = std::max(to_plain, std::abs(std::remainder(by_name.theta[f] - plain.theta[f], CGAL_PI / 2)));
+  }
+  EXPECT_EQ(difference, 0.);
+  EXPECT_GT(to_plain, 1e-3);
+  EXPECT_EQ(by_name.period_jump, by_options.period_jump);
+}
+
 #include <CGAL/Penner_parameterization/field/cross_field_file.h>
 #include <CGAL/Penner_parameterization/field/prescribed_cones.h>
 

@@ -10,6 +10,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include "file_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -33,13 +35,7 @@ std::string temp_path(const std::string& name)
   return ::testing::TempDir() + "penner_large_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
 }
 
-std::string read_all(const std::string& path)
-{
-  std::ifstream in(path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using penner_test_files::read_all;
 
 double json_number(const std::string& json, const std::string& section, const std::string& key)
 {

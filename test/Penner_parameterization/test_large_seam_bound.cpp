@@ -16,6 +16,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include "file_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -74,13 +76,7 @@ TEST(Seam_bound, WithoutTheRefinementDiplodocusIsAboveTolerance)
   EXPECT_LE(r.solve.max_error, 1e-13); // ... although every row of F is met far better
 }
 
-std::string read_all(const std::string& path)
-{
-  std::ifstream in(path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using penner_test_files::read_all;
 
 TEST(Seam_bound, ToolWritesAMapAboveToleranceWithExitStatus4)
 {

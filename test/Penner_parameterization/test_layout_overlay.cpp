@@ -144,6 +144,51 @@ TEST(LayoutOverlay, SphereMapIsSeamlessAndPositive)
   expect_valid_map(layout_and_validate("sphere.off", PP::Layout_options()));
 }
 
+// The named-parameter overloads of the layout and of the validation give what their options give.
+TEST(LayoutOverlay, NamedParametersSetTheOptions)
+{
+  const Mesh mesh = penner_test::load_mesh("eight.off"); // a metric whose Delaunay edges cross the input's
+  Triangulation t(mesh);
+  const Seamless_run run = solve_mesh(mesh, t);
+  ASSERT_TRUE(run.solve.ok());
+  PP::Layout_options options;
+  options.simplify = false;
+  options.precision = PP::Layout_options::Precision::double_only;
+  Mesh by_options, by_name, simplified;
+  const PP::Layout_report a = PP::compute_seamless_layout(mesh, t, run.solve.lambda, by_options, options);
+  const PP::Layout_report b = PP::compute_seamless_layout(
+    mesh, t, run.solve.lambda, by_name,
+    PP::parameters::layout_precision(PP::Layout_options::Precision::double_only, CGAL::parameters::do_collapse(false)));
+  const PP::Layout_report c = PP::compute_seamless_layout(mesh, t, run.solve.lambda, simplified);
+  EXPECT_EQ(a.faces, b.faces);
+  EXPECT_EQ(a.vertices, b.vertices);
+  EXPECT_EQ(b.removed_by_simplification, 0u);
+  EXPECT_GT(c.removed_by_simplification, 0u);
+  EXPECT_LT(c.faces, b.faces);
+
+  PP::Validation_options<penner_test::Point> vo;
+  vo.target_cone_angles = refined_targets(by_name, run.targets, t);
+  const auto uv = PP::halfedge_uv_map(by_name);
+  const PP::Parameterization_validation va = PP::validate_parameterization(by_name, uv, vo);
+  const PP::Parameterization_validation vb =
+    PP::validate_parameterization(by_name, uv, PP::parameters::cone_angles(vo.target_cone_angles));
+  EXPECT_TRUE(va.valid);
+  EXPECT_TRUE(vb.valid);
+  EXPECT_EQ(va.max_cone_error, vb.max_cone_error);
+  EXPECT_EQ(va.max_seam_angle_error, vb.max_seam_angle_error);
+  // a tolerance below the round-off of the map: the same errors are now violations
+  const PP::Parameterization_validation strict =
+    PP::validate_parameterization(by_name, uv, PP::parameters::cone_angles(vo.target_cone_angles).accuracy(1e-300));
+  EXPECT_EQ(strict.max_seam_angle_error, va.max_seam_angle_error);
+  EXPECT_GT(strict.cone_violations + strict.seam_rotation_violations, 0u);
+  EXPECT_FALSE(strict.valid);
+  // without the targets every vertex should be flat, and the cones are not
+  const PP::Parameterization_validation flat = PP::validate_parameterization(by_name, uv);
+  EXPECT_GT(flat.cone_violations, 0u);
+  EXPECT_GT(flat.max_cone_error, CGAL_PI / 2 - 1e-9);
+  EXPECT_FALSE(flat.valid);
+}
+
 TEST(LayoutOverlay, CubeMapIsSeamlessAndPositive)
 {
   expect_valid_map(layout_and_validate("cube.off", PP::Layout_options()));

@@ -24,20 +24,6 @@ namespace {
 using namespace loops_test;
 namespace PP = CGAL::Penner_parameterization;
 
-// Entry halfedges of the loop circling vertex v counter-clockwise: it enters the face of each outgoing
-// halfedge through it and leaves through the previous halfedge, in the ccw order around v.
-std::vector<int> vertex_loop(const Connectivity& c, int v)
-{
-  std::vector<int> entries;
-  const int h0 = c.vertex_halfedge(v);
-  int h = h0;
-  do {
-    entries.push_back(h);
-    h = c.next_around_source(h);
-  } while (h != h0);
-  return entries;
-}
-
 int valence(const Connectivity& c, int v) { return static_cast<int>(vertex_loop(c, v).size()); }
 
 // The vertex row of C for v, as a dense vector over corners.

@@ -25,18 +25,6 @@ namespace {
 using namespace loops_test;
 namespace PP = CGAL::Penner_parameterization;
 
-std::vector<int> vertex_loop(const Connectivity& c, int v)
-{
-  std::vector<int> entries;
-  const int h0 = c.vertex_halfedge(v);
-  int h = h0;
-  do {
-    entries.push_back(h);
-    h = c.next_around_source(h);
-  } while (h != h0);
-  return entries;
-}
-
 double vertex_angle_sum(const Connectivity& c, const std::vector<double>& angles, int v)
 {
   double sum = 0.;

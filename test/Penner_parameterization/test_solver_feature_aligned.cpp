@@ -195,9 +195,10 @@ TEST(Feature_system, RowsKnowTheirKindAndSource)
 
 // Algorithm 1 from a partial warm start (5 Newton steps on F^a instead of 50, which would converge):
 // the projection, then outer steps, on CAD meshes
-TEST(Feature_solver, AlgorithmOneMeetsTheHardConstraints)
+// one test per mesh, so that ctest runs them side by side (each takes minutes under the sanitizers)
+void expect_algorithm_one_meets_the_hard_constraints(const char* name)
 {
-  for (const char* name : {"joint.off", "part.off", "fandisk.off"}) {
+  {
     SCOPED_TRACE(name);
     auto p = make_pipeline(name);
     PP::Feature_solve_options options;
@@ -226,6 +227,10 @@ TEST(Feature_solver, AlgorithmOneMeetsTheHardConstraints)
               << " solves, max hard " << r.max_hard_error << ", max full " << r.max_full_error << "\n";
   }
 }
+
+TEST(Feature_solver, AlgorithmOneMeetsTheHardConstraintsOnJoint) { expect_algorithm_one_meets_the_hard_constraints("joint.off"); }
+TEST(Feature_solver, AlgorithmOneMeetsTheHardConstraintsOnPart) { expect_algorithm_one_meets_the_hard_constraints("part.off"); }
+TEST(Feature_solver, AlgorithmOneMeetsTheHardConstraintsOnFandisk) { expect_algorithm_one_meets_the_hard_constraints("fandisk.off"); }
 
 TEST(Feature_solver, FallbacksAreTakenInOrder)
 {

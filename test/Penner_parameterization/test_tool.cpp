@@ -4,6 +4,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/config.h>
 
+#include "file_test_support.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -34,13 +36,7 @@ std::string temp_path(const std::string& name)
          "_" + name;
 }
 
-std::string read_all(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using penner_test_files::read_all;
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 

@@ -358,6 +358,18 @@ TEST(Validation, FeatureEdgesOfARotatedGridAreMisaligned)
   const PP::Parameterization_validation r = PP::validate_parameterization(grid.mesh, grid.uv, options);
   EXPECT_EQ(r.feature_edges, 2u);
   EXPECT_NEAR(r.max_feature_alignment_error, 0.1, 1e-12);
+  // the same check through named parameters: the feature map, and a tolerance above the rotation
+  const PP::Parameterization_validation named = PP::validate_parameterization(
+    grid.mesh, grid.uv, PP::parameters::cone_angles(options.target_cone_angles, CGAL::parameters::edge_is_constrained_map(is_feature)));
+  EXPECT_EQ(named.feature_edges, 2u);
+  EXPECT_EQ(named.max_feature_alignment_error, r.max_feature_alignment_error);
+  EXPECT_EQ(named.misaligned_feature_edges, 2u);
+  const PP::Parameterization_validation tolerant = PP::validate_parameterization(
+    grid.mesh, grid.uv,
+    PP::parameters::cone_angles(options.target_cone_angles,
+                                CGAL::parameters::edge_is_constrained_map(is_feature).accuracy(0.2)));
+  EXPECT_EQ(tolerant.misaligned_feature_edges, 0u);
+  EXPECT_TRUE(tolerant.valid);
   EXPECT_EQ(r.misaligned_feature_edges, 2u);
   EXPECT_EQ(r.seam_edges, 0u);
   EXPECT_EQ(r.inverted, 0u);

@@ -19,6 +19,7 @@
 #include <CGAL/Penner_parameterization/layout/compute_seamless_layout.h>
 #include <CGAL/Penner_parameterization/layout/simplify_parameterization.h>
 #include <CGAL/Penner_parameterization/layout/stitch_feature_edges.h>
+#include <CGAL/Penner_parameterization/named_parameters.h>
 #include <CGAL/Penner_parameterization/solver/compute_feature_aligned_metric.h>
 #include <CGAL/Penner_parameterization/solver/compute_metric_targets.h>
 #include <CGAL/Penner_parameterization/solver/solve_seamless_metric.h>
@@ -469,47 +470,12 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
 }
 
 /// \ingroup PkgPennerParameterizationRef
-/// The package's own named parameters. Each starts a chain, which CGAL's named parameters may
-/// continue (CGAL 5.5 chains its own parameters only), or takes the chain it extends as last argument.
-namespace parameters {
-namespace internal_np {
-enum options_t { options };
-enum hard_edge_map_t { hard_edge_map };
-enum cone_angles_t { cone_angles };
-enum layout_precision_t { layout_precision };
-} // namespace internal_np
-
-#define CGAL_PENNER_NAMED_PARAMETER(NAME)                                                                          \
-  template <typename K>                                                                                           \
-  CGAL::Named_function_parameters<K, internal_np::NAME##_t> NAME(const K& k)                                      \
-  {                                                                                                               \
-    return CGAL::Named_function_parameters<K, internal_np::NAME##_t>(k);                                          \
-  }                                                                                                               \
-  template <typename K, typename T, typename Tag, typename Base>                                                  \
-  CGAL::Named_function_parameters<K, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base>> NAME(  \
-    const K& k, const CGAL::Named_function_parameters<T, Tag, Base>& base)                                        \
-  {                                                                                                               \
-    return CGAL::Named_function_parameters<K, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base>>( \
-      k, base);                                                                                                   \
-  }
-
-/// a whole `Feature_aligned_parameterization_options` object, the base the other parameters change
-CGAL_PENNER_NAMED_PARAMETER(options)
-/// edge -> bool of the input mesh: the hard feature edges (a subset of the features), instead of the
-/// maximum spanning forest
-CGAL_PENNER_NAMED_PARAMETER(hard_edge_map)
-/// `std::vector<double>`: the target angle per input vertex (features must be off)
-CGAL_PENNER_NAMED_PARAMETER(cone_angles)
-/// `Layout_options::Precision`
-CGAL_PENNER_NAMED_PARAMETER(layout_precision)
-#undef CGAL_PENNER_NAMED_PARAMETER
-} // namespace parameters
-
-/// \ingroup PkgPennerParameterizationRef
 /// `compute_feature_aligned_parameterization()` with CGAL named parameters, all optional:
 /// - `CGAL::parameters::edge_is_constrained_map(m)`: the feature edges (edge -> bool of `mesh`),
 ///   taken as given instead of detected;
 /// - `CGAL::parameters::sharpness_angle(degrees)`: the dihedral angle above which an edge is sharp (60);
+/// - `Penner_parameterization::parameters::feature_source(s)`, `feature_file(path)`: where the
+///   features come from (`Feature_source::automatic`; a file sets `file`);
 /// - `Penner_parameterization::parameters::hard_edge_map(m)`: the hard feature edges;
 /// - `Penner_parameterization::parameters::cone_angles(v)`: prescribed cones, without features;
 /// - `Penner_parameterization::parameters::layout_precision(p)`: `Layout_options::Precision`;
@@ -531,19 +497,7 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
   Feature_aligned_parameterization_options<P> options =
     choose_parameter(get_parameter(np, own::options), Feature_aligned_parameterization_options<P>());
   Mesh input = mesh; // the flags below go on a copy: `mesh` stays as it is
-  if constexpr (!is_default_parameter<NamedParameters, CGAL::internal_np::edge_is_constrained_t>::value) {
-    const auto features = get_parameter(np, CGAL::internal_np::edge_is_constrained);
-    auto flags = edge_is_feature_map(input);
-    for (auto e : input.edges()) put(flags, e, bool(get(features, e)));
-    options.features.source = Feature_source::given;
-  }
-  if constexpr (!is_default_parameter<NamedParameters, own::hard_edge_map_t>::value) {
-    const auto hard = get_parameter(np, own::hard_edge_map);
-    auto flags = edge_is_hard_map(input);
-    for (auto e : input.edges()) put(flags, e, bool(get(hard, e)));
-    options.features.hard_edges_given = true;
-  }
-  options.features.angle_degrees = choose_parameter(get_parameter(np, CGAL::internal_np::sharpness_angle), options.features.angle_degrees);
+  internal::apply_feature_parameters(input, np, options.features);
   options.cone_angles = choose_parameter(get_parameter(np, own::cone_angles), options.cone_angles);
   if constexpr (!is_default_parameter<NamedParameters, own::cone_angles_t>::value &&
                 is_default_parameter<NamedParameters, CGAL::internal_np::edge_is_constrained_t>::value)

@@ -12,12 +12,14 @@
 #include <CGAL/Penner_parameterization/features/refine_feature_mesh.h>
 #include <CGAL/Penner_parameterization/input/Input_error.h>
 #include <CGAL/Penner_parameterization/internal/features/feature_graph.h>
+#include <CGAL/Penner_parameterization/named_parameters.h>
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/assertions.h>
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace CGAL {
 namespace Penner_parameterization {
@@ -129,6 +131,69 @@ Feature_report compute_feature_structure(CGAL::Surface_mesh<P>& mesh, const Feat
   report.cut_components = internal::cut_face_components(mesh, is_feature).number_of_components;
   report.refinement_vertices_added = mesh.number_of_vertices() - vertices_before;
   return report;
+}
+
+namespace internal {
+
+// the feature named parameters of compute_feature_structure() and of the whole pipeline, applied to
+// `options`; given feature and hard flags are copied into the mesh's own property maps
+template <typename P, typename NamedParameters>
+void apply_feature_parameters(CGAL::Surface_mesh<P>& mesh, const NamedParameters& np, Feature_options& options)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  namespace own = Penner_parameterization::parameters::internal_np;
+  if constexpr (!is_default_parameter<NamedParameters, own::feature_file_t>::value) {
+    options.feature_file = get_parameter(np, own::feature_file);
+    options.source = Feature_source::file;
+  }
+  if constexpr (!is_default_parameter<NamedParameters, CGAL::internal_np::edge_is_constrained_t>::value) {
+    const auto features = get_parameter(np, CGAL::internal_np::edge_is_constrained);
+    std::vector<char> given(mesh.num_edges(), 0); // read all before writing: the map may be the mesh's own
+    for (auto e : mesh.edges()) given[std::size_t(e)] = bool(get(features, e));
+    auto flags = edge_is_feature_map(mesh);
+    for (auto e : mesh.edges()) put(flags, e, given[std::size_t(e)] != 0);
+    options.source = Feature_source::given;
+  }
+  if constexpr (!is_default_parameter<NamedParameters, own::hard_edge_map_t>::value) {
+    const auto hard = get_parameter(np, own::hard_edge_map);
+    std::vector<char> given(mesh.num_edges(), 0);
+    for (auto e : mesh.edges()) given[std::size_t(e)] = bool(get(hard, e));
+    auto flags = edge_is_hard_map(mesh);
+    for (auto e : mesh.edges()) put(flags, e, given[std::size_t(e)] != 0);
+    options.hard_edges_given = true;
+  }
+  options.source = choose_parameter(get_parameter(np, own::feature_source), options.source);
+  options.angle_degrees = choose_parameter(get_parameter(np, CGAL::internal_np::sharpness_angle), options.angle_degrees);
+}
+
+} // namespace internal
+
+/// \ingroup PkgPennerParameterizationFeatures
+/// `compute_feature_structure()` with named parameters, all optional:
+/// - `CGAL::parameters::sharpness_angle(degrees)`: an edge is sharp when the angle between its face
+///   normals exceeds this (default 60);
+/// - `Penner_parameterization::parameters::feature_file(path)`: read the feature edges from this
+///   list (`read_feature_edges()`) instead of detecting them (default: detect);
+/// - `CGAL::parameters::edge_is_constrained_map(m)`: edge -> bool of `mesh`, the feature edges, taken
+///   as given (default: detect);
+/// - `Penner_parameterization::parameters::hard_edge_map(m)`: edge -> bool of `mesh`, the hard
+///   feature edges (default: the maximum spanning forest of `compute_hard_feature_forest()`);
+/// - `Penner_parameterization::parameters::feature_source(s)`: a `Feature_source`, which overrides the
+///   two above (default `automatic`, or what `feature_file` or `edge_is_constrained_map` chose);
+/// - `Penner_parameterization::parameters::options(o)`: a `Feature_options` the others change.
+///
+/// Example: `compute_feature_structure(mesh, CGAL::parameters::sharpness_angle(45.))`.
+template <typename P, typename NamedParameters = CGAL::parameters::Default_named_parameters,
+          internal::enable_if_named_parameters<NamedParameters> = 0>
+Feature_report compute_feature_structure(CGAL::Surface_mesh<P>& mesh,
+                                         const NamedParameters& np = CGAL::parameters::default_values())
+{
+  namespace own = Penner_parameterization::parameters::internal_np;
+  Feature_options options = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, own::options), Feature_options());
+  internal::apply_feature_parameters(mesh, np, options);
+  return compute_feature_structure(mesh, options);
 }
 
 } // namespace Penner_parameterization

@@ -5,6 +5,7 @@
 #define CGAL_PENNER_PARAMETERIZATION_FIELD_COMPUTE_CROSS_FIELD_H
 
 #include <CGAL/Penner_parameterization/internal/field/face_frames.h>
+#include <CGAL/Penner_parameterization/named_parameters.h>
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -143,7 +144,7 @@ Cross_field<Point> compute_field_frames(const CGAL::Surface_mesh<Point>& mesh, E
 /// otherwise the first such edge is the face's reference.
 template <class Point, class EdgeIsFeatureMap>
 Cross_field<Point> compute_cross_field(const CGAL::Surface_mesh<Point>& mesh, EdgeIsFeatureMap is_feature,
-                                       const Cross_field_options& options = Cross_field_options())
+                                       const Cross_field_options& options)
 {
   using Mesh = CGAL::Surface_mesh<Point>;
   using Halfedge_index = typename Mesh::Halfedge_index;
@@ -287,6 +288,29 @@ Cross_field<Point> compute_cross_field(const CGAL::Surface_mesh<Point>& mesh, Ed
     field.smoothness_energy += weight[std::size_t(e)] * std::norm(std::polar(1., 4 * field.theta[g]) - r * std::polar(1., 4 * field.theta[f]));
   }
   return field;
+}
+
+/// \ingroup PkgPennerParameterizationField
+/// `compute_cross_field()` with named parameters, all optional:
+/// - `Penner_parameterization::parameters::soft_directions(v)`: a `std::vector<Soft_direction>`,
+///   directions the field follows softly (default: none);
+/// - `CGAL::parameters::number_of_iterations(n)`: inverse-iteration steps for the components with
+///   neither a feature nor a soft direction (default 30);
+/// - `Penner_parameterization::parameters::options(o)`: a `Cross_field_options` the others change.
+///
+/// Example: `compute_cross_field(mesh, edge_is_feature_map(mesh), parameters::soft_directions(dirs))`.
+template <class Point, class EdgeIsFeatureMap, typename NamedParameters = CGAL::parameters::Default_named_parameters,
+          internal::enable_if_named_parameters<NamedParameters> = 0>
+Cross_field<Point> compute_cross_field(const CGAL::Surface_mesh<Point>& mesh, EdgeIsFeatureMap is_feature,
+                                       const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  namespace own = Penner_parameterization::parameters::internal_np;
+  Cross_field_options options = choose_parameter(get_parameter(np, own::options), Cross_field_options());
+  options.soft_directions = choose_parameter(get_parameter(np, own::soft_directions), options.soft_directions);
+  options.eigen_iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), options.eigen_iterations);
+  return compute_cross_field(mesh, is_feature, options);
 }
 
 } // namespace Penner_parameterization

@@ -9,6 +9,7 @@
 #include <CGAL/Penner_parameterization/layout/internal/build_overlay_mesh.h>
 #include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
 #include <CGAL/Penner_parameterization/layout/simplify_parameterization.h>
+#include <CGAL/Penner_parameterization/named_parameters.h>
 #include <CGAL/Penner_parameterization/validation/validate_parameterization.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -342,7 +343,7 @@ void seamless_layout_in(const CGAL::Surface_mesh<P>& input, const Halfedge_conne
 template <typename P>
 Layout_report compute_seamless_layout(const CGAL::Surface_mesh<P>& input, Penner_triangulation& tri,
                                       const Eigen::VectorXd& lambda, CGAL::Surface_mesh<P>& refined,
-                                      const Layout_options& options = Layout_options(),
+                                      const Layout_options& options,
                                       const std::vector<double>& lambda_correction = {})
 {
   tri.reset(lambda);
@@ -419,6 +420,36 @@ Layout_report compute_seamless_layout(const CGAL::Surface_mesh<P>& input, Penner
   run(true);
   simplify();
   return report;
+}
+
+/// \ingroup PkgPennerParameterizationLayout
+/// `compute_seamless_layout()` with named parameters, all optional:
+/// - `Penner_parameterization::parameters::layout_precision(p)`: a `Layout_options::Precision`
+///   (default `automatic`: double, then MPFR if the double map fails its checks);
+/// - `CGAL::parameters::accuracy(tol)`: the seam tolerance of those checks (default 1e-10);
+/// - `CGAL::parameters::do_collapse(b)`: remove the inserted vertices whose removal keeps every uv
+///   triangle positive (`simplify_parameterization()`; default `true`);
+/// - `Penner_parameterization::parameters::lambda_correction(v)`: the solver's extended-precision
+///   correction of the final edge coordinates, added in the MPFR layout (default: none);
+/// - `Penner_parameterization::parameters::options(o)`: a `Layout_options` the others change.
+///
+/// Example: `compute_seamless_layout(mesh, tri, lambda, refined, CGAL::parameters::do_collapse(false))`.
+template <typename P, typename NamedParameters = CGAL::parameters::Default_named_parameters,
+          internal::enable_if_named_parameters<NamedParameters> = 0>
+Layout_report compute_seamless_layout(const CGAL::Surface_mesh<P>& input, Penner_triangulation& tri,
+                                      const Eigen::VectorXd& lambda, CGAL::Surface_mesh<P>& refined,
+                                      const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  namespace own = Penner_parameterization::parameters::internal_np;
+  Layout_options options = choose_parameter(get_parameter(np, own::options), Layout_options());
+  options.precision = choose_parameter(get_parameter(np, own::layout_precision), options.precision);
+  options.seam_tolerance = choose_parameter(get_parameter(np, CGAL::internal_np::accuracy), options.seam_tolerance);
+  options.simplify = choose_parameter(get_parameter(np, CGAL::internal_np::do_collapse), options.simplify);
+  const std::vector<double> no_correction;
+  return compute_seamless_layout(input, tri, lambda, refined, options,
+                                 choose_parameter(get_parameter(np, own::lambda_correction), no_correction));
 }
 
 namespace internal {

@@ -6,6 +6,7 @@
 
 #include <CGAL/Penner_parameterization/features/feature_property_maps.h>
 #include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
+#include <CGAL/Penner_parameterization/named_parameters.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -227,7 +228,7 @@ double signed_corner_angle(const Point_2& apex, const Point_2& to_next, const Po
 ///         targets or a target vector of the wrong size
 template <typename P, typename UVMap>
 Parameterization_validation validate_parameterization(const CGAL::Surface_mesh<P>& mesh, UVMap uv,
-                                                      const Validation_options<P>& options = {})
+                                                      const Validation_options<P>& options)
 {
   using Mesh = CGAL::Surface_mesh<P>;
   using Halfedge_index = typename Mesh::Halfedge_index;
@@ -406,6 +407,43 @@ Parameterization_validation validate_parameterization(const CGAL::Surface_mesh<P
 
   result.valid = result.is_valid(tol);
   return result;
+}
+
+/// \ingroup PkgPennerParameterizationValidation
+/// `validate_parameterization()` with named parameters, all optional:
+/// - `Penner_parameterization::parameters::cone_angles(v)`: a `std::vector<double>` indexed by
+///   `std::size_t(v)`, the target angle sum of every vertex (default: 2π inside, π on the boundary);
+/// - `CGAL::parameters::edge_is_constrained_map(m)`: edge -> bool, the feature edges, whose uv images
+///   must be parallel to an axis (default: none);
+/// - `Penner_parameterization::parameters::hard_edge_map(m)`: edge -> bool, the hard feature edges,
+///   which must meet the tolerance while soft ones are counted as met or misaligned (default: none;
+///   needs `edge_is_constrained_map`);
+/// - `CGAL::parameters::accuracy(tol)`: an error above this counts as a violation (default 1e-10);
+/// - `Penner_parameterization::parameters::options(o)`: a `Validation_options<P>` the others change.
+///
+/// Example: `validate_parameterization(refined, halfedge_uv_map(refined), parameters::cone_angles(targets))`.
+template <typename P, typename UVMap, typename NamedParameters = CGAL::parameters::Default_named_parameters,
+          internal::enable_if_named_parameters<NamedParameters> = 0>
+Parameterization_validation validate_parameterization(const CGAL::Surface_mesh<P>& mesh, UVMap uv,
+                                                      const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  using Edge_index = typename CGAL::Surface_mesh<P>::Edge_index;
+  namespace own = Penner_parameterization::parameters::internal_np;
+  Validation_options<P> options = choose_parameter(get_parameter(np, own::options), Validation_options<P>());
+  options.target_cone_angles = choose_parameter(get_parameter(np, own::cone_angles), options.target_cone_angles);
+  if constexpr (!is_default_parameter<NamedParameters, CGAL::internal_np::edge_is_constrained_t>::value) {
+    const auto features = get_parameter(np, CGAL::internal_np::edge_is_constrained);
+    options.is_feature_edge = [features](Edge_index e) { return bool(get(features, e)); };
+  }
+  if constexpr (!is_default_parameter<NamedParameters, own::hard_edge_map_t>::value) {
+    const auto hard = get_parameter(np, own::hard_edge_map);
+    options.is_hard_edge = [hard](Edge_index e) { return bool(get(hard, e)); };
+  }
+  options.tolerance = choose_parameter(get_parameter(np, CGAL::internal_np::accuracy), options.tolerance);
+  return validate_parameterization(mesh, uv, options);
 }
 
 } // namespace Penner_parameterization
