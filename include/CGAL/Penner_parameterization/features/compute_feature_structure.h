@@ -135,6 +135,16 @@ Feature_report compute_feature_structure(CGAL::Surface_mesh<P>& mesh, const Feat
 
 namespace internal {
 
+// `target` := `source` on every edge; all values are read before any is written, since `source` may be
+// a view of `target` itself
+template <typename P, typename SourceMap, typename TargetMap>
+void copy_edge_flags(const CGAL::Surface_mesh<P>& mesh, const SourceMap& source, TargetMap target)
+{
+  std::vector<char> given(mesh.num_edges(), 0);
+  for (auto e : mesh.edges()) given[std::size_t(e)] = bool(get(source, e));
+  for (auto e : mesh.edges()) put(target, e, given[std::size_t(e)] != 0);
+}
+
 // the feature named parameters of compute_feature_structure() and of the whole pipeline, applied to
 // `options`; given feature and hard flags are copied into the mesh's own property maps
 template <typename P, typename NamedParameters>
@@ -149,19 +159,11 @@ void apply_feature_parameters(CGAL::Surface_mesh<P>& mesh, const NamedParameters
     options.source = Feature_source::file;
   }
   if constexpr (!is_default_parameter<NamedParameters, CGAL::internal_np::edge_is_constrained_t>::value) {
-    const auto features = get_parameter(np, CGAL::internal_np::edge_is_constrained);
-    std::vector<char> given(mesh.num_edges(), 0); // read all before writing: the map may be the mesh's own
-    for (auto e : mesh.edges()) given[std::size_t(e)] = bool(get(features, e));
-    auto flags = edge_is_feature_map(mesh);
-    for (auto e : mesh.edges()) put(flags, e, given[std::size_t(e)] != 0);
+    copy_edge_flags(mesh, get_parameter(np, CGAL::internal_np::edge_is_constrained), edge_is_feature_map(mesh));
     options.source = Feature_source::given;
   }
   if constexpr (!is_default_parameter<NamedParameters, own::hard_edge_map_t>::value) {
-    const auto hard = get_parameter(np, own::hard_edge_map);
-    std::vector<char> given(mesh.num_edges(), 0);
-    for (auto e : mesh.edges()) given[std::size_t(e)] = bool(get(hard, e));
-    auto flags = edge_is_hard_map(mesh);
-    for (auto e : mesh.edges()) put(flags, e, given[std::size_t(e)] != 0);
+    copy_edge_flags(mesh, get_parameter(np, own::hard_edge_map), edge_is_hard_map(mesh));
     options.hard_edges_given = true;
   }
   options.source = choose_parameter(get_parameter(np, own::feature_source), options.source);
