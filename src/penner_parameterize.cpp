@@ -13,6 +13,7 @@
 #include <CGAL/Penner_parameterization/input/Input_error.h>
 #include <CGAL/Penner_parameterization/input/mesh_statistics.h>
 #include <CGAL/Penner_parameterization/input/read_triangle_mesh.h>
+#include <CGAL/Penner_parameterization/input/remesh_input.h>
 #include <CGAL/Penner_parameterization/validation/measure_distortion.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -72,6 +73,11 @@ struct Options
   std::string misaligned;
   PP::Layout_options::Precision precision = PP::Layout_options::Precision::automatic;
   bool simplify = true;
+  bool optimize = true;
+  double optimization_share = 0.; // of the run's time before the optimization; 0: no time limit
+  int optimization_iterations = -1; // Newton steps of the post-optimization; -1: the pipeline's default, 0: no cap
+  bool remesh = false;
+  double remesh_length = 0.; // 0: the mean edge length of the input
   bool quiet = false;
   double time_limit = 0.; // seconds, 0: none
   PP::Input_repair_options repair;
@@ -116,7 +122,7 @@ Options parse_arguments(int argc, char** argv, bool& help)
     };
   };
   std::string precision = "auto";
-  bool no_simplify = false;
+  bool no_simplify = false, no_optimize = false;
   app.add_option("INPUT", options.input, wrap("mesh file (.off, .obj, .ply, .stl); default: CGAL's meshes/fandisk.off"))
     ->type_name("");
   app.add_option("-o,--output", options.output,
@@ -134,6 +140,18 @@ Options parse_arguments(int argc, char** argv, bool& help)
                                                                      : "expects auto, double or high, got '" + value + "'";
     });
   app.add_flag("--no-simplify", no_simplify, wrap("keep every vertex the overlay inserted on the input edges"));
+  app.add_flag("--no-optimize", no_optimize,
+               wrap("write the map of the layout as it is, without the post-optimization of its shape (symmetric Dirichlet "
+                    "and cross-field orientation, seams, cones and aligned features kept exactly)"));
+  app.add_option("--optimization-share", options.optimization_share,
+                 wrap("also stop the post-optimization after this share of the time the run took before it (default 0: "
+                      "no time limit, the result then does not depend on the machine)"))
+    ->type_name("X")
+    ->check(CLI::NonNegativeNumber);
+  app.add_option("--optimization-steps", options.optimization_iterations,
+                 wrap("Newton steps of the post-optimization (default 12; 0: until it converges, at most 500 per norm)"))
+    ->type_name("N")
+    ->check(CLI::NonNegativeNumber);
   app.add_flag("--repair", options.repair.repair,
                wrap("mend the input first: merge duplicate points, drop duplicate and zero-area faces, split non-manifold edges "
                "and vertices, orient it (CGAL's polygon-soup repair); every change is a notice and in the report"));
@@ -165,6 +183,13 @@ Options parse_arguments(int argc, char** argv, bool& help)
   app.add_option("--read-field", options.read_field, wrap("read the cross field instead of computing it (same mesh and features)"))
     ->type_name("FILE");
   app.add_option("--report", options.report, wrap("write a JSON report (counts, timings, status)"))->type_name("FILE.json");
+  std::string remesh_value;
+  CLI::Option* remesh = app.add_option("--remesh", remesh_value,
+                                       wrap("remesh the input first (CGAL's isotropic remeshing, sharp and boundary edges "
+                                            "kept), for inputs whose triangles are too poor to map well; EDGE_LENGTH "
+                                            "defaults to the mean edge length"))
+                          ->type_name("[EDGE_LENGTH]")
+                          ->expected(0, 1);
   app.add_flag("-q,--quiet", options.quiet, wrap("print errors only"));
   try {
     app.parse(argc, argv);
@@ -176,6 +201,14 @@ Options parse_arguments(int argc, char** argv, bool& help)
     throw Usage_error(e.what());
   }
   options.simplify = !no_simplify;
+  options.optimize = !no_optimize;
+  options.remesh = remesh->count() > 0;
+  if (options.remesh && !remesh_value.empty()) {
+    char* end = nullptr;
+    options.remesh_length = std::strtod(remesh_value.c_str(), &end);
+    if (end == remesh_value.c_str() || *end != '\0' || !(options.remesh_length > 0.) || !std::isfinite(options.remesh_length))
+      throw Usage_error("--remesh: expects a positive edge length, got '" + remesh_value + "'");
+  }
   options.precision = precision == "double" ? PP::Layout_options::Precision::double_only
                       : precision == "high" ? PP::Layout_options::Precision::high
                                             : PP::Layout_options::Precision::automatic;
@@ -186,6 +219,10 @@ Options parse_arguments(int argc, char** argv, bool& help)
     throw Usage_error("--cones prescribes the angles of a mesh without features: add --features none");
   if (!options.cones.empty() && !options.read_field.empty())
     throw Usage_error("--cones and --read-field both set the targets: give one of them");
+  if (options.remesh && (!options.cones.empty() || !options.read_field.empty() ||
+                         (options.features != "auto" && options.features != "none")))
+    throw Usage_error("--remesh gives the mesh new vertices and faces: --features FILE, --cones and --read-field refer to "
+                      "the input's and cannot follow it");
   if (options.output.empty()) {
     // the input's stem, in the current folder
     const std::string stem = std::filesystem::path(options.input).stem().string();
@@ -346,6 +383,43 @@ Json quality_to_json(const PP::Distortion_statistics& d, double min_uv_angle)
   return j;
 }
 
+Json optimization_to_json(const PP::Feature_aligned_parameterization_result<Mesh::Point>& r)
+{
+  const PP::Uv_optimization_report& o = r.optimization;
+  Json j = Json::object();
+  j["kept"] = r.optimized;
+  if (!r.optimization_rejected.empty()) j["rejected"] = r.optimization_rejected;
+  j["stop"] = PP::to_string(o.stop);
+  j["iterations_first_norm"] = o.iterations_first_norm;
+  j["iterations_fallback_norm"] = o.iterations_fallback_norm;
+  j["final_norm"] = o.final_norm;
+  j["energy_start"] = o.energy_start;
+  j["energy_start_final_norm"] = o.energy_start_final_norm;
+  j["energy_end"] = o.energy_end;
+  j["uv_values"] = o.uv_values;
+  j["free_variables"] = o.free_variables;
+  j["rank"] = o.rank;
+  j["dependent_rows"] = o.dependent_rows;
+  j["seam_rows"] = o.seam_rows;
+  j["feature_rows"] = o.feature_rows;
+  j["boundary_rows"] = o.boundary_rows;
+  j["soft_rows"] = o.soft_rows;
+  j["unaligned_boundary_edges"] = o.unaligned_boundary_edges;
+  j["max_constraint_residual_before"] = o.max_constraint_residual_before;
+  j["max_constraint_residual_after"] = o.max_constraint_residual_after;
+  j["sanitized"] = o.sanitized;
+  j["max_soft_residual_before"] = o.max_soft_residual_before;
+  j["max_soft_residual_after"] = o.max_soft_residual_after;
+  j["steps_limited_by_flips"] = o.steps_limited_by_flips;
+  j["refused_trials"] = o.refused_trials;
+  j["regularized_steps"] = o.regularized_steps;
+  j["factorizations"] = o.factorizations;
+  j["seconds_assembly"] = o.seconds_assembly;
+  j["seconds_factorization"] = o.seconds_factorization;
+  j["seconds_line_search"] = o.seconds_line_search;
+  return j;
+}
+
 Json solve_to_json(const PP::Metric_result& r)
 {
   Json j = Json::object();
@@ -464,10 +538,26 @@ int main(int argc, char** argv)
     auto stage_start = std::chrono::steady_clock::now();
     Mesh mesh;
     const PP::Input_notices notices = PP::read_triangle_mesh(options.input, mesh, options.repair);
+    Json remesh_json;
+    if (options.remesh) {
+      const PP::Remeshing_report r = PP::remesh_input(mesh, options.remesh_length, options.feature_angle);
+      Json& j = remesh_json;
+      j["target_edge_length"] = r.target_edge_length;
+      j["faces_before"] = r.faces_before;
+      j["faces_after"] = r.faces_after;
+      j["protected_edges"] = r.protected_edges_before;
+      j["min_angle_degrees_before"] = r.min_angle_degrees_before;
+      j["min_angle_degrees_after"] = r.min_angle_degrees_after;
+      if (!options.quiet)
+        std::cout << "remesh: edge length " << r.target_edge_length << ", " << r.faces_before << " -> " << r.faces_after
+                  << " faces, smallest angle " << r.min_angle_degrees_before << " -> " << r.min_angle_degrees_after
+                  << " degrees, " << r.protected_edges_before << " sharp and boundary edges kept\n";
+    }
     const PP::Mesh_statistics stats = PP::compute_mesh_statistics(mesh);
     timings["input"] = seconds_since(stage_start);
     report["input"] = statistics_to_json(stats);
     if (notices.repair.ran) report["input"]["repair"] = repair_to_json(notices.repair);
+    if (options.remesh) report["input"]["remesh"] = remesh_json;
     if (!options.quiet) {
       std::cout << "input: " << options.input << ": " << stats.vertices << " vertices, " << stats.faces << " faces, "
                 << stats.components.size() << " component(s)\n";
@@ -502,6 +592,9 @@ int main(int argc, char** argv)
     }
     pipeline.layout.precision = options.precision;
     pipeline.layout.simplify = options.simplify;
+    pipeline.optimize = options.optimize;
+    pipeline.optimization_time_share = options.optimization_share;
+    if (options.optimization_iterations >= 0) pipeline.optimization.max_total_iterations = options.optimization_iterations;
 
     PP::Parameterization_visitor visitor;
     // --time-limit: every callback of the pipeline may stop it
@@ -596,6 +689,14 @@ int main(int argc, char** argv)
     report["layout"] = layout_to_json(result, check);
     const PP::Distortion_statistics quality = PP::measure_distortion(refined, PP::halfedge_uv_map(refined));
     report["quality"] = quality_to_json(quality, check.min_uv_angle);
+    const bool optimization_ran = result.optimization.stop != PP::Uv_optimization_report::Stop::not_run ||
+                                  !result.optimization_rejected.empty();
+    if (optimization_ran) {
+      timings["optimization"] = result.seconds.optimization;
+      report["optimization"] = optimization_to_json(result);
+      report["quality"]["before_optimization"] =
+        quality_to_json(result.optimization.quality_before, result.unoptimized_validation.min_uv_angle);
+    }
     if (!options.quiet) {
       std::cout << "layout: " << check.faces << " faces, " << num_vertices(refined) << " vertices ("
                 << result.layout.crossings << " crossings, " << result.layout.removed_by_simplification + result.simplification.removed
@@ -603,9 +704,21 @@ int main(int argc, char** argv)
                 << check.degenerate << ", max seam error " << std::max(check.max_seam_angle_error, check.max_seam_length_error)
                 << ", max cone error " << std::max(check.max_cone_error, result.max_sector_error)
                 << (result.layout.used_high_precision ? ", MPFR (" + result.layout.high_precision_reason + ")" : std::string()) << "\n";
+      if (optimization_ran) {
+        const PP::Uv_optimization_report& o = result.optimization;
+        std::cout << "optimization: " << PP::to_string(o.stop) << " after " << o.iterations_first_norm
+                  << " Newton steps with p = " << pipeline.optimization.first_norm;
+        if (o.fell_back) std::cout << " and " << o.iterations_fallback_norm << " with p = " << pipeline.optimization.fallback_norm;
+        std::cout << ", " << result.seconds.optimization << " s; "
+                  << (result.optimized ? "kept" : "not kept: " + result.optimization_rejected) << "\n";
+        const PP::Distortion_statistics& b = o.quality_before;
+        std::cout << "quality before optimization: symmetric Dirichlet mean " << b.symmetric_dirichlet_mean << ", p99 "
+                  << b.symmetric_dirichlet_p99 << ", max " << b.symmetric_dirichlet_max << "\n";
+      }
       std::cout << "quality: symmetric Dirichlet mean " << quality.symmetric_dirichlet_mean << ", p99 "
                 << quality.symmetric_dirichlet_p99 << ", max " << quality.symmetric_dirichlet_max << " (4: isometric); "
-                << 100 * quality.conformal_above_2_share << "% of the area with conformal distortion above 2\n";
+                << 100 * quality.conformal_above_2_share << "% of the area with conformal distortion above 2, smallest uv angle "
+                << check.min_uv_angle * 180 / CGAL_PI << " degrees\n";
       if (result.has_features)
         std::cout << "features in uv: " << check.hard_feature_edges << " hard edges aligned to " << check.max_hard_alignment_error
                   << " rad; soft edges " << check.soft_met << " met, " << check.soft_misaligned << " misaligned; "

@@ -67,6 +67,7 @@ TEST(Seam_bound, WithoutTheRefinementDiplodocusIsAboveTolerance)
   Mesh refined;
   PP::Seamless_parameterization_options options;
   options.newton.extended_precision_steps = 0;
+  options.optimize = false;
   const PP::Seamless_parameterization_result r = PP::compute_seamless_parameterization(mesh, refined, options);
   // still a valid map, but its seams are off by more than the tolerance
   EXPECT_EQ(r.status, PP::Seamless_parameterization_result::Status::above_tolerance);
@@ -74,18 +75,28 @@ TEST(Seam_bound, WithoutTheRefinementDiplodocusIsAboveTolerance)
   EXPECT_EQ(r.validation.inverted, 0u);
   EXPECT_GT(r.validation.max_seam_angle_error, 1e-10);
   EXPECT_LE(r.solve.max_error, 1e-13); // ... although every row of F is met far better
+  // The post-optimization starts by making the seam rows exact (its sanitization), so the same map
+  // comes out within the tolerance.
+  options.optimize = true;
+  const PP::Seamless_parameterization_result o = PP::compute_seamless_parameterization(mesh, refined, options);
+  EXPECT_EQ(o.status, PP::Seamless_parameterization_result::Status::success);
+  EXPECT_TRUE(o.optimized);
+  EXPECT_TRUE(o.optimization.sanitized);
+  EXPECT_LE(o.validation.max_seam_angle_error, 1e-10);
+  EXPECT_EQ(o.validation.inverted + o.validation.degenerate, 0u);
 }
 
 using penner_test_files::read_all;
 
 TEST(Seam_bound, ToolWritesAMapAboveToleranceWithExitStatus4)
 {
-  // in double only (no MPFR layout), lion's seams are 1.3e-10 off
+  // in double only (no MPFR layout) and without the post-optimization, whose sanitization would make
+  // them exact, lion's seams are 1.3e-10 off
   const std::string obj = ::testing::TempDir() + "penner_seam_bound_lion.obj";
   const std::string report = ::testing::TempDir() + "penner_seam_bound_lion.json";
   std::remove(obj.c_str());
   const std::string command = std::string(CGAL_PENNER_TEST_TOOL) + " '" + CGAL::data_file_path("meshes/lion.off") +
-                              "' --features none --precision double -q -o '" + obj + "' --report '" + report +
+                              "' --features none --precision double --no-optimize -q -o '" + obj + "' --report '" + report +
                               "' 2>/dev/null";
   const int raw = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(raw));

@@ -298,7 +298,8 @@ TEST(FeatureAlignedParameterization, NamedParametersReachTheStages)
   EXPECT_EQ(all_hard.features.hard, 12u) << "the hard set is the one given, not a spanning forest (7 edges)";
   EXPECT_EQ(all_hard.validation.hard_feature_edges, 12u);
   EXPECT_EQ(all_hard.validation.max_hard_alignment_error, 0.);
-  EXPECT_EQ(stages.size(), 7u) << "every stage announced once";
+  EXPECT_EQ(stages.size(), 8u) << "every stage announced once, the optimization last";
+  EXPECT_EQ(stages.back(), PP::Pipeline_stage::optimization);
   // a visitor that stops the run before the stitching
   visitor.stage_started = [](PP::Pipeline_stage s) { return s != PP::Pipeline_stage::stitching; };
   const auto cancelled = PP::compute_feature_aligned_parameterization(cube, refined, CGAL::parameters::visitor(visitor));

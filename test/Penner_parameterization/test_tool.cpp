@@ -443,7 +443,7 @@ TEST(Tool, ReportParsesAsJson)
   std::vector<std::string> sections;
   for (auto it = j.begin(); it != j.end(); ++it) sections.push_back(it.key());
   EXPECT_EQ(sections, (std::vector<std::string>{"input_file", "input", "features", "field", "solve", "layout", "quality",
-                                                "status", "timings"}));
+                                                "optimization", "status", "timings"}));
   EXPECT_EQ(j["input"]["faces"].get<int>(), 446);
   EXPECT_EQ(j["input"]["genus"], nlohmann::ordered_json::array({2}));
   EXPECT_EQ(j["status"].get<std::string>(), "parameterized");
@@ -452,6 +452,69 @@ TEST(Tool, ReportParsesAsJson)
   EXPECT_GE(j["quality"]["symmetric_dirichlet_p99"].get<double>(), 4.);
   EXPECT_GT(j["timings"]["total"].get<double>(), 0.);
   EXPECT_GE(j["timings"]["total"].get<double>(), j["timings"]["solve"].get<double>());
+}
+
+// The post-optimization is on by default and reported; --no-optimize writes the layout's map.
+TEST(Tool, OptimizationIsReportedAndNoOptimizeSkipsIt)
+{
+  const std::string input = "'" + CGAL::data_file_path("meshes/eight.off") + "'";
+  const std::string report = temp_path("eight.json"), plain = temp_path("eight_plain.json");
+  const Tool_run run = run_tool(input + " -o '" + temp_path("eight.obj") + "' --report '" + report + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("optimization: "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("quality before optimization: "), std::string::npos) << run.out;
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_all(report));
+  ASSERT_TRUE(j.contains("optimization"));
+  EXPECT_TRUE(j["optimization"]["kept"].get<bool>());
+  const int steps = j["optimization"]["iterations_first_norm"].get<int>() + j["optimization"]["iterations_fallback_norm"].get<int>();
+  EXPECT_GT(steps, 0);
+  EXPECT_LE(steps, 12); // the pipeline's budget
+  EXPECT_LE(j["optimization"]["max_constraint_residual_after"].get<double>(), 1e-10);
+  EXPECT_LT(j["optimization"]["energy_end"].get<double>(), j["optimization"]["energy_start_final_norm"].get<double>());
+  EXPECT_LT(j["quality"]["symmetric_dirichlet_p99"].get<double>(),
+            j["quality"]["before_optimization"]["symmetric_dirichlet_p99"].get<double>());
+  EXPECT_LE(j["quality"]["symmetric_dirichlet_p99"].get<double>(), 10.);
+  EXPECT_LE(j["layout"]["max_seam_error"].get<double>(), 1e-10);
+  EXPECT_LE(j["layout"]["max_cone_error"].get<double>(), 1e-10);
+  EXPECT_EQ(j["layout"]["inverted"].get<int>() + j["layout"]["degenerate"].get<int>(), 0);
+  EXPECT_GT(j["timings"]["optimization"].get<double>(), 0.);
+  // --optimization-steps sets the budget
+  const Tool_run few = run_tool(input + " -q --optimization-steps 2 -o '" + temp_path("eight2.obj") + "' --report '" + report + "'");
+  ASSERT_EQ(few.status, 0) << few.err;
+  EXPECT_EQ(nlohmann::ordered_json::parse(read_all(report))["optimization"]["iterations_first_norm"].get<int>(), 2);
+  // --no-optimize: the first map, with no optimization section
+  const Tool_run none = run_tool(input + " -q --no-optimize -o '" + temp_path("eight_plain.obj") + "' --report '" + plain + "'");
+  ASSERT_EQ(none.status, 0) << none.err;
+  const nlohmann::ordered_json p = nlohmann::ordered_json::parse(read_all(plain));
+  EXPECT_FALSE(p.contains("optimization"));
+  EXPECT_FALSE(p["quality"].contains("before_optimization"));
+  EXPECT_EQ(p["quality"]["symmetric_dirichlet_p99"].get<double>(),
+            j["quality"]["before_optimization"]["symmetric_dirichlet_p99"].get<double>());
+}
+
+// --remesh remeshes the input with its sharp edges kept, and says what it did.
+TEST(Tool, RemeshKeepsTheFeaturesAndIsReported)
+{
+  const std::string input = "'" + CGAL::data_file_path("meshes/cube.off") + "'";
+  const std::string report = temp_path("cube.json");
+  const Tool_run run = run_tool(input + " -q --remesh 0.25 -o '" + temp_path("cube.obj") + "' --report '" + report + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_all(report));
+  ASSERT_TRUE(j["input"].contains("remesh"));
+  const auto& r = j["input"]["remesh"];
+  EXPECT_EQ(r["faces_before"].get<int>(), 12);
+  EXPECT_GT(r["faces_after"].get<int>(), 12);
+  EXPECT_EQ(j["input"]["faces"].get<int>(), r["faces_after"].get<int>());
+  EXPECT_EQ(r["protected_edges"].get<int>(), 12); // the cube's sharp edges
+  EXPECT_DOUBLE_EQ(r["target_edge_length"].get<double>(), 0.25);
+  EXPECT_GT(r["min_angle_degrees_after"].get<double>(), 15.);
+  // the cube's 12 edges, split, are still its features, all aligned
+  EXPECT_GT(j["layout"]["feature_edges"].get<int>(), 12);
+  EXPECT_LE(j["layout"]["hard_max_error"].get<double>(), 1e-10);
+  EXPECT_EQ(j["layout"]["soft_misaligned"].get<int>(), 0);
+  // a usage error with options that name the input's vertices
+  EXPECT_EQ(run_tool(input + " --remesh --features none --cones '" + temp_path("c.txt") + "'").status, 1);
+  EXPECT_EQ(run_tool(input + " --remesh -1").status, 1);
 }
 
 // Without -o the map goes to <input stem>_uv.obj in the current folder, and the tool says so.

@@ -17,6 +17,7 @@
 #include <CGAL/Penner_parameterization/intrinsic/Penner_triangulation.h>
 #include <CGAL/Penner_parameterization/layout/align_to_hard_features.h>
 #include <CGAL/Penner_parameterization/layout/compute_seamless_layout.h>
+#include <CGAL/Penner_parameterization/layout/optimize_parameterization.h>
 #include <CGAL/Penner_parameterization/layout/simplify_parameterization.h>
 #include <CGAL/Penner_parameterization/layout/stitch_feature_edges.h>
 #include <CGAL/Penner_parameterization/named_parameters.h>
@@ -49,7 +50,8 @@ enum class Pipeline_stage
   layout,         ///< overlay and layout of the metric (the feature-cut mesh's charts with features)
   stitching,      ///< the charts zipped across the feature edges
   simplification, ///< inserted vertices removed where no uv triangle inverts
-  validation      ///< exact orientation, seams, cones, feature alignment
+  validation,     ///< exact orientation, seams, cones, feature alignment
+  optimization    ///< the shape of the valid map improved, its structure kept (appendix D), and checked again
 };
 
 inline const char* to_string(Pipeline_stage s)
@@ -62,6 +64,7 @@ inline const char* to_string(Pipeline_stage s)
   case Pipeline_stage::stitching: return "stitching";
   case Pipeline_stage::simplification: return "simplification";
   case Pipeline_stage::validation: return "validation";
+  case Pipeline_stage::optimization: return "optimization";
   }
   return "unknown";
 }
@@ -75,6 +78,22 @@ struct Parameterization_visitor
   Feature_solve_visitor feature_solve; ///< every step of the feature-aligned solve (Algorithm 1)
   Newton_visitor newton;               ///< every step of the feature-free solve
 };
+
+namespace internal {
+template <typename P>
+Uv_optimization_options<P> pipeline_optimization_options()
+{
+  Uv_optimization_options<P> options;
+  options.max_total_iterations = 12;
+  // Within a budget of a few steps p = 2 is the norm that improves the bulk: Newton on e^p moves a
+  // nearly degenerate face's smaller singular value by a factor of about 1 + 2 / (2p + 1) per step,
+  // so with p = 6 the worst faces take every step (measured on CGAL's bull: p99 23.0 unchanged after
+  // 20 steps with p = 6, 7.1 after 6 steps with p = 2; manual, section PennerOptimization)
+  options.first_norm = 2;
+  options.fallback_norm = 2;
+  return options;
+}
+} // namespace internal
 
 /// \ingroup PkgPennerParameterizationRef
 /// Options of `compute_feature_aligned_parameterization()`; the named parameters set some of them.
@@ -95,6 +114,28 @@ struct Feature_aligned_parameterization_options
   /// precision and simplification of the layout (`simplify` applies to the stitched mesh too)
   Layout_options layout = Layout_options();
   Stitching_options stitching = Stitching_options();
+  /// improve the valid map's shape afterwards (`optimize_parameterization()`, paper appendix D); the
+  /// optimized map is validated again and kept only when it passes the checks the first one passed
+  bool optimize = true;
+  /// its options; when `face_directions` is empty and `optimization_follows_field` is set, the
+  /// pipeline's cross field gives them. The
+  /// pipeline's defaults differ from the function's (the paper's, p = 6 for up to 500 steps, then
+  /// p = 2): a budget of `max_total_iterations` = 12 Newton steps with p = 2. The area-weighted 99th
+  /// percentile of the distortion comes down within a few steps while the maximum keeps improving
+  /// slowly, and each step costs a sparse factorization (manual, section PennerOptimization)
+  Uv_optimization_options<P> optimization = internal::pipeline_optimization_options<P>();
+  /// when `optimization.time_limit` is 0 and this is positive: the optimization also stops (with the
+  /// valid map it reached) after this share of the time the run took until then, but not before
+  /// `optimization_minimum_seconds`. Off by default: a time limit makes the result depend on the
+  /// machine
+  double optimization_time_share = 0.;
+  double optimization_minimum_seconds = 0.25;
+  /// the orientation term of the optimization follows the pipeline's cross field (true) or the
+  /// rotation of the layout's map in each face (false, the default); ignored when
+  /// `optimization.face_directions` is given. Measured over 22 CGAL meshes with the 12-step budget,
+  /// the map's own rotations give the lower 99th percentile on 17 of them, and the field's stall the
+  /// optimization on two (camel stays at 24.7, against 9.9; manual, section PennerOptimization)
+  bool optimization_follows_field = false;
   /// seams, cones and hard-feature alignment of the result (radians, uv units)
   double tolerance = 1e-10;
 };
@@ -138,12 +179,19 @@ struct Feature_aligned_parameterization_result
   Stitching_report stitching;
   Simplification_report simplification; ///< of the stitched mesh
   Parameterization_validation validation;
+  /// the post-optimization (`optimize` on and a valid map): what it did, its quality before and after
+  Uv_optimization_report optimization;
+  bool optimized = false; ///< the optimized map was kept
+  /// the validation of the map before the optimization (that of the result when it did not run)
+  Parameterization_validation unoptimized_validation;
+  /// why the optimized map was not kept (empty when it was, or when the optimization did not run)
+  std::string optimization_rejected;
   /// max sector-angle error of the feature-cut charts before stitching (0 without features)
   double max_sector_error = 0.;
   struct Seconds
   {
     double features = 0., field = 0., solve = 0., overlay = 0., layout = 0., stitching = 0., simplification = 0.,
-           validation = 0., total = 0.;
+           validation = 0., optimization = 0., total = 0.;
   } seconds;
   bool ok() const { return status == Status::success; }
   /// whether `refined` holds a valid map: `ok()`, or valid with errors above the tolerance
@@ -155,6 +203,40 @@ namespace internal {
 inline double seconds_since(std::chrono::steady_clock::time_point t)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// the cross field's direction in every face of the refined mesh, as a 3D vector: a refined face lies
+// in the plane of its face of `feature_mesh` (vertices are inserted on edges only), where the field
+// is the angle theta from the face's reference halfedge
+template <typename P>
+std::vector<CGAL::Epick::Vector_3> refined_face_field_directions(const CGAL::Surface_mesh<P>& refined,
+                                                                 const CGAL::Surface_mesh<P>& feature_mesh,
+                                                                 const Cross_field<P>& field)
+{
+  using Vector = CGAL::Epick::Vector_3;
+  std::vector<Vector> directions;
+  bool found = false;
+  const auto input_face = internal::find_refined_mesh_property<typename CGAL::Surface_mesh<P>::Face_index, std::size_t>(
+    refined, Refined_mesh_property_names::input_face, found);
+  if (!found || field.theta.size() != feature_mesh.num_faces()) return directions;
+  auto point = [&](typename CGAL::Surface_mesh<P>::Vertex_index v) {
+    const P& p = feature_mesh.point(v);
+    return Vector(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
+  directions.assign(refined.num_faces(), Vector(0., 0., 0.));
+  for (auto f : refined.faces()) {
+    const std::size_t g = get(input_face, f);
+    if (g >= field.theta.size()) continue;
+    const auto h = field.reference[g];
+    const Vector a = point(feature_mesh.source(h)), b = point(feature_mesh.target(h)),
+                 c = point(feature_mesh.target(feature_mesh.next(h)));
+    const Vector e = b - a, n = CGAL::cross_product(e, c - a);
+    const double le = std::sqrt(e.squared_length()), ln = std::sqrt(n.squared_length());
+    if (!(le > 0.) || !(ln > 0.)) continue;
+    const Vector x = e / le, y = CGAL::cross_product(n / ln, x);
+    directions[std::size_t(f)] = std::cos(field.theta[g]) * x + std::sin(field.theta[g]) * y;
+  }
+  return directions;
 }
 
 // the cone targets of the stitched mesh: at an input vertex the sum of the targets of its sectors
@@ -376,6 +458,34 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
   const std::vector<double>& solver_correction =
     stitch ? result.metric.solve.lambda_correction
            : result.has_features ? result.metric.feature_free.lambda_correction : result.seamless_solve.lambda_correction;
+  // validation of the map in `refined`: sets result.validation, status and message
+  auto validate = [&]() {
+    Validation_options<P> check;
+    check.tolerance = options.tolerance;
+    check.target_cone_angles =
+      stitch ? internal::stitched_cone_targets(refined, work, *result.metric.cut, *triangulation, result.targets.vertex_angles)
+             : refined_cone_targets(refined, *triangulation, result.targets.vertex_angles);
+    check.is_feature_edge = feature_edge_predicate(refined);
+    if (check.is_feature_edge) {
+      const auto hard = edge_is_hard_map(refined);
+      check.is_hard_edge = [hard](typename Mesh::Edge_index e) { return bool(get(hard, e)); };
+    }
+    result.validation = validate_parameterization(refined, halfedge_uv_map(refined), check);
+    const bool sectors_ok = !(result.max_sector_error > options.tolerance);
+    const Parameterization_validation& v = result.validation;
+    result.status = v.is_valid(options.tolerance) && sectors_ok                   ? Result::Status::success
+                    : v.inverted == 0 && v.degenerate == 0 && v.non_finite_uv == 0 ? Result::Status::above_tolerance
+                                                                                    : Result::Status::invalid_map;
+    result.message.clear();
+    if (!result.ok()) {
+      std::ostringstream m;
+      m << "the map failed its checks: " << result.validation.inverted << " inverted, " << result.validation.degenerate
+        << " degenerate, seam error " << (std::max)(result.validation.max_seam_angle_error, result.validation.max_seam_length_error)
+        << ", cone error " << (std::max)(result.validation.max_cone_error, result.max_sector_error)
+        << ", hard alignment error " << result.validation.max_hard_alignment_error << " (tolerance " << options.tolerance << ")";
+      result.message = m.str();
+    }
+  };
   auto make_map = [&](const Layout_options& layout_options, const std::vector<double>& correction) -> bool {
     Mesh charts; // the laid-out feature-cut mesh (with features)
     try {
@@ -412,32 +522,8 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
 
     if (!enter(Pipeline_stage::validation)) return false;
     stage = Clock::now();
-    Validation_options<P> check;
-    check.tolerance = options.tolerance;
-    check.target_cone_angles =
-      stitch ? internal::stitched_cone_targets(refined, work, *result.metric.cut, *triangulation, result.targets.vertex_angles)
-             : refined_cone_targets(refined, *triangulation, result.targets.vertex_angles);
-    check.is_feature_edge = feature_edge_predicate(refined);
-    if (check.is_feature_edge) {
-      const auto hard = edge_is_hard_map(refined);
-      check.is_hard_edge = [hard](typename Mesh::Edge_index e) { return bool(get(hard, e)); };
-    }
-    result.validation = validate_parameterization(refined, halfedge_uv_map(refined), check);
+    validate();
     result.seconds.validation = internal::seconds_since(stage);
-    const bool sectors_ok = !(result.max_sector_error > options.tolerance);
-    const Parameterization_validation& v = result.validation;
-    result.status = v.is_valid(options.tolerance) && sectors_ok                   ? Result::Status::success
-                    : v.inverted == 0 && v.degenerate == 0 && v.non_finite_uv == 0 ? Result::Status::above_tolerance
-                                                                                    : Result::Status::invalid_map;
-    result.message.clear();
-    if (!result.ok()) {
-      std::ostringstream m;
-      m << "the map failed its checks: " << result.validation.inverted << " inverted, " << result.validation.degenerate
-        << " degenerate, seam error " << (std::max)(result.validation.max_seam_angle_error, result.validation.max_seam_length_error)
-        << ", cone error " << (std::max)(result.validation.max_cone_error, result.max_sector_error)
-        << ", hard alignment error " << result.validation.max_hard_alignment_error << " (tolerance " << options.tolerance << ")";
-      result.message = m.str();
-    }
     return true;
   };
   if (!enter(Pipeline_stage::layout)) return finish();
@@ -458,6 +544,53 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
     if (!make_map(high, no_correction)) return finish();
     result.layout.high_precision_reason = first + "; the MPFR map of the extended-precision metric: " + reason +
                                           "; laid out without its correction";
+  }
+  // The post-optimization (appendix D) of a valid map. Its constraints keep seams, cones and aligned
+  // features to rounding, and its line search every triangle positive; the optimized map is checked
+  // again all the same, and the first one is kept unless the second passes what the first passed.
+  result.unoptimized_validation = result.validation;
+  if (options.optimize && result.has_map()) {
+    if (!enter(Pipeline_stage::optimization)) return finish();
+    stage = Clock::now();
+    auto uv = halfedge_uv_map(refined);
+    std::vector<CGAL::Epick::Point_2> first_uv(refined.num_halfedges());
+    for (auto h : refined.halfedges()) first_uv[std::size_t(h)] = get(uv, h);
+    const Parameterization_validation first_validation = result.validation;
+    const typename Result::Status first_status = result.status;
+    const std::string first_message = result.message;
+    const bool first_ok = result.ok();
+    Uv_optimization_options<P> optimization = options.optimization;
+    if (optimization.face_directions.empty() && options.optimization_follows_field)
+      optimization.face_directions = internal::refined_face_field_directions(refined, work, result.field);
+    if (optimization.time_limit == 0. && options.optimization_time_share > 0.)
+      optimization.time_limit =
+        (std::max)(options.optimization_time_share * internal::seconds_since(start), options.optimization_minimum_seconds);
+    try {
+      result.optimization = optimize_parameterization(refined, uv, optimization);
+    } catch (const std::exception& e) {
+      result.optimization.message = e.what();
+    }
+    if (result.optimization.changed) {
+      validate();
+      const bool kept = first_ok ? result.ok() : result.has_map();
+      if (kept) {
+        result.optimized = true;
+      } else {
+        std::ostringstream m;
+        m << "the optimized map failed a check the first one passed: " << result.validation.inverted << " inverted, "
+          << result.validation.degenerate << " degenerate, seam error "
+          << (std::max)(result.validation.max_seam_angle_error, result.validation.max_seam_length_error) << ", cone error "
+          << result.validation.max_cone_error << ", hard alignment error " << result.validation.max_hard_alignment_error;
+        result.optimization_rejected = m.str();
+        for (auto h : refined.halfedges()) put(uv, h, first_uv[std::size_t(h)]);
+        result.validation = first_validation;
+        result.status = first_status;
+        result.message = first_message;
+      }
+    } else if (!result.optimization.message.empty()) {
+      result.optimization_rejected = "the optimization did not run: " + result.optimization.message;
+    }
+    result.seconds.optimization = internal::seconds_since(stage);
   }
   // faces of the input mesh itself, through the feature refinement
   {
@@ -481,6 +614,7 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
 /// - `Penner_parameterization::parameters::layout_precision(p)`: `Layout_options::Precision`;
 /// - `CGAL::parameters::do_collapse(bool)`: simplify the refined mesh (`true`);
 /// - `CGAL::parameters::accuracy(tol)`: the tolerance of seams, cones and hard alignment (1e-10);
+/// - `Penner_parameterization::parameters::optimize(bool)`: the post-optimization of the map (`true`);
 /// - `CGAL::parameters::visitor(v)`: a `Parameterization_visitor`;
 /// - `Penner_parameterization::parameters::options(o)`: every other option.
 /// Example: `compute_feature_aligned_parameterization(mesh, refined, CGAL::parameters::sharpness_angle(45.).do_collapse(false))`.
@@ -505,6 +639,7 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
   options.layout.precision = choose_parameter(get_parameter(np, own::layout_precision), options.layout.precision);
   options.layout.simplify = choose_parameter(get_parameter(np, CGAL::internal_np::do_collapse), options.layout.simplify);
   options.tolerance = choose_parameter(get_parameter(np, CGAL::internal_np::accuracy), options.tolerance);
+  options.optimize = choose_parameter(get_parameter(np, own::optimize), options.optimize);
   const Parameterization_visitor visitor =
     choose_parameter(get_parameter(np, CGAL::internal_np::visitor), Parameterization_visitor());
   return compute_feature_aligned_parameterization(input, refined, options, visitor);

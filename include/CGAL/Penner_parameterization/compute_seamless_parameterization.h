@@ -25,6 +25,8 @@ struct Seamless_parameterization_options
   bool curvature_alignment = true;
   Newton_options newton;
   Layout_options layout;
+  /// the post-optimization of the map (`optimize_parameterization()` with the pipeline's budget)
+  bool optimize = true;
   /// the seam, cone and orientation checks of the result
   double tolerance = 1e-10;
 };
@@ -46,6 +48,8 @@ struct Seamless_parameterization_result
   Metric_result solve;
   Layout_report layout;
   Parameterization_validation validation;
+  Uv_optimization_report optimization; ///< of the post-optimization, when it ran
+  bool optimized = false;               ///< the optimized map was kept
   bool ok() const { return status == Status::success; }
   /// whether `refined` holds a valid map: `ok()`, or valid with errors above the tolerance
   bool has_map() const { return status == Status::success || status == Status::above_tolerance; }
@@ -76,6 +80,7 @@ compute_seamless_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL::Surfa
   pipeline.solve.feature_free_solve = options.newton;
   pipeline.layout = options.layout;
   pipeline.tolerance = options.tolerance;
+  pipeline.optimize = options.optimize;
   const Feature_aligned_parameterization_result<P> r = compute_feature_aligned_parameterization(mesh, refined, pipeline);
   using Status = typename Feature_aligned_parameterization_result<P>::Status;
   Seamless_parameterization_result result;
@@ -83,6 +88,8 @@ compute_seamless_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL::Surfa
   result.solve = r.seamless_solve;
   result.layout = r.layout;
   result.validation = r.validation;
+  result.optimization = r.optimization;
+  result.optimized = r.optimized;
   result.status = r.status == Status::success      ? Seamless_parameterization_result::Status::success
                   : r.status == Status::invalid_map ? Seamless_parameterization_result::Status::invalid_map
                   : r.status == Status::above_tolerance ? Seamless_parameterization_result::Status::above_tolerance

@@ -31,6 +31,8 @@ enum feature_source_t { feature_source };
 enum feature_file_t { feature_file };
 enum soft_directions_t { soft_directions };
 enum lambda_correction_t { lambda_correction };
+enum optimize_t { optimize };
+enum face_directions_t { face_directions };
 } // namespace internal_np
 
 #define CGAL_PENNER_NAMED_PARAMETER(NAME)                                                                          \
@@ -67,6 +69,11 @@ CGAL_PENNER_NAMED_PARAMETER(soft_directions)
 /// `std::vector<double>`, one value per edge of the final triangulation: the solver's
 /// extended-precision correction (`Metric_result::lambda_correction`) for the MPFR layout
 CGAL_PENNER_NAMED_PARAMETER(lambda_correction)
+/// `bool`: run the post-optimization of the pipeline's map (`optimize_parameterization()`)
+CGAL_PENNER_NAMED_PARAMETER(optimize)
+/// `std::vector<Epick::Vector_3>`, one per face: cross-field directions for the orientation term of
+/// `optimize_parameterization()`
+CGAL_PENNER_NAMED_PARAMETER(face_directions)
 #undef CGAL_PENNER_NAMED_PARAMETER
 } // namespace parameters
 

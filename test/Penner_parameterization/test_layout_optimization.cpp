@@ -1,0 +1,373 @@
+// Copyright (c) 2026 The CGAL Penner_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+// The post-optimization of a uv map (paper appendix D): the face energy's derivatives against finite
+// differences, the flip-free step, the exact constraint elimination (its rank against a QR), a
+// flat grid back to isometry, and the pipeline's maps of the sphere, a cone-free torus and the cube
+// with their seams, cones and features kept.
+
+#include "intrinsic_test_utilities.h"
+
+#include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
+#include <CGAL/Penner_parameterization/layout/optimize_parameterization.h>
+#include <CGAL/Penner_parameterization/validation/measure_distortion.h>
+#include <CGAL/Penner_parameterization/validation/validate_parameterization.h>
+
+#include <Eigen/SparseQR>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <array>
+#include <random>
+
+namespace {
+
+namespace PP = CGAL::Penner_parameterization;
+using penner_test::Mesh;
+using penner_test::Point;
+using Uv = CGAL::Epick::Point_2;
+
+PP::internal::Uv_energy_face random_face(std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> d(-1., 1.);
+  PP::internal::Uv_energy_face face;
+  const double p[3][3] = {{0., 0., 0.}, {1. + 0.3 * d(rng), 0.2 * d(rng), 0.1 * d(rng)}, {0.3 * d(rng), 1. + 0.3 * d(rng), 0.2 * d(rng)}};
+  PP::internal::set_face_rest_shape(face, p, 1.);
+  face.weight = 0.7;
+  const double r = d(rng);
+  face.target[0] = std::cos(r);
+  face.target[1] = -std::sin(r);
+  face.target[2] = std::sin(r);
+  face.target[3] = std::cos(r);
+  return face;
+}
+
+TEST(UvOptimization, FaceEnergyDerivativesMatchFiniteDifferences)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> d(-1., 1.);
+  for (int norm : {1, 2, 6}) {
+    for (int sample = 0; sample < 5; ++sample) {
+      const PP::internal::Uv_energy_face face = random_face(rng);
+      // a positive uv triangle near (0,0), (1,0), (0,1)
+      double x[6] = {0.1 * d(rng), 1. + 0.2 * d(rng), 0.1 * d(rng), 0.1 * d(rng), 0.1 * d(rng), 1. + 0.2 * d(rng)};
+      PP::internal::Uv_energy_weights w;
+      w.norm = norm;
+      Eigen::Matrix<double, 6, 1> g;
+      Eigen::Matrix<double, 6, 6> h;
+      const double e = PP::internal::face_energy(face, x, w, &g, &h, false);
+      ASSERT_TRUE(std::isfinite(e));
+      const double step = 1e-6;
+      double worst_g = 0., worst_h = 0., scale_g = 0., scale_h = 0.;
+      for (int a = 0; a < 6; ++a) {
+        double xp[6], xm[6];
+        std::copy(x, x + 6, xp);
+        std::copy(x, x + 6, xm);
+        xp[a] += step;
+        xm[a] -= step;
+        const double fd = (PP::internal::face_energy(face, xp, w) - PP::internal::face_energy(face, xm, w)) / (2 * step);
+        worst_g = (std::max)(worst_g, std::abs(fd - g[a]));
+        scale_g = (std::max)(scale_g, std::abs(g[a]));
+        Eigen::Matrix<double, 6, 1> gp, gm;
+        PP::internal::face_energy(face, xp, w, &gp);
+        PP::internal::face_energy(face, xm, w, &gm);
+        const Eigen::Matrix<double, 6, 1> column = (gp - gm) / (2 * step);
+        for (int b = 0; b < 6; ++b) {
+          worst_h = (std::max)(worst_h, std::abs(column[b] - h(b, a)));
+          scale_h = (std::max)(scale_h, std::abs(h(b, a)));
+        }
+      }
+      EXPECT_LE(worst_g, 1e-6 * (1 + scale_g)) << "p = " << norm;
+      EXPECT_LE(worst_h, 1e-5 * (1 + scale_h)) << "p = " << norm;
+      // the projected Hessian is positive semidefinite
+      Eigen::Matrix<double, 6, 6> projected;
+      PP::internal::face_energy(face, x, w, nullptr, &projected, true);
+      const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(projected).eigenvalues().minCoeff();
+      EXPECT_GE(smallest, -1e-9 * projected.norm());
+    }
+  }
+  // e = sigma1^2 + sigma2^2 + sigma1^-2 + sigma2^-2, as measure_distortion() computes it
+  const double p[3][3] = {{0., 0., 0.}, {2., 0., 0.}, {0.5, 1.5, 0.}};
+  const double u[3][2] = {{0., 0.}, {1., 0.3}, {0.2, 1.1}};
+  PP::internal::Uv_energy_face face;
+  PP::internal::set_face_rest_shape(face, p, 1.);
+  const double x[6] = {u[0][0], u[1][0], u[2][0], u[0][1], u[1][1], u[2][1]};
+  const std::pair<double, double> s = PP::internal::triangle_singular_values(p, u, 1.);
+  EXPECT_NEAR(PP::internal::symmetric_dirichlet(PP::internal::face_jacobian(face, x)),
+              s.first * s.first + s.second * s.second + 1 / (s.first * s.first) + 1 / (s.second * s.second), 1e-12);
+}
+
+TEST(UvOptimization, LargestPositiveStepStopsAtTheFlip)
+{
+  // (0,0), (1,0), (0,1) with the third corner moving to (0,-1): zero area at half the step
+  const double x[6] = {0., 1., 0., 0., 0., 1.};
+  const double flip[6] = {0., 0., 0., 0., 0., -2.};
+  EXPECT_NEAR(PP::internal::largest_positive_step(x, flip), 0.5, 1e-15);
+  // a rotation of the triangle never flips it along the straight path? a scaling never does
+  const double grow[6] = {0., 1., 0., 0., 0., 1.};
+  EXPECT_TRUE(std::isinf(PP::internal::largest_positive_step(x, grow)));
+  // a shear through a degenerate triangle and out again: the first root of the quadratic
+  const double swap[6] = {0., -1., 1., 0., 1., -1.}; // corner 1 to (0,1), corner 2 to (1,0) at s = 1
+  EXPECT_NEAR(PP::internal::largest_positive_step(x, swap), 0.5, 1e-15);
+}
+
+// a flat n x n grid of the unit square, the uv map stretched and bent; every boundary edge on an axis
+Mesh flat_grid(int n, std::vector<Mesh::Vertex_index>& vertices)
+{
+  Mesh mesh;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) vertices.push_back(mesh.add_vertex(Point(double(i) / n, double(j) / n, 0.)));
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const auto a = vertices[j * (n + 1) + i], b = vertices[j * (n + 1) + i + 1], c = vertices[(j + 1) * (n + 1) + i + 1],
+                 d = vertices[(j + 1) * (n + 1) + i];
+      mesh.add_face(a, b, c);
+      mesh.add_face(a, c, d);
+    }
+  return mesh;
+}
+
+TEST(UvOptimization, FlatGridGoesBackToIsometry)
+{
+  std::vector<Mesh::Vertex_index> vertices;
+  Mesh mesh = flat_grid(8, vertices);
+  auto uv = PP::halfedge_uv_map(mesh);
+  for (auto h : mesh.halfedges()) {
+    if (mesh.is_border(h)) continue;
+    const Point& p = mesh.point(mesh.target(h));
+    // stretched by 2 in u and bent inside; the boundary stays on the lines of a rectangle
+    const double bend = 0.15 * std::sin(CGAL_PI * p.x()) * std::sin(CGAL_PI * p.y());
+    put(uv, h, Uv(2 * p.x() + bend, p.y() + 0.5 * bend));
+  }
+  PP::Uv_optimization_options<Point> options;
+  options.decrement_tolerance = 1e-14;
+  // a cross field along the axes of the square: the isometry is then field-aligned too
+  options.face_directions.assign(mesh.number_of_faces(), CGAL::Epick::Vector_3(1., 0., 0.));
+  const PP::Uv_optimization_report r = PP::optimize_parameterization(mesh, uv, options);
+  std::cout << "grid: " << PP::to_string(r.stop) << " after " << r.iterations_first_norm << " + " << r.iterations_fallback_norm
+            << " steps, energy " << r.energy_start << " -> " << r.energy_end << ", p99 " << r.quality_before.symmetric_dirichlet_p99
+            << " -> " << r.quality_after.symmetric_dirichlet_p99 << ", max " << r.quality_after.symmetric_dirichlet_max << "\n";
+  EXPECT_EQ(r.stop, PP::Uv_optimization_report::Stop::converged);
+  EXPECT_TRUE(r.changed);
+  EXPECT_GT(r.quality_before.symmetric_dirichlet_max, 4.5);
+  // isometric: e = 4 on every triangle
+  EXPECT_NEAR(r.quality_after.symmetric_dirichlet_max, 4., 1e-6);
+  EXPECT_NEAR(r.quality_after.symmetric_dirichlet_mean, 4., 1e-6);
+  EXPECT_EQ(r.boundary_rows, 32u); // every boundary side stays on its line
+  EXPECT_LE(r.max_constraint_residual_after, 1e-15);
+  // the energy never increases
+  for (std::size_t i = 1; i < r.energy_history.size(); ++i) {
+    if (r.norm_history[i] == r.norm_history[i - 1]) {
+      EXPECT_LE(r.energy_history[i], r.energy_history[i - 1]);
+    }
+  }
+  // the boundary is still a rectangle: every boundary edge on an axis
+  const PP::Parameterization_validation v =
+    PP::validate_parameterization(mesh, uv, PP::parameters::cone_angles(penner_test::embedded_angle_sums(mesh)));
+  EXPECT_EQ(v.inverted + v.degenerate, 0u);
+  EXPECT_LE(v.max_cone_error, 1e-10);
+}
+
+TEST(UvOptimization, LineSearchRefusesAFlippingStep)
+{
+  // A hexagonal fan whose boundary is pinned in uv to a non-convex star (its edges are off the axes,
+  // so their ends stay where they are). The inner vertex lies far out towards one spike in 3D; the
+  // orientation energy, nearly quadratic with a small barrier weight, puts its minimum for the inner
+  // vertex inside that thin spike, outside the star's kernel (about (0.54, 0.01), computed
+  // separately): the full Newton step flips triangles, and the largest flip-free step has to cut it.
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> ring;
+  for (int k = 0; k < 6; ++k)
+    ring.push_back(mesh.add_vertex(Point(std::cos(k * CGAL_PI / 3), std::sin(k * CGAL_PI / 3), 0.)));
+  const auto m = mesh.add_vertex(Point(0.7, 0., 0.));
+  for (int k = 0; k < 6; ++k) mesh.add_face(ring[std::size_t(k)], ring[std::size_t((k + 1) % 6)], m);
+  auto uv = PP::halfedge_uv_map(mesh);
+  for (auto h : mesh.halfedges()) {
+    if (mesh.is_border(h)) continue;
+    const auto v = mesh.target(h);
+    if (v == m) {
+      put(uv, h, Uv(0., 0.));
+      continue;
+    }
+    const int k = int(std::size_t(v));
+    const double radius = k % 2 == 0 ? 1. : 0.3;
+    put(uv, h, Uv(radius * std::cos(k * CGAL_PI / 3 + 0.1), radius * std::sin(k * CGAL_PI / 3 + 0.1)));
+  }
+  PP::Uv_optimization_options<Point> options;
+  options.first_norm = options.fallback_norm = 2;
+  options.symmetric_dirichlet_weight = 1e-6;
+  options.face_directions.assign(mesh.number_of_faces(), CGAL::Epick::Vector_3(1., 0., 0.));
+  const PP::Uv_optimization_report r = PP::optimize_parameterization(mesh, uv, options);
+  std::cout << "fan: " << r.steps_limited_by_flips << " steps cut by the flip bound, " << r.refused_trials << " trials refused, "
+            << r.iterations_first_norm << " steps, " << r.free_variables << " free variables, energy " << r.energy_start
+            << " -> " << r.energy_end << "\n";
+  EXPECT_EQ(r.free_variables, 2u); // the inner vertex only
+  EXPECT_GT(r.steps_limited_by_flips, 0u);
+  EXPECT_LT(r.energy_end, r.energy_start);
+  const PP::Parameterization_validation v =
+    PP::validate_parameterization(mesh, uv, PP::parameters::cone_angles(penner_test::embedded_angle_sums(mesh)));
+  EXPECT_EQ(v.inverted + v.degenerate, 0u);
+  // the inner vertex is still flat (the ring's uv angles are those of the star)
+  double sum = 0.;
+  for (auto h : CGAL::halfedges_around_target(mesh.halfedge(m), mesh)) {
+    const Uv p = get(uv, h), q = get(uv, mesh.next(h)), s = get(uv, mesh.prev(h));
+    sum += std::atan2((q.x() - p.x()) * (s.y() - p.y()) - (q.y() - p.y()) * (s.x() - p.x()),
+                      (q.x() - p.x()) * (s.x() - p.x()) + (q.y() - p.y()) * (s.y() - p.y()));
+  }
+  EXPECT_NEAR(sum, 2 * CGAL_PI, 1e-12);
+}
+
+TEST(UvOptimization, EliminationIsExactAndRevealsTheRankOfTheSeamRows)
+{
+  // the constraint rows of eight's map: the elimination's rank against a sparse QR of the same rows
+  Mesh mesh = penner_test::load_mesh("eight.off");
+  Mesh refined;
+  const auto r = PP::compute_feature_aligned_parameterization(mesh, refined, PP::parameters::optimize(false));
+  ASSERT_TRUE(r.ok()) << r.message;
+  auto uv = PP::halfedge_uv_map(refined);
+  auto corner = [&](Mesh::Halfedge_index h) { return get(uv, h); };
+  const PP::internal::Uv_values values = PP::internal::group_uv_values(refined, corner);
+  const auto rows = PP::internal::uv_constraint_rows(refined, corner, values, [](Mesh::Edge_index) { return false; }, 1e-9);
+  const PP::internal::Constraint_elimination elimination = PP::internal::eliminate_constraints(2 * values.count, rows.kept);
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (std::size_t i = 0; i < rows.kept.size(); ++i)
+    for (const auto& entry : rows.kept[i]) triplets.emplace_back(int(i), int(entry.first), entry.second);
+  Eigen::SparseMatrix<double> c(Eigen::Index(rows.kept.size()), Eigen::Index(2 * values.count));
+  c.setFromTriplets(triplets.begin(), triplets.end());
+  c.makeCompressed();
+  Eigen::SparseQR<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> qr;
+  qr.setPivotThreshold(1e-10);
+  qr.compute(c);
+  ASSERT_EQ(qr.info(), Eigen::Success);
+  std::cout << "eight: " << rows.kept.size() << " rows (" << rows.seam << " seam edges), rank " << elimination.rank
+            << ", QR rank " << qr.rank() << ", " << elimination.dependent_rows << " dependent\n";
+  EXPECT_GT(rows.seam, 0u);
+  EXPECT_EQ(elimination.rank, std::size_t(qr.rank()));
+  EXPECT_EQ(elimination.rank + elimination.dependent_rows, rows.kept.size());
+  // C N = 0 exactly: the rows hold for every z
+  const Eigen::SparseMatrix<double> product = c * elimination.basis;
+  double largest = 0.;
+  for (Eigen::Index k = 0; k < product.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(product, k); it; ++it) largest = (std::max)(largest, std::abs(it.value()));
+  EXPECT_EQ(largest, 0.);
+}
+
+// the pipeline's map with and without the optimization: the same checks pass, the energy decreases
+void expect_optimization_keeps_the_structure(const std::string& name, const Mesh& mesh,
+                                             const PP::Feature_aligned_parameterization_options<Point>& options)
+{
+  Mesh refined;
+  auto with = options;
+  with.optimization.max_total_iterations = 0; // until it converges
+  const auto r = PP::compute_feature_aligned_parameterization(mesh, refined, with);
+  ASSERT_TRUE(r.ok()) << name << ": " << r.message;
+  const PP::Uv_optimization_report& o = r.optimization;
+  const PP::Parameterization_validation& v = r.validation;
+  std::cout << name << ": " << PP::to_string(o.stop) << " after " << o.iterations_first_norm << " + " << o.iterations_fallback_norm
+            << " steps, p99 " << o.quality_before.symmetric_dirichlet_p99 << " -> " << o.quality_after.symmetric_dirichlet_p99
+            << ", max " << o.quality_before.symmetric_dirichlet_max << " -> " << o.quality_after.symmetric_dirichlet_max
+            << ", seam " << v.max_seam_angle_error << " / " << v.max_seam_length_error << ", cone " << v.max_cone_error
+            << ", hard " << v.max_hard_alignment_error << ", rows " << o.seam_rows << " seam, " << o.feature_rows << " feature, "
+            << o.dependent_rows << " dependent, residual " << o.max_constraint_residual_before << " -> "
+            << o.max_constraint_residual_after << "\n";
+  // kept, unless the first map was already optimal (the cube's squares: not a single step)
+  EXPECT_TRUE(r.optimized || (o.stop == PP::Uv_optimization_report::Stop::converged && o.energy_history.empty()))
+    << name << ": " << r.optimization_rejected;
+  EXPECT_EQ(v.inverted + v.degenerate, 0u) << name;
+  EXPECT_LE(v.max_seam_angle_error, 1e-10) << name;
+  EXPECT_LE(v.max_seam_length_error, 1e-10) << name;
+  EXPECT_LE(v.max_cone_error, 1e-10) << name;
+  EXPECT_LE(v.max_hard_alignment_error, 1e-10) << name;
+  EXPECT_EQ(v.soft_met, r.unoptimized_validation.soft_met) << name;
+  EXPECT_TRUE(o.sanitized) << name;
+  EXPECT_LE(o.max_constraint_residual_after, 1e-13) << name; // the rows hold exactly after the sanitization
+  EXPECT_LE(o.energy_end, o.energy_start_final_norm) << name;
+  for (std::size_t i = 1; i < o.energy_history.size(); ++i) {
+    if (o.norm_history[i] == o.norm_history[i - 1]) {
+      EXPECT_LE(o.energy_history[i], o.energy_history[i - 1]) << name;
+    }
+  }
+  // eq. 18 weighs the cross field's orientation above the distortion (w_orient = 1, w_symDir = 1e-3),
+  // so an isometric map whose faces the field crosses at a small angle may lose a little isometry
+  EXPECT_LE(o.quality_after.symmetric_dirichlet_p99, (std::max)(10., o.quality_before.symmetric_dirichlet_p99)) << name;
+}
+
+TEST(UvOptimization, SphereAndCubeMapsKeepSeamsConesAndFeatures)
+{
+  for (bool follow : {true, false}) {
+    PP::Feature_aligned_parameterization_options<Point> options;
+    options.optimization_follows_field = follow;
+    const std::string how = follow ? " (field)" : " (map's rotations)";
+    expect_optimization_keeps_the_structure("sphere" + how, penner_test::load_mesh("sphere.off"), options);
+    expect_optimization_keeps_the_structure("cube" + how, penner_test::load_mesh("cube.off"), options);
+    expect_optimization_keeps_the_structure("pipe" + how, penner_test::load_mesh("pipe.off"), options);
+  }
+}
+
+TEST(UvOptimization, ConeFreeTorusStaysFlat)
+{
+  // A torus of revolution (radii 2 and 0.7), n x n quads split in two, with the seamless cone-free
+  // map of its grid: (i, j) -> (i, j), the cut along i = 0 and j = 0 a translation. The surface is
+  // curved, so the grid map is distorted; the optimization may only move the values along the
+  // translations, and every vertex keeps a uv angle sum of exactly 2 pi.
+  const int n = 12;
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> v;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double a = 2 * CGAL_PI * i / n, b = 2 * CGAL_PI * j / n;
+      v.push_back(mesh.add_vertex(Point((2 + 0.7 * std::cos(b)) * std::cos(a), (2 + 0.7 * std::cos(b)) * std::sin(a), 0.7 * std::sin(b))));
+    }
+  auto at = [&](int i, int j) { return v[std::size_t((i % n) * n + j % n)]; };
+  std::vector<std::array<std::pair<int, int>, 3>> corners;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      corners.push_back({{{i, j}, {i + 1, j}, {i + 1, j + 1}}});
+      corners.push_back({{{i, j}, {i + 1, j + 1}, {i, j + 1}}});
+    }
+  auto uv = PP::halfedge_uv_map(mesh);
+  for (const auto& c : corners) {
+    const auto f = mesh.add_face(at(c[0].first, c[0].second), at(c[1].first, c[1].second), at(c[2].first, c[2].second));
+    ASSERT_NE(f, Mesh::null_face());
+    for (auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+      for (const auto& k : c)
+        if (mesh.target(h) == at(k.first, k.second)) put(uv, h, Uv(0.5 * k.first, 0.2 * k.second));
+  }
+  ASSERT_TRUE(CGAL::is_closed(mesh));
+  const PP::Uv_optimization_report r = PP::optimize_parameterization(mesh, uv, CGAL::parameters::default_values());
+  std::cout << "torus: " << PP::to_string(r.stop) << " after " << r.iterations_first_norm << " + " << r.iterations_fallback_norm
+            << " steps, p99 " << r.quality_before.symmetric_dirichlet_p99 << " -> " << r.quality_after.symmetric_dirichlet_p99
+            << ", " << r.seam_rows << " seam rows, " << r.free_variables << " free variables\n";
+  EXPECT_TRUE(r.changed);
+  EXPECT_GT(r.seam_rows, 0u);
+  EXPECT_LT(r.energy_end, r.energy_start_final_norm);
+  const PP::Parameterization_validation check = PP::validate_parameterization(mesh, uv, CGAL::parameters::default_values());
+  EXPECT_EQ(check.inverted + check.degenerate, 0u);
+  EXPECT_LE(check.max_seam_angle_error, 1e-10);
+  EXPECT_LE(check.max_seam_length_error, 1e-10);
+  EXPECT_LE(check.max_cone_error, 1e-10); // 2 pi at every vertex: still flat
+}
+
+TEST(UvOptimization, NamedParametersAndTheNoOptimizeSwitch)
+{
+  Mesh mesh = penner_test::load_mesh("eight.off");
+  Mesh plain, optimized;
+  const auto p = PP::compute_feature_aligned_parameterization(mesh, plain, PP::parameters::optimize(false));
+  ASSERT_TRUE(p.ok()) << p.message;
+  EXPECT_FALSE(p.optimized);
+  EXPECT_EQ(p.optimization.stop, PP::Uv_optimization_report::Stop::not_run);
+  const auto q = PP::compute_feature_aligned_parameterization(mesh, optimized);
+  ASSERT_TRUE(q.ok()) << q.message;
+  EXPECT_TRUE(q.optimized);
+  EXPECT_LT(PP::measure_distortion(optimized, PP::halfedge_uv_map(optimized)).symmetric_dirichlet_p99,
+            PP::measure_distortion(plain, PP::halfedge_uv_map(plain)).symmetric_dirichlet_p99);
+  // the stage function on the plain map, with a step cap
+  auto uv = PP::halfedge_uv_map(plain);
+  const PP::Uv_optimization_report r = PP::optimize_parameterization(plain, uv, CGAL::parameters::number_of_iterations(3));
+  EXPECT_EQ(r.iterations_first_norm, 3);
+  EXPECT_EQ(r.iterations_fallback_norm, 3);
+  EXPECT_EQ(r.stop, PP::Uv_optimization_report::Stop::iteration_limit);
+  EXPECT_LT(r.energy_end, r.energy_start_final_norm);
+}
+
+} // namespace
