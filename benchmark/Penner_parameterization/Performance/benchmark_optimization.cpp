@@ -71,7 +71,7 @@ int main(int argc, char** argv)
                     "\"line_search_seconds\": %.4f, \"steps\": %d, \"seconds_per_step\": %.5f, \"factorizations\": %zu, "
                     "\"stop\": \"%s\", \"p99_before\": %.6g, \"p99_after\": %.6g, \"max_before\": %.6g, \"max_after\": %.6g, "
                     "\"inverted\": %zu, \"max_constraint_residual_after\": %.3g}\n",
-                    path.c_str(), name.c_str(), copy.number_of_faces(), r.free_variables, run_seconds, r.seconds,
+                    path.c_str(), name.c_str(), std::size_t(copy.number_of_faces()), r.free_variables, run_seconds, r.seconds,
                     r.seconds_assembly, r.seconds_factorization, r.seconds_line_search, steps,
                     steps > 0 ? r.seconds / steps : 0., r.factorizations, PP::to_string(r.stop),
                     r.quality_before.symmetric_dirichlet_p99, r.quality_after.symmetric_dirichlet_p99,
