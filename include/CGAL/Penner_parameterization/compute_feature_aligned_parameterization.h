@@ -132,9 +132,9 @@ struct Feature_aligned_parameterization_options
   double optimization_minimum_seconds = 0.25;
   /// the orientation term of the optimization follows the pipeline's cross field (true) or the
   /// rotation of the layout's map in each face (false, the default); ignored when
-  /// `optimization.face_directions` is given. Measured over 22 CGAL meshes with the 12-step budget,
-  /// the map's own rotations give the lower 99th percentile on 17 of them, and the field's stall the
-  /// optimization on two (camel stays at 24.7, against 9.9; manual, section PennerOptimization)
+  /// `optimization.face_directions` is given. Measured over 20 CGAL meshes with the 12-step budget,
+  /// the map's own rotations give the lower 99th percentile on 15 of them (manual, section
+  /// PennerOptimization)
   bool optimization_follows_field = false;
   /// seams, cones and hard-feature alignment of the result (radians, uv units)
   double tolerance = 1e-10;
