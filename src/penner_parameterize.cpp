@@ -76,6 +76,7 @@ struct Options
   bool optimize = true;
   double optimization_share = 0.; // of the run's time before the optimization; 0: no time limit
   int optimization_iterations = -1; // Newton steps of the post-optimization; -1: the pipeline's default, 0: no cap
+  int refinement_rounds = -1;       // refinement rounds after the optimization; -1: the pipeline's default
   bool remesh = false;
   double remesh_length = 0.; // 0: the mean edge length of the input
   bool quiet = false;
@@ -150,6 +151,12 @@ Options parse_arguments(int argc, char** argv, bool& help)
     ->check(CLI::NonNegativeNumber);
   app.add_option("--optimization-steps", options.optimization_iterations,
                  wrap("Newton steps of the post-optimization (default 12; 0: until it converges, at most 500 per norm)"))
+    ->type_name("N")
+    ->check(CLI::NonNegativeNumber);
+  app.add_option("--refinement-rounds", options.refinement_rounds,
+                 wrap("when the optimized map's p99 symmetric Dirichlet energy is above 10: rounds of midpoint refinement of "
+                      "the faces above it, each optimized again (default 3; 0: none). The surface, seams, cones and features "
+                      "stay as they are; the output gains vertices inside input faces"))
     ->type_name("N")
     ->check(CLI::NonNegativeNumber);
   app.add_flag("--repair", options.repair.repair,
@@ -383,6 +390,29 @@ Json quality_to_json(const PP::Distortion_statistics& d, double min_uv_angle)
   return j;
 }
 
+Json refinement_to_json(const PP::Feature_aligned_parameterization_result<Mesh::Point>& r)
+{
+  const auto& refinement = r.refinement;
+  Json j = Json::object();
+  j["rounds"] = refinement.rounds;
+  j["faces_before"] = refinement.faces_before;
+  j["faces_after"] = refinement.faces_after;
+  j["split_edges"] = refinement.split_edges;
+  j["p99"] = refinement.p99;
+  int steps = 0, factorizations = 0;
+  double seconds = 0.;
+  for (const PP::Uv_optimization_report& pass : refinement.optimizations) {
+    steps += pass.iterations_first_norm + pass.iterations_fallback_norm;
+    factorizations += pass.factorizations;
+    seconds += pass.seconds;
+  }
+  j["newton_steps"] = steps;
+  j["factorizations"] = factorizations;
+  j["optimization_seconds"] = seconds;
+  if (!refinement.rejected.empty()) j["rejected"] = refinement.rejected;
+  return j;
+}
+
 Json optimization_to_json(const PP::Feature_aligned_parameterization_result<Mesh::Point>& r)
 {
   const PP::Uv_optimization_report& o = r.optimization;
@@ -595,6 +625,7 @@ int main(int argc, char** argv)
     pipeline.optimize = options.optimize;
     pipeline.optimization_time_share = options.optimization_share;
     if (options.optimization_iterations >= 0) pipeline.optimization.max_total_iterations = options.optimization_iterations;
+    if (options.refinement_rounds >= 0) pipeline.refinement_rounds = options.refinement_rounds;
 
     PP::Parameterization_visitor visitor;
     // --time-limit: every callback of the pipeline may stop it
@@ -696,6 +727,7 @@ int main(int argc, char** argv)
       report["optimization"] = optimization_to_json(result);
       report["quality"]["before_optimization"] =
         quality_to_json(result.optimization.quality_before, result.unoptimized_validation.min_uv_angle);
+      report["refinement"] = refinement_to_json(result);
     }
     if (!options.quiet) {
       std::cout << "layout: " << check.faces << " faces, " << num_vertices(refined) << " vertices ("
@@ -711,6 +743,15 @@ int main(int argc, char** argv)
         if (o.fell_back) std::cout << " and " << o.iterations_fallback_norm << " with p = " << pipeline.optimization.fallback_norm;
         std::cout << ", " << result.seconds.optimization << " s; "
                   << (result.optimized ? "kept" : "not kept: " + result.optimization_rejected) << "\n";
+        const auto& r = result.refinement;
+        if (r.rounds > 0) {
+          int steps = 0;
+          for (const PP::Uv_optimization_report& pass : r.optimizations) steps += pass.iterations_first_norm + pass.iterations_fallback_norm;
+          std::cout << "refinement: " << r.rounds << " round(s), " << r.faces_before << " -> " << r.faces_after << " faces ("
+                    << r.split_edges << " edges split), " << steps << " more Newton steps, p99";
+          for (double p : r.p99) std::cout << " " << p;
+          std::cout << (r.rejected.empty() ? std::string() : "; not kept: " + r.rejected) << "\n";
+        }
         const PP::Distortion_statistics& b = o.quality_before;
         std::cout << "quality before optimization: symmetric Dirichlet mean " << b.symmetric_dirichlet_mean << ", p99 "
                   << b.symmetric_dirichlet_p99 << ", max " << b.symmetric_dirichlet_max << "\n";

@@ -10,8 +10,11 @@
 
 #include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
 #include <CGAL/Penner_parameterization/layout/optimize_parameterization.h>
+#include <CGAL/Penner_parameterization/layout/refine_distorted_faces.h>
 #include <CGAL/Penner_parameterization/validation/measure_distortion.h>
 #include <CGAL/Penner_parameterization/validation/validate_parameterization.h>
+
+#include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <Eigen/SparseQR>
 #include <gtest/gtest.h>
@@ -368,6 +371,131 @@ TEST(UvOptimization, NamedParametersAndTheNoOptimizeSwitch)
   EXPECT_EQ(r.iterations_fallback_norm, 3);
   EXPECT_EQ(r.stop, PP::Uv_optimization_report::Stop::iteration_limit);
   EXPECT_LT(r.energy_end, r.energy_start_final_norm);
+}
+
+// the uv angle sum at every vertex (the corners of its faces)
+std::vector<double> uv_angle_sums(const Mesh& mesh)
+{
+  bool found = false;
+  const auto uv = PP::internal::find_refined_mesh_property<Mesh::Halfedge_index, Uv>(mesh, PP::Refined_mesh_property_names::uv, found);
+  std::vector<double> sum(mesh.num_vertices(), 0.);
+  for (Mesh::Halfedge_index h : mesh.halfedges()) {
+    if (mesh.is_border(h)) continue;
+    const Uv &a = get(uv, mesh.prev(h)), &b = get(uv, h), &c = get(uv, mesh.next(h));
+    const double ux = a.x() - b.x(), uy = a.y() - b.y(), vx = c.x() - b.x(), vy = c.y() - b.y();
+    sum[std::size_t(mesh.target(h))] += std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
+  }
+  return sum;
+}
+
+double total_area(const Mesh& mesh)
+{
+  double area = 0.;
+  for (Mesh::Face_index f : mesh.faces()) area += CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, mesh));
+  return area;
+}
+
+TEST(UvRefinement, MidpointRefinementKeepsTheSurfaceTheSeamsAndTheCones)
+{
+  // the cube's stitched map (seams, cones, features, no boundary) and the open pipe's, every third
+  // face selected: the refined map has the same area in 3D and in uv, every triangle positive, the
+  // same angle at every old vertex, flat new vertices, and its seams and features as exact as before
+  for (const char* name : {"cube.off", "pipe.off"}) {
+    Mesh mesh = penner_test::load_mesh(name);
+    Mesh refined;
+    const auto r = PP::compute_feature_aligned_parameterization(mesh, refined, PP::parameters::optimize(false));
+    ASSERT_TRUE(r.ok()) << name << ": " << r.message;
+    const std::vector<double> angle_before = uv_angle_sums(refined);
+    const std::size_t old_vertices = refined.num_vertices(), faces = refined.number_of_faces();
+    const double area_3d = total_area(refined);
+    const double area_uv = PP::measure_distortion(refined, PP::halfedge_uv_map(refined)).uv_scale;
+    std::size_t feature_edges = 0;
+    const auto feature = PP::feature_edge_predicate(refined);
+    for (auto e : refined.edges()) feature_edges += feature && feature(e);
+
+    const PP::Face_refinement_report split = PP::refine_distorted_faces(refined, [](Mesh::Face_index f) { return std::size_t(f) % 3 == 0; });
+    std::cout << name << ": " << split.selected_faces << " selected, " << split.split_edges << " edges split, " << split.faces_before
+              << " -> " << split.faces_after << " faces\n";
+    EXPECT_EQ(split.faces_before, faces);
+    EXPECT_EQ(split.faces_after, refined.number_of_faces());
+    EXPECT_EQ(split.selected_faces, (faces + 2) / 3);
+    // every parent has 1, 2 or 4 children, and the selected ones 4
+    std::vector<int> children(faces, 0);
+    for (auto f : refined.faces()) ++children[split.parent_face[std::size_t(f)]];
+    std::size_t total = 0;
+    for (std::size_t f = 0; f < faces; ++f) {
+      EXPECT_TRUE(children[f] == 1 || children[f] == 2 || children[f] == 4) << name << " face " << f;
+      if (f % 3 == 0) EXPECT_EQ(children[f], 4) << name << " face " << f;
+      total += std::size_t(children[f]);
+    }
+    EXPECT_EQ(total, refined.number_of_faces());
+    EXPECT_NEAR(total_area(refined), area_3d, 1e-12 * area_3d) << name;
+    // the uv scale sqrt(3D area / uv area) is unchanged: so is the uv area
+    EXPECT_NEAR(PP::measure_distortion(refined, PP::halfedge_uv_map(refined)).uv_scale, area_uv, 1e-12 * area_uv) << name;
+    std::size_t feature_after = 0;
+    const auto feature_refined = PP::feature_edge_predicate(refined);
+    for (auto e : refined.edges()) feature_after += feature_refined && feature_refined(e);
+    EXPECT_GT(feature_after, feature_edges) << name; // split feature edges stay features, the cuts are not
+
+    PP::Validation_options<Point> check;
+    check.target_cone_angle = [&](Mesh::Vertex_index v) {
+      if (std::size_t(v) < old_vertices) return angle_before[std::size_t(v)];
+      return refined.is_border(v, true) ? CGAL_PI : 2 * CGAL_PI;
+    };
+    check.is_feature_edge = feature_refined;
+    const auto hard = PP::edge_is_hard_map(refined);
+    check.is_hard_edge = [hard](Mesh::Edge_index e) { return bool(get(hard, e)); };
+    const PP::Parameterization_validation v = PP::validate_parameterization(refined, PP::halfedge_uv_map(refined), check);
+    std::cout << name << ": inverted " << v.inverted << ", degenerate " << v.degenerate << ", seam " << v.max_seam_angle_error
+              << " / " << v.max_seam_length_error << ", cone " << v.max_cone_error << ", hard " << v.max_hard_alignment_error << "\n";
+    EXPECT_EQ(v.inverted + v.degenerate, 0u) << name;
+    EXPECT_LE(v.max_seam_angle_error, 1e-10) << name;
+    EXPECT_LE(v.max_seam_length_error, 1e-10) << name;
+    EXPECT_LE(v.max_cone_error, 1e-10) << name;
+    EXPECT_LE(v.max_hard_alignment_error, 1e-10) << name;
+    // the new vertices lie on no input vertex, the new faces in their parent's input face
+    const auto input_vertex = PP::vertex_input_vertex_map(refined);
+    for (auto w : refined.vertices())
+      if (std::size_t(w) >= old_vertices) EXPECT_EQ(get(input_vertex, w), PP::Refined_mesh_property_names::no_index);
+  }
+}
+
+TEST(UvRefinement, PipelineRefinesWhereTheOptimizedMapStaysDistorted)
+{
+  // CGAL's part (CAD, 508 faces after the layout): the optimized map's p99 is far above 10; the
+  // refinement rounds bring it under 10 with every check as exact as before
+  Mesh mesh = penner_test::load_mesh("part.off");
+  Mesh plain, refined;
+  PP::Feature_aligned_parameterization_options<Point> no_refinement;
+  no_refinement.refinement_rounds = 0;
+  const auto p = PP::compute_feature_aligned_parameterization(mesh, plain, no_refinement);
+  ASSERT_TRUE(p.ok()) << p.message;
+  EXPECT_EQ(p.refinement.rounds, 0);
+  const double p99_plain = PP::measure_distortion(plain, PP::halfedge_uv_map(plain)).symmetric_dirichlet_p99;
+  const auto r = PP::compute_feature_aligned_parameterization(mesh, refined, PP::Feature_aligned_parameterization_options<Point>());
+  ASSERT_TRUE(r.ok()) << r.message;
+  const double p99 = PP::measure_distortion(refined, PP::halfedge_uv_map(refined)).symmetric_dirichlet_p99;
+  std::cout << "part: p99 " << p99_plain << " without refinement; " << r.refinement.rounds << " rounds, " << r.refinement.faces_before
+            << " -> " << r.refinement.faces_after << " faces, p99";
+  for (double q : r.refinement.p99) std::cout << " " << q;
+  std::cout << "\n";
+  EXPECT_GT(p99_plain, 10.);
+  EXPECT_GE(r.refinement.rounds, 1);
+  EXPECT_TRUE(r.refinement.rejected.empty()) << r.refinement.rejected;
+  EXPECT_EQ(r.refinement.faces_after, refined.number_of_faces());
+  EXPECT_GT(r.refinement.faces_after, r.refinement.faces_before);
+  ASSERT_EQ(r.refinement.p99.size(), std::size_t(r.refinement.rounds) + 1);
+  EXPECT_NEAR(r.refinement.p99.front(), p99_plain, 1e-9 * p99_plain);
+  EXPECT_NEAR(r.refinement.p99.back(), p99, 1e-9 * p99);
+  EXPECT_LE(p99, 10.);
+  const PP::Parameterization_validation& v = r.validation;
+  EXPECT_EQ(v.inverted + v.degenerate, 0u);
+  EXPECT_LE(v.max_seam_angle_error, 1e-10);
+  EXPECT_LE(v.max_cone_error, 1e-10);
+  EXPECT_LE(v.max_hard_alignment_error, 1e-10);
+  EXPECT_EQ(v.soft_misaligned, p.validation.soft_misaligned);
+  const auto input_face = PP::face_input_face_map(refined);
+  for (auto f : refined.faces()) EXPECT_LT(get(input_face, f), mesh.number_of_faces());
 }
 
 } // namespace

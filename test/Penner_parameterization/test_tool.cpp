@@ -443,7 +443,7 @@ TEST(Tool, ReportParsesAsJson)
   std::vector<std::string> sections;
   for (auto it = j.begin(); it != j.end(); ++it) sections.push_back(it.key());
   EXPECT_EQ(sections, (std::vector<std::string>{"input_file", "input", "features", "field", "solve", "layout", "quality",
-                                                "optimization", "status", "timings"}));
+                                                "optimization", "refinement", "status", "timings"}));
   EXPECT_EQ(j["input"]["faces"].get<int>(), 446);
   EXPECT_EQ(j["input"]["genus"], nlohmann::ordered_json::array({2}));
   EXPECT_EQ(j["status"].get<std::string>(), "parameterized");
@@ -478,6 +478,10 @@ TEST(Tool, OptimizationIsReportedAndNoOptimizeSkipsIt)
   EXPECT_LE(j["layout"]["max_cone_error"].get<double>(), 1e-10);
   EXPECT_EQ(j["layout"]["inverted"].get<int>() + j["layout"]["degenerate"].get<int>(), 0);
   EXPECT_GT(j["timings"]["optimization"].get<double>(), 0.);
+  // below p99 10 after the optimization: no refinement
+  ASSERT_TRUE(j.contains("refinement"));
+  EXPECT_EQ(j["refinement"]["rounds"].get<int>(), 0);
+  EXPECT_EQ(j["refinement"]["faces_after"].get<int>(), j["refinement"]["faces_before"].get<int>());
   // --optimization-steps sets the budget
   const Tool_run few = run_tool(input + " -q --optimization-steps 2 -o '" + temp_path("eight2.obj") + "' --report '" + report + "'");
   ASSERT_EQ(few.status, 0) << few.err;
@@ -490,6 +494,40 @@ TEST(Tool, OptimizationIsReportedAndNoOptimizeSkipsIt)
   EXPECT_FALSE(p["quality"].contains("before_optimization"));
   EXPECT_EQ(p["quality"]["symmetric_dirichlet_p99"].get<double>(),
             j["quality"]["before_optimization"]["symmetric_dirichlet_p99"].get<double>());
+}
+
+// CGAL's part stays above p99 10 after the optimization: the refinement rounds split its worst faces,
+// the output has the refined faces, and --refinement-rounds 0 turns them off.
+TEST(Tool, RefinementRoundsAreReportedAndCanBeTurnedOff)
+{
+  const std::string input = "'" + CGAL::data_file_path("meshes/part.off") + "'";
+  const std::string report = temp_path("part.json"), plain = temp_path("part_plain.json"), obj = temp_path("part.obj");
+  const Tool_run run = run_tool(input + " -o '" + obj + "' --report '" + report + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("refinement: "), std::string::npos) << run.out;
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_all(report));
+  const int rounds = j["refinement"]["rounds"].get<int>();
+  EXPECT_GE(rounds, 1);
+  ASSERT_EQ(j["refinement"]["p99"].size(), std::size_t(rounds) + 1);
+  EXPECT_GT(j["refinement"]["p99"][0].get<double>(), 10.);
+  EXPECT_LT(j["refinement"]["p99"][std::size_t(rounds)].get<double>(), j["refinement"]["p99"][0].get<double>());
+  EXPECT_DOUBLE_EQ(j["quality"]["symmetric_dirichlet_p99"].get<double>(), j["refinement"]["p99"][std::size_t(rounds)].get<double>());
+  EXPECT_GT(j["refinement"]["faces_after"].get<int>(), j["refinement"]["faces_before"].get<int>());
+  EXPECT_GT(j["refinement"]["newton_steps"].get<int>(), 0);
+  EXPECT_EQ(j["layout"]["inverted"].get<int>() + j["layout"]["degenerate"].get<int>(), 0);
+  EXPECT_LE(j["layout"]["max_seam_error"].get<double>(), 1e-10);
+  EXPECT_LE(j["layout"]["max_cone_error"].get<double>(), 1e-10);
+  // the OBJ holds the refined faces
+  std::istringstream lines(read_all(obj));
+  std::string line;
+  int faces = 0;
+  while (std::getline(lines, line)) faces += line.rfind("f ", 0) == 0;
+  EXPECT_EQ(faces, j["refinement"]["faces_after"].get<int>());
+  const Tool_run none = run_tool(input + " -q --refinement-rounds 0 -o '" + temp_path("part_plain.obj") + "' --report '" + plain + "'");
+  ASSERT_EQ(none.status, 0) << none.err;
+  const nlohmann::ordered_json p = nlohmann::ordered_json::parse(read_all(plain));
+  EXPECT_EQ(p["refinement"]["rounds"].get<int>(), 0);
+  EXPECT_DOUBLE_EQ(p["quality"]["symmetric_dirichlet_p99"].get<double>(), j["refinement"]["p99"][0].get<double>());
 }
 
 // --remesh remeshes the input with its sharp edges kept, and says what it did.

@@ -18,6 +18,7 @@
 #include <CGAL/Penner_parameterization/layout/align_to_hard_features.h>
 #include <CGAL/Penner_parameterization/layout/compute_seamless_layout.h>
 #include <CGAL/Penner_parameterization/layout/optimize_parameterization.h>
+#include <CGAL/Penner_parameterization/layout/refine_distorted_faces.h>
 #include <CGAL/Penner_parameterization/layout/simplify_parameterization.h>
 #include <CGAL/Penner_parameterization/layout/stitch_feature_edges.h>
 #include <CGAL/Penner_parameterization/named_parameters.h>
@@ -32,6 +33,7 @@
 
 #include <chrono>
 #include <functional>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -136,6 +138,17 @@ struct Feature_aligned_parameterization_options
   /// the map's own rotations give the lower 99th percentile on 15 of them (manual, section
   /// PennerOptimization)
   bool optimization_follows_field = false;
+  /// when the optimized map's area-weighted 99th percentile of the symmetric Dirichlet energy is above
+  /// `quality_target`: up to this many rounds of `refine_distorted_faces()` (the faces above the
+  /// target) each followed by the optimization again. A coarse mesh concentrates the angle change
+  /// of a cone or of a feature corner in a few large faces that no uv optimization makes isometric
+  /// (CGAL's part: p99 96.9 after the optimization, 9.3 after two rounds; manual, section
+  /// PennerOptimization). The surface and the map's structure are unchanged; the refined mesh
+  /// gains vertices inside input faces. 0: no refinement
+  int refinement_rounds = 3;
+  double quality_target = 10.;
+  /// no round starts once the refined mesh has more than this many times the faces of the map laid out
+  double refinement_growth = 4.;
   /// seams, cones and hard-feature alignment of the result (radians, uv units)
   double tolerance = 1e-10;
 };
@@ -186,6 +199,18 @@ struct Feature_aligned_parameterization_result
   Parameterization_validation unoptimized_validation;
   /// why the optimized map was not kept (empty when it was, or when the optimization did not run)
   std::string optimization_rejected;
+  /// the refinement rounds after the optimization (`refinement_rounds`): their count, the faces
+  /// before and after, the edges split, the optimization of each round and the p99 symmetric
+  /// Dirichlet energy before the first round and after each
+  struct Refinement
+  {
+    int rounds = 0;
+    std::size_t faces_before = 0, faces_after = 0, split_edges = 0;
+    std::vector<Uv_optimization_report> optimizations;
+    std::vector<double> p99;
+    /// why the refined map was not kept (the optimized map before the refinement then was)
+    std::string rejected;
+  } refinement;
   /// max sector-angle error of the feature-cut charts before stitching (0 without features)
   double max_sector_error = 0.;
   struct Seconds
@@ -570,9 +595,60 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
     } catch (const std::exception& e) {
       result.optimization.message = e.what();
     }
+    // refinement rounds where the optimized map stays too distorted; the unrefined mesh is kept
+    // until the refined map has passed the checks
+    std::unique_ptr<Mesh> unrefined;
+    bool refinement_changed = false;
+    if (result.optimization.changed && options.refinement_rounds > 0) {
+      std::vector<double> energy;
+      double p99 = internal::measure_distortion(refined, uv, energy).symmetric_dirichlet_p99;
+      result.refinement.faces_before = result.refinement.faces_after = refined.number_of_faces();
+      result.refinement.p99.push_back(p99);
+      while (result.refinement.rounds < options.refinement_rounds && p99 > options.quality_target &&
+             double(refined.number_of_faces()) <= options.refinement_growth * double(result.refinement.faces_before) &&
+             !(optimization.time_limit > 0. && internal::seconds_since(stage) > optimization.time_limit)) {
+        if (!unrefined) unrefined = std::make_unique<Mesh>(refined);
+        const double target = options.quality_target;
+        const Face_refinement_report split =
+          refine_distorted_faces(refined, [&](typename Mesh::Face_index f) { return energy[std::size_t(f)] > target; });
+        if (split.split_edges == 0) break;
+        refinement_changed = true;
+        ++result.refinement.rounds;
+        result.refinement.split_edges += split.split_edges;
+        if (!optimization.face_directions.empty()) {
+          std::vector<typename Uv_optimization_options<P>::Vector_3> directions(split.parent_face.size());
+          for (std::size_t f = 0; f < directions.size(); ++f)
+            if (split.parent_face[f] < optimization.face_directions.size()) directions[f] = optimization.face_directions[split.parent_face[f]];
+          optimization.face_directions.swap(directions);
+        }
+        uv = halfedge_uv_map(refined);
+        try {
+          result.refinement.optimizations.push_back(optimize_parameterization(refined, uv, optimization));
+        } catch (const std::exception& e) {
+          result.refinement.optimizations.emplace_back();
+          result.refinement.optimizations.back().message = e.what();
+          break;
+        }
+        p99 = internal::measure_distortion(refined, uv, energy).symmetric_dirichlet_p99;
+        result.refinement.p99.push_back(p99);
+      }
+      result.refinement.faces_after = refined.number_of_faces();
+    }
     if (result.optimization.changed) {
       validate();
-      const bool kept = first_ok ? result.ok() : result.has_map();
+      bool kept = first_ok ? result.ok() : result.has_map();
+      if (!kept && refinement_changed) { // back to the optimized map before the refinement
+        std::ostringstream m;
+        m << "the refined map failed a check the first one passed: " << result.validation.inverted << " inverted, "
+          << result.validation.degenerate << " degenerate, seam error "
+          << (std::max)(result.validation.max_seam_angle_error, result.validation.max_seam_length_error) << ", cone error "
+          << result.validation.max_cone_error << ", hard alignment error " << result.validation.max_hard_alignment_error;
+        result.refinement.rejected = m.str();
+        refined = *unrefined;
+        uv = halfedge_uv_map(refined);
+        validate();
+        kept = first_ok ? result.ok() : result.has_map();
+      }
       if (kept) {
         result.optimized = true;
       } else {

@@ -70,64 +70,64 @@ inline std::pair<double, double> triangle_singular_values(const double p[3][3], 
 
 } // namespace internal
 
-/// \ingroup PkgPennerParameterizationValidation
-/// measures the distortion of the uv map `uv` (the uv of `target(h)` in `face(h)`, as
-/// `halfedge_uv_map()` holds it) of a triangle mesh; see `Distortion_statistics`.
+namespace internal {
+
+/// `measure_distortion()` that also gives the symmetric Dirichlet energy of every face, indexed by
+/// `std::size_t(f)` (infinite for a degenerate or inverted uv triangle, NaN for a face of zero 3D
+/// area), for the refinement of `refine_distorted_faces()`.
 template <typename P, typename UVMap>
-Distortion_statistics measure_distortion(const CGAL::Surface_mesh<P>& mesh, UVMap uv)
+Distortion_statistics measure_distortion(const CGAL::Surface_mesh<P>& mesh, UVMap uv, std::vector<double>& face_energy)
 {
   using Mesh = CGAL::Surface_mesh<P>;
   Distortion_statistics result;
   struct Face_measure { double area, energy, conformal; };
-  std::vector<Face_measure> measures;
-  measures.reserve(mesh.number_of_faces());
-  std::vector<std::array<std::array<double, 3>, 3>> points;
-  std::vector<std::array<std::array<double, 2>, 3>> uvs;
-  std::vector<double> areas;
+  struct Face_shape { typename Mesh::Face_index face; double p[3][3], u[3][2], area; };
+  std::vector<Face_shape> shapes;
+  shapes.reserve(mesh.number_of_faces());
   double area_3d = 0., area_uv = 0.;
   for (typename Mesh::Face_index f : mesh.faces()) {
     ++result.faces;
-    std::array<std::array<double, 3>, 3> p;
-    std::array<std::array<double, 2>, 3> u;
+    Face_shape s{}; // value-initialized: a face of fewer than three corners stays zero
+    s.face = f;
     int k = 0;
     for (typename Mesh::Halfedge_index h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
       if (k == 3) break;
       const P& q = mesh.point(mesh.target(h));
-      p[k] = {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
+      s.p[k][0] = CGAL::to_double(q.x());
+      s.p[k][1] = CGAL::to_double(q.y());
+      s.p[k][2] = CGAL::to_double(q.z());
       const auto w = get(uv, h);
-      u[k] = {CGAL::to_double(w.x()), CGAL::to_double(w.y())};
+      s.u[k][0] = CGAL::to_double(w.x());
+      s.u[k][1] = CGAL::to_double(w.y());
       ++k;
     }
-    points.push_back(p);
-    uvs.push_back(u);
-    const double e1[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
-    const double e2[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
+    const double e1[3] = {s.p[1][0] - s.p[0][0], s.p[1][1] - s.p[0][1], s.p[1][2] - s.p[0][2]};
+    const double e2[3] = {s.p[2][0] - s.p[0][0], s.p[2][1] - s.p[0][1], s.p[2][2] - s.p[0][2]};
     const double cx = e1[1] * e2[2] - e1[2] * e2[1], cy = e1[2] * e2[0] - e1[0] * e2[2], cz = e1[0] * e2[1] - e1[1] * e2[0];
-    areas.push_back(std::sqrt(cx * cx + cy * cy + cz * cz) / 2);
-    area_3d += areas.back();
-    area_uv += ((u[1][0] - u[0][0]) * (u[2][1] - u[0][1]) - (u[2][0] - u[0][0]) * (u[1][1] - u[0][1])) / 2;
+    s.area = std::sqrt(cx * cx + cy * cy + cz * cz) / 2;
+    area_3d += s.area;
+    area_uv += ((s.u[1][0] - s.u[0][0]) * (s.u[2][1] - s.u[0][1]) - (s.u[2][0] - s.u[0][0]) * (s.u[1][1] - s.u[0][1])) / 2;
+    shapes.push_back(s);
   }
   result.uv_scale = area_uv > 0. && area_3d > 0. ? std::sqrt(area_3d / area_uv) : 1.;
 
+  face_energy.assign(mesh.num_faces(), std::numeric_limits<double>::quiet_NaN());
+  std::vector<Face_measure> measures;
+  measures.reserve(shapes.size());
   double total = 0.;
-  for (std::size_t f = 0; f < points.size(); ++f) {
-    double p[3][3], u[3][2];
-    for (int i = 0; i < 3; ++i) {
-      for (int c = 0; c < 3; ++c) p[i][c] = points[f][i][c];
-      for (int c = 0; c < 2; ++c) u[i][c] = uvs[f][i][c];
-    }
-    const double area = areas[f];
-    if (!(area > 0.)) {
+  for (const Face_shape& s : shapes) {
+    if (!(s.area > 0.)) {
       ++result.degenerate_3d_faces;
       continue;
     }
-    const std::pair<double, double> s = internal::triangle_singular_values(p, u, result.uv_scale);
-    const bool finite = s.second > 0. && std::isfinite(s.first);
-    const double energy = finite ? s.first * s.first + s.second * s.second + 1 / (s.first * s.first) + 1 / (s.second * s.second)
+    const std::pair<double, double> sv = triangle_singular_values(s.p, s.u, result.uv_scale);
+    const bool finite = sv.second > 0. && std::isfinite(sv.first);
+    const double energy = finite ? sv.first * sv.first + sv.second * sv.second + 1 / (sv.first * sv.first) + 1 / (sv.second * sv.second)
                                  : std::numeric_limits<double>::infinity();
-    const double conformal = finite ? s.first / s.second : std::numeric_limits<double>::infinity();
-    measures.push_back({area, energy, conformal});
-    total += area;
+    const double conformal = finite ? sv.first / sv.second : std::numeric_limits<double>::infinity();
+    measures.push_back({s.area, energy, conformal});
+    face_energy[std::size_t(s.face)] = energy;
+    total += s.area;
   }
   if (measures.empty() || !(total > 0.)) return result;
 
@@ -152,6 +152,18 @@ Distortion_statistics measure_distortion(const CGAL::Surface_mesh<P>& mesh, UVMa
     }
   }
   return result;
+}
+
+} // namespace internal
+
+/// \ingroup PkgPennerParameterizationValidation
+/// measures the distortion of the uv map `uv` (the uv of `target(h)` in `face(h)`, as
+/// `halfedge_uv_map()` holds it) of a triangle mesh; see `Distortion_statistics`.
+template <typename P, typename UVMap>
+Distortion_statistics measure_distortion(const CGAL::Surface_mesh<P>& mesh, UVMap uv)
+{
+  std::vector<double> face_energy;
+  return internal::measure_distortion(mesh, uv, face_energy);
 }
 
 } // namespace Penner_parameterization
