@@ -444,6 +444,7 @@ Json optimization_to_json(const PP::Feature_aligned_parameterization_result<Mesh
   j["refused_trials"] = o.refused_trials;
   j["regularized_steps"] = o.regularized_steps;
   j["factorizations"] = o.factorizations;
+  j["reused_factorizations"] = o.reused_factorizations;
   j["seconds_assembly"] = o.seconds_assembly;
   j["seconds_factorization"] = o.seconds_factorization;
   j["seconds_line_search"] = o.seconds_line_search;
@@ -744,13 +745,13 @@ int main(int argc, char** argv)
         std::cout << ", " << result.seconds.optimization << " s; "
                   << (result.optimized ? "kept" : "not kept: " + result.optimization_rejected) << "\n";
         const auto& r = result.refinement;
-        if (r.rounds > 0) {
+        if (r.rounds > 0 || !r.rejected.empty()) {
           int steps = 0;
           for (const PP::Uv_optimization_report& pass : r.optimizations) steps += pass.iterations_first_norm + pass.iterations_fallback_norm;
           std::cout << "refinement: " << r.rounds << " round(s), " << r.faces_before << " -> " << r.faces_after << " faces ("
                     << r.split_edges << " edges split), " << steps << " more Newton steps, p99";
           for (double p : r.p99) std::cout << " " << p;
-          std::cout << (r.rejected.empty() ? std::string() : "; not kept: " + r.rejected) << "\n";
+          std::cout << (r.rejected.empty() ? std::string() : "; " + r.rejected) << "\n";
         }
         const PP::Distortion_statistics& b = o.quality_before;
         std::cout << "quality before optimization: symmetric Dirichlet mean " << b.symmetric_dirichlet_mean << ", p99 "

@@ -171,6 +171,37 @@ TEST(UvOptimization, FlatGridGoesBackToIsometry)
   EXPECT_LE(v.max_cone_error, 1e-10);
 }
 
+TEST(UvOptimization, ReusedFactorizationsStillConvergeToTheIsometry)
+{
+  // the stretched grid again, each factorization reused for two more full steps: the same
+  // isometric end, fewer factorizations than steps, and the energy still never increases
+  std::vector<Mesh::Vertex_index> vertices;
+  Mesh mesh = flat_grid(8, vertices);
+  auto uv = PP::halfedge_uv_map(mesh);
+  for (auto h : mesh.halfedges()) {
+    if (mesh.is_border(h)) continue;
+    const Point& p = mesh.point(mesh.target(h));
+    const double bend = 0.15 * std::sin(CGAL_PI * p.x()) * std::sin(CGAL_PI * p.y());
+    put(uv, h, Uv(2 * p.x() + bend, p.y() + 0.5 * bend));
+  }
+  PP::Uv_optimization_options<Point> options;
+  options.decrement_tolerance = 1e-14;
+  options.first_norm = options.fallback_norm = 2;
+  options.reuse_factorization = 2;
+  options.face_directions.assign(mesh.number_of_faces(), CGAL::Epick::Vector_3(1., 0., 0.));
+  const PP::Uv_optimization_report r = PP::optimize_parameterization(mesh, uv, options);
+  const int steps = r.iterations_first_norm + r.iterations_fallback_norm;
+  std::cout << "grid, reused factorizations: " << PP::to_string(r.stop) << " after " << steps << " steps, "
+            << r.factorizations << " factorizations, " << r.reused_factorizations << " reused, max "
+            << r.quality_after.symmetric_dirichlet_max << "\n";
+  EXPECT_EQ(r.stop, PP::Uv_optimization_report::Stop::converged);
+  EXPECT_NEAR(r.quality_after.symmetric_dirichlet_max, 4., 1e-6);
+  EXPECT_GT(r.reused_factorizations, 0u);
+  EXPECT_LT(r.factorizations, std::size_t(steps));
+  EXPECT_GE(r.factorizations + r.reused_factorizations, std::size_t(steps)); // every step has a direction
+  for (std::size_t i = 1; i < r.energy_history.size(); ++i) EXPECT_LE(r.energy_history[i], r.energy_history[i - 1]);
+}
+
 TEST(UvOptimization, LineSearchRefusesAFlippingStep)
 {
   // A hexagonal fan whose boundary is pinned in uv to a non-convex star (its edges are off the axes,
@@ -425,7 +456,9 @@ TEST(UvRefinement, MidpointRefinementKeepsTheSurfaceTheSeamsAndTheCones)
     std::size_t total = 0;
     for (std::size_t f = 0; f < faces; ++f) {
       EXPECT_TRUE(children[f] == 1 || children[f] == 2 || children[f] == 4) << name << " face " << f;
-      if (f % 3 == 0) EXPECT_EQ(children[f], 4) << name << " face " << f;
+      if (f % 3 == 0) {
+        EXPECT_EQ(children[f], 4) << name << " face " << f;
+      }
       total += std::size_t(children[f]);
     }
     EXPECT_EQ(total, refined.number_of_faces());
@@ -456,7 +489,9 @@ TEST(UvRefinement, MidpointRefinementKeepsTheSurfaceTheSeamsAndTheCones)
     // the new vertices lie on no input vertex, the new faces in their parent's input face
     const auto input_vertex = PP::vertex_input_vertex_map(refined);
     for (auto w : refined.vertices())
-      if (std::size_t(w) >= old_vertices) EXPECT_EQ(get(input_vertex, w), PP::Refined_mesh_property_names::no_index);
+      if (std::size_t(w) >= old_vertices) {
+        EXPECT_EQ(get(input_vertex, w), PP::Refined_mesh_property_names::no_index);
+      }
   }
 }
 

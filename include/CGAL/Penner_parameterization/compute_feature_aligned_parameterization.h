@@ -93,6 +93,10 @@ Uv_optimization_options<P> pipeline_optimization_options()
   // 20 steps with p = 6, 7.1 after 6 steps with p = 2; manual, section PennerOptimization)
   options.first_norm = 2;
   options.fallback_norm = 2;
+  // A factorization at every step: reusing each for two more full steps (`reuse_factorization` = 2)
+  // saves a third of the time on smooth meshes (CGAL's bunny00: 4.5 s instead of 6.6 s, p99 5.67
+  // instead of 5.60) but costs the hard ones their 99th percentile (part: 131 instead of 82 after 12
+  // steps, camel 10.7 instead of 9.9; manual, section PennerOptimization)
   return options;
 }
 } // namespace internal
@@ -140,10 +144,10 @@ struct Feature_aligned_parameterization_options
   bool optimization_follows_field = false;
   /// when the optimized map's area-weighted 99th percentile of the symmetric Dirichlet energy is above
   /// `quality_target`: up to this many rounds of `refine_distorted_faces()` (the faces above the
-  /// target) each followed by the optimization again. A coarse mesh concentrates the angle change
+  /// target and the faces around their vertices) each followed by the optimization again. A coarse mesh concentrates the angle change
   /// of a cone or of a feature corner in a few large faces that no uv optimization makes isometric
-  /// (CGAL's part: p99 96.9 after the optimization, 9.3 after two rounds; manual, section
-  /// PennerOptimization). The surface and the map's structure are unchanged; the refined mesh
+  /// (CGAL's part: p99 82.2 after the optimization, 9.2 after two rounds; manual, section
+  /// PennerRefinement). The surface and the map's structure are unchanged; the refined mesh
   /// gains vertices inside input faces. 0: no refinement
   int refinement_rounds = 3;
   double quality_target = 10.;
@@ -208,7 +212,8 @@ struct Feature_aligned_parameterization_result
     std::size_t faces_before = 0, faces_after = 0, split_edges = 0;
     std::vector<Uv_optimization_report> optimizations;
     std::vector<double> p99;
-    /// why the refined map was not kept (the optimized map before the refinement then was)
+    /// why the last round's map was not kept (the map of the round before then was; `rounds`
+    /// counts the rounds kept, `optimizations` every round that ran)
     std::string rejected;
   } refinement;
   /// max sector-angle error of the feature-cut charts before stitching (0 without features)
@@ -608,9 +613,19 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
              double(refined.number_of_faces()) <= options.refinement_growth * double(result.refinement.faces_before) &&
              !(optimization.time_limit > 0. && internal::seconds_since(stage) > optimization.time_limit)) {
         if (!unrefined) unrefined = std::make_unique<Mesh>(refined);
-        const double target = options.quality_target;
+        Mesh previous = refined; // the map of the last round, kept if this one fails a check
+        // the faces above the target and those around their vertices: a corner or a cone needs its
+        // whole fan refined (CGAL's hand: p99 12.7 after three rounds on the faces above the target
+        // alone, 9.4 with their vertices' fans)
+        std::vector<char> distorted_vertex(refined.num_vertices(), 0), selected(refined.num_faces(), 0);
+        for (auto f : refined.faces())
+          if (energy[std::size_t(f)] > options.quality_target)
+            for (auto v : CGAL::vertices_around_face(refined.halfedge(f), refined)) distorted_vertex[std::size_t(v)] = 1;
+        for (auto f : refined.faces())
+          for (auto v : CGAL::vertices_around_face(refined.halfedge(f), refined))
+            if (distorted_vertex[std::size_t(v)]) selected[std::size_t(f)] = 1;
         const Face_refinement_report split =
-          refine_distorted_faces(refined, [&](typename Mesh::Face_index f) { return energy[std::size_t(f)] > target; });
+          refine_distorted_faces(refined, [&](typename Mesh::Face_index f) { return bool(selected[std::size_t(f)]); });
         if (split.split_edges == 0) break;
         refinement_changed = true;
         ++result.refinement.rounds;
@@ -627,6 +642,25 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
         } catch (const std::exception& e) {
           result.refinement.optimizations.emplace_back();
           result.refinement.optimizations.back().message = e.what();
+          break;
+        }
+        // every round is checked: halving edges makes uv edges short, and a seam's angle error is its
+        // rounding (about 1e-16 times the uv coordinates) over the edge's length (CGAL's anchor
+        // remeshed to 0.07: 1.1e-9 after its first round)
+        validate();
+        if (!(first_ok ? result.ok() : result.has_map())) {
+          std::ostringstream m;
+          m << "round " << result.refinement.rounds << " failed a check the first map passed: " << result.validation.inverted
+            << " inverted, " << result.validation.degenerate << " degenerate, seam error "
+            << (std::max)(result.validation.max_seam_angle_error, result.validation.max_seam_length_error) << ", cone error "
+            << result.validation.max_cone_error << ", hard alignment error " << result.validation.max_hard_alignment_error
+            << "; the map of the round before is kept";
+          result.refinement.rejected = m.str();
+          --result.refinement.rounds;
+          result.refinement.split_edges -= split.split_edges;
+          refined = previous;
+          uv = halfedge_uv_map(refined);
+          if (result.refinement.rounds == 0) refinement_changed = false;
           break;
         }
         p99 = internal::measure_distortion(refined, uv, energy).symmetric_dirichlet_p99;

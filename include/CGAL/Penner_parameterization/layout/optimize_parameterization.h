@@ -52,6 +52,10 @@ struct Uv_optimization_options
   /// Newton steps in all, both norms together; 0: no cap but `max_iterations`. A cap is a
   /// deterministic budget, unlike `time_limit` (the pipeline sets one)
   int max_total_iterations = 0;
+  /// Newton steps that reuse the last factorization of the Hessian (a solve instead of a
+  /// factorization; the direction still descends, the matrix being positive definite) before the
+  /// next one is made; 0: a factorization at every step (Newton's method)
+  int reuse_factorization = 0;
   /// convergence: the Newton decrement -g.d below this times the energy
   double decrement_tolerance = 1e-9;
   /// stop (keeping the map reached, valid) after this many seconds; 0: no limit
@@ -109,6 +113,7 @@ struct Uv_optimization_report
   std::size_t refused_trials = 0;
   std::size_t regularized_steps = 0; ///< Newton systems that needed a diagonal shift
   std::size_t factorizations = 0;    ///< Cholesky factorizations, shifted ones included
+  std::size_t reused_factorizations = 0; ///< steps whose direction came from an earlier factorization
   std::size_t multiplier_updates = 0;
   /// eq. 18 with the first norm at the start, and with the final norm at the start and at the end
   double energy_start = 0., energy_start_final_norm = 0., energy_end = 0.;
@@ -440,6 +445,15 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
     face_values.push_back({values.of_corner[std::size_t(h0)], values.of_corner[std::size_t(h1)], values.of_corner[std::size_t(h2)]});
     face_of.push_back(f);
   }
+  // the six uv values of face i in `values` (a vector of all of them, x or a step): u0 u1 u2 v0 v1
+  // v2, the layout of face_energy()
+  auto gather = [&](const auto& values, std::size_t i, double out[6]) {
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t v = face_values[i][std::size_t(a)];
+      out[a] = values[2 * v];
+      out[3 + a] = values[2 * v + 1];
+    }
+  };
   std::vector<std::array<std::array<double, 3>, 3>> points(face_of.size());
   for (std::size_t i = 0; i < face_of.size(); ++i) {
     int k = 0;
@@ -468,10 +482,7 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
     if (!(faces[i].weight > 0.)) continue;
     // the orientation target: the field direction (or the start map's rotation) to the nearest axis
     double x6[6];
-    for (int a = 0; a < 3; ++a) {
-      x6[a] = x0[2 * face_values[i][std::size_t(a)]];
-      x6[3 + a] = x0[2 * face_values[i][std::size_t(a)] + 1];
-    }
+    gather(x0, i, x6);
     const Eigen::Vector4d j = internal::face_jacobian(faces[i], x6);
     double rotation = std::atan2(j[2] - j[1], j[0] + j[3]); // the closest rotation to J
     const std::size_t fi = std::size_t(face_of[i]);
@@ -506,10 +517,7 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
     double total = 0.;
     for (std::size_t i = 0; i < faces.size(); ++i) {
       double x6[6];
-      for (int a = 0; a < 3; ++a) {
-        x6[a] = x[2 * face_values[i][std::size_t(a)]];
-        x6[3 + a] = x[2 * face_values[i][std::size_t(a)] + 1];
-      }
+      gather(x, i, x6);
       total += internal::face_energy(faces[i], x6, w);
       if (!std::isfinite(total)) return total;
     }
@@ -521,9 +529,9 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
   };
   auto all_positive = [&](const std::vector<double>& x) {
     for (std::size_t i = 0; i < faces.size(); ++i) {
-      const auto& v = face_values[i];
-      if (CGAL::orientation(Point_2(x[2 * v[0]], x[2 * v[0] + 1]), Point_2(x[2 * v[1]], x[2 * v[1] + 1]),
-                            Point_2(x[2 * v[2]], x[2 * v[2] + 1])) != CGAL::POSITIVE)
+      double x6[6];
+      gather(x, i, x6);
+      if (CGAL::orientation(Point_2(x6[0], x6[3]), Point_2(x6[1], x6[4]), Point_2(x6[2], x6[5])) != CGAL::POSITIVE)
         return false;
     }
     return true;
@@ -550,13 +558,44 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
   }
   internal::Reduced_system_assembly assembly(elements, elimination.basis);
 
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(Eigen::Index(m));
-  std::vector<double> x = x0, trial;
-  internal::Uv_newton_solver solver;
-  bool time_out = false, converged = false, stuck = false, budget_spent = false;
   internal::Uv_energy_weights weights;
   weights.symmetric_dirichlet = options.symmetric_dirichlet_weight;
   weights.orientation = options.orientation_weight;
+  // the reduced gradient, and with `hessian` the reduced projected Hessian, at x
+  std::vector<double> x;
+  auto assemble = [&](bool hessian, Eigen::VectorXd& gz) {
+    if (hessian) assembly.clear(gz);
+    else gz.setZero(Eigen::Index(m));
+    std::vector<double> hs, gs;
+    for (std::size_t k = 0; k < element_face.size(); ++k) {
+      const std::vector<std::size_t>& vars = elements[k];
+      double x6[6];
+      for (int a = 0; a < 6; ++a) x6[a] = x[vars[std::size_t(a)]];
+      Eigen::Matrix<double, 6, 1> g;
+      Eigen::Matrix<double, 6, 6> h; // symmetric: its column-major array is also the row-major one add() reads
+      internal::face_energy(faces[element_face[k]], x6, weights, &g, hessian ? &h : nullptr);
+      if (hessian) assembly.add(k, g.data(), h.data(), gz);
+      else assembly.add_gradient(k, g.data(), gz);
+    }
+    for (std::size_t r = 0; r < rows.soft.size(); ++r) {
+      const internal::Sparse_row& row = rows.soft[r];
+      const double c = internal::row_value(row, x);
+      gs.assign(row.size(), 0.);
+      hs.assign(row.size() * row.size(), 0.);
+      for (std::size_t a = 0; a < row.size(); ++a) {
+        gs[a] = (multiplier[r] + penalty * c) * row[a].second;
+        for (std::size_t b = 0; b < row.size(); ++b) hs[a * row.size() + b] = penalty * row[a].second * row[b].second;
+      }
+      if (hessian) assembly.add(element_face.size() + r, gs.data(), hs.data(), gz);
+      else assembly.add_gradient(element_face.size() + r, gs.data(), gz);
+    }
+  };
+  int reuse_left = 0;
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(Eigen::Index(m));
+  x = x0;
+  std::vector<double> trial;
+  internal::Uv_newton_solver solver;
+  bool time_out = false, converged = false, stuck = false, budget_spent = false;
   weights.norm = options.first_norm;
   report.energy_start = energy_at(x0, weights);
 
@@ -568,6 +607,7 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
       stuck = false;
     }
     int& iterations = phase == 0 ? report.iterations_first_norm : report.iterations_fallback_norm;
+    reuse_left = 0; // the factorization of the other norm's Hessian
     double energy = energy_at(x, weights);
     int updates = 0;
     while (iterations < options.max_iterations) {
@@ -580,54 +620,50 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
         time_out = true;
         break;
       }
-      // gradient and projected Hessian, reduced to the free variables
+      // The direction. While the last factorization may be reused (`reuse_factorization`), the
+      // gradient alone is assembled and solved with it: its matrix is positive definite, so the
+      // direction descends, and a step costs a solve instead of a factorization. Otherwise, and when
+      // that direction fails (too small a decrement, or no step), the projected Hessian is factored.
       auto clock = Clock::now();
-      Eigen::VectorXd gz;
-      assembly.clear(gz);
-      std::vector<double> hs;
-      for (std::size_t k = 0; k < element_face.size(); ++k) {
-        const std::vector<std::size_t>& vars = elements[k];
-        double x6[6];
-        for (int a = 0; a < 6; ++a) x6[a] = x[vars[std::size_t(a)]];
-        Eigen::Matrix<double, 6, 1> g;
-        Eigen::Matrix<double, 6, 6, Eigen::RowMajor> hf;
-        Eigen::Matrix<double, 6, 6> h;
-        internal::face_energy(faces[element_face[k]], x6, weights, &g, &h);
-        hf = h;
-        assembly.add(k, g.data(), hf.data(), gz);
-      }
-      for (std::size_t r = 0; r < rows.soft.size(); ++r) {
-        const internal::Sparse_row& row = rows.soft[r];
-        const double c = internal::row_value(row, x);
-        std::vector<double> g(row.size());
-        hs.assign(row.size() * row.size(), 0.);
-        for (std::size_t a = 0; a < row.size(); ++a) {
-          g[a] = (multiplier[r] + penalty * c) * row[a].second;
-          for (std::size_t b = 0; b < row.size(); ++b) hs[a * row.size() + b] = penalty * row[a].second * row[b].second;
+      Eigen::VectorXd gz, dz;
+      bool reused = false, descent = false;
+      if (reuse_left > 0) {
+        assemble(false, gz);
+        report.seconds_assembly += std::chrono::duration<double>(Clock::now() - clock).count();
+        clock = Clock::now();
+        if (solver.solve(-gz, dz) && -gz.dot(dz) > options.decrement_tolerance * (std::max)(std::abs(energy), 1e-300)) {
+          reused = descent = true;
+          --reuse_left;
+          ++report.reused_factorizations;
+        } else {
+          reuse_left = 0;
         }
-        assembly.add(element_face.size() + r, g.data(), hs.data(), gz);
+        report.seconds_factorization += std::chrono::duration<double>(Clock::now() - clock).count();
+        clock = Clock::now();
       }
-      Eigen::SparseMatrix<double> lower = assembly.lower();
-      double diagonal_mean = 0.;
-      for (std::size_t c = 0; c < m; ++c) diagonal_mean += std::abs(lower.valuePtr()[assembly.diagonal_slot(c)]);
-      diagonal_mean = (std::max)(diagonal_mean / double(m), std::numeric_limits<double>::min());
-      report.seconds_assembly += std::chrono::duration<double>(Clock::now() - clock).count();
+      if (!reused) {
+        assemble(true, gz);
+        Eigen::SparseMatrix<double>& lower = assembly.lower(); // shifted in place below, cleared at the next assembly
+        double diagonal_mean = 0.;
+        for (std::size_t c = 0; c < m; ++c) diagonal_mean += std::abs(lower.valuePtr()[assembly.diagonal_slot(c)]);
+        diagonal_mean = (std::max)(diagonal_mean / double(m), std::numeric_limits<double>::min());
+        report.seconds_assembly += std::chrono::duration<double>(Clock::now() - clock).count();
 
-      // the Newton direction, with a diagonal shift that grows until the direction descends
-      clock = Clock::now();
-      Eigen::VectorXd dz;
-      double shift = 0., applied = 0.;
-      bool descent = false;
-      for (int attempt = 0; attempt < 25 && !descent; ++attempt) {
-        for (std::size_t c = 0; c < m; ++c) lower.valuePtr()[assembly.diagonal_slot(c)] += shift - applied;
-        applied = shift;
-        ++report.factorizations;
-        if (solver.factor(lower) && solver.solve(-gz, dz) && gz.dot(dz) < 0.) descent = true;
-        else shift = shift == 0. ? 1e-9 * diagonal_mean : 10 * shift;
+        // the Newton direction, with a diagonal shift that grows until the direction descends
+        clock = Clock::now();
+        double shift = 0., applied = 0.;
+        for (int attempt = 0; attempt < 25 && !descent; ++attempt) {
+          for (std::size_t c = 0; c < m; ++c) lower.valuePtr()[assembly.diagonal_slot(c)] += shift - applied;
+          applied = shift;
+          ++report.factorizations;
+          if (solver.factor(lower) && solver.solve(-gz, dz) && gz.dot(dz) < 0.) descent = true;
+          else shift = shift == 0. ? 1e-9 * diagonal_mean : 10 * shift;
+        }
+        if (shift > 0.) ++report.regularized_steps;
+        reuse_left = descent ? options.reuse_factorization : 0;
+        report.seconds_factorization += std::chrono::duration<double>(Clock::now() - clock).count();
+        clock = Clock::now();
       }
-      if (shift > 0.) ++report.regularized_steps;
-      report.seconds_factorization += std::chrono::duration<double>(Clock::now() - clock).count();
-      clock = Clock::now();
       if (!descent) dz = -gz;
       const double decrement = -gz.dot(dz);
       if (!(decrement > options.decrement_tolerance * (std::max)(std::abs(energy), 1e-300))) {
@@ -647,13 +683,8 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
       double alpha_max = std::numeric_limits<double>::infinity();
       for (std::size_t i = 0; i < faces.size(); ++i) {
         double x6[6], d6[6];
-        for (int a = 0; a < 3; ++a) {
-          const std::size_t v = face_values[i][std::size_t(a)];
-          x6[a] = x[2 * v];
-          x6[3 + a] = x[2 * v + 1];
-          d6[a] = dx[Eigen::Index(2 * v)];
-          d6[3 + a] = dx[Eigen::Index(2 * v + 1)];
-        }
+        gather(x, i, x6);
+        gather(dx, i, d6);
         alpha_max = (std::min)(alpha_max, internal::largest_positive_step(x6, d6));
       }
       double alpha = (std::min)(1., 0.9 * alpha_max);
@@ -672,10 +703,18 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
         ++report.refused_trials;
       }
       report.seconds_line_search += std::chrono::duration<double>(Clock::now() - clock).count();
+      if (!accepted && reused) {
+        reuse_left = 0; // the same step again with a new factorization
+        continue;
+      }
       if (!accepted) {
         stuck = true;
         break;
       }
+      // a factorization is reused only while the quadratic model it stands for is trusted: after a
+      // full step (CGAL's anchor, whose steps the flip bound cuts, went from p99 134 to 2596 with 12
+      // steps when reusing regardless)
+      if (alpha != 1.) reuse_left = 0;
       z += alpha * dz;
       x.swap(trial);
       energy = trial_energy;

@@ -13,6 +13,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <numeric>
 #include <utility>
@@ -178,9 +179,12 @@ inline Constraint_elimination eliminate_constraints(std::size_t variables, const
 
 
 /// Assembles N^T H N and N^T g, the Newton system of the free variables, straight from per-element
-/// blocks (a face's 6 x 6 Hessian on its uv variables), without forming H or the two sparse products:
-/// the lower-triangle pattern of N^T H N is fixed (the elements and N do not change), so every block
-/// entry is given once the position in the value array it adds to, and an assembly is a scatter.
+/// blocks (a face's 6 x 6 Hessian on its uv variables), without forming H or the two sparse products.
+/// Element k's variables are x_a = Σ_c T_k(a, c) z_c over the few free variables c its rows of N
+/// reach, so its reduced block is T_k^T H_k T_k (dense and small: 6 x 6 when no variable of the
+/// element is eliminated). The lower-triangle pattern of N^T H N is fixed (the elements and N do
+/// not change), so every entry of every reduced block is given once the position in the value array
+/// it adds to, and an assembly is a scatter.
 class Reduced_system_assembly
 {
 public:
@@ -191,47 +195,87 @@ public:
   {
     const Eigen::SparseMatrix<double, Eigen::RowMajor> rows = basis;
     const Eigen::Index m = basis.cols();
-    m_terms_begin.assign(std::size_t(rows.rows()) + 1, 0);
-    for (Eigen::Index i = 0; i < rows.rows(); ++i) {
-      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, i); it; ++it)
-        m_terms.emplace_back(std::size_t(it.col()), it.value());
-      m_terms_begin[std::size_t(i) + 1] = m_terms.size();
-    }
-    // the pattern: every product of two terms of one element, and the diagonal (for the shift)
-    std::size_t pairs = 0;
-    for_each_pair(elements, [&](std::size_t, std::size_t, std::size_t, std::size_t, double) { ++pairs; });
-    std::vector<Eigen::Triplet<double>> pattern;
-    pattern.reserve(pairs + std::size_t(m));
-    m_slot.reserve(pairs);
-    m_weight.reserve(pairs);
-    for (Eigen::Index c = 0; c < m; ++c) pattern.emplace_back(int(c), int(c), 0.);
-    for_each_pair(elements, [&](std::size_t, std::size_t, std::size_t row, std::size_t col, double) {
-      pattern.emplace_back(int(row), int(col), 0.);
-    });
-    m_lower.resize(m, m);
-    m_lower.setFromTriplets(pattern.begin(), pattern.end());
-    m_lower.makeCompressed();
-    m_element_begin.push_back(0);
-    std::size_t element = 0;
-    for_each_pair(elements, [&](std::size_t k, std::size_t a, std::size_t row, std::size_t col, double weight) {
-      while (element < k) {
-        ++element;
-        m_element_begin.push_back(m_slot.size());
+    // Each element's free columns and its term matrix T (variables x columns, row-major). Most
+    // elements have free variables only: their columns are their variables' and T is the identity,
+    // which is not stored (memory is what the set-up of a large mesh spends its time on).
+    m_count_begin.assign(1, 0);
+    m_columns_begin.assign(1, 0);
+    m_terms_begin.assign(1, 0);
+    std::vector<Index> columns;
+    for (const std::vector<std::size_t>& vars : elements) {
+      m_variables.insert(m_variables.end(), vars.begin(), vars.end());
+      m_count_begin.push_back(m_variables.size());
+      bool identity = true;
+      columns.clear();
+      for (std::size_t var : vars) {
+        Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, Eigen::Index(var));
+        if (!it || it.value() != 1.) identity = false;
+        for (; it; ++it) columns.push_back(Index(it.col()));
+        if (!identity) break;
       }
-      (void)a;
+      if (identity && columns.size() == vars.size()) {
+        std::vector<Index> sorted = columns;
+        std::sort(sorted.begin(), sorted.end());
+        identity = std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+      } else {
+        identity = false;
+      }
+      if (!identity) {
+        columns.clear();
+        for (std::size_t var : vars)
+          for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, Eigen::Index(var)); it; ++it)
+            columns.push_back(Index(it.col()));
+        std::sort(columns.begin(), columns.end());
+        columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
+        const std::size_t r = columns.size(), base = m_terms.size();
+        m_terms.resize(base + vars.size() * r, 0.);
+        for (std::size_t a = 0; a < vars.size(); ++a)
+          for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, Eigen::Index(vars[a])); it; ++it) {
+            const std::size_t c = std::size_t(std::lower_bound(columns.begin(), columns.end(), Index(it.col())) - columns.begin());
+            m_terms[base + a * r + c] += it.value();
+          }
+      }
+      m_columns.insert(m_columns.end(), columns.begin(), columns.end());
+      m_columns_begin.push_back(m_columns.size());
+      m_terms_begin.push_back(m_terms.size());
+    }
+    // the pattern, column by column: the diagonal (for the shift) and every pair of one element
+    std::vector<std::vector<Index>> pattern((std::size_t(m)));
+    for (Eigen::Index c = 0; c < m; ++c) pattern[std::size_t(c)].push_back(Index(c));
+    for (std::size_t k = 0; k < elements.size(); ++k)
+      for (std::size_t i = m_columns_begin[k]; i < m_columns_begin[k + 1]; ++i)
+        for (std::size_t j = i + 1; j < m_columns_begin[k + 1]; ++j) {
+          const Index a = m_columns[i], b = m_columns[j];
+          pattern[(std::min)(a, b)].push_back((std::max)(a, b));
+        }
+    Eigen::VectorXi sizes(m);
+    for (Eigen::Index c = 0; c < m; ++c) {
+      std::vector<Index>& column = pattern[std::size_t(c)];
+      std::sort(column.begin(), column.end());
+      column.erase(std::unique(column.begin(), column.end()), column.end());
+      sizes[c] = int(column.size());
+    }
+    m_lower.resize(m, m);
+    m_lower.reserve(sizes);
+    for (Eigen::Index c = 0; c < m; ++c)
+      for (Index row : pattern[std::size_t(c)]) m_lower.insert(Eigen::Index(row), c) = 0.;
+    m_lower.makeCompressed();
+    pattern.clear();
+    // the value slot of every entry (i <= j) of every reduced block, in the order add() uses
+    auto slot_of = [&](Index a, Index b) {
+      const Index row = (std::max)(a, b), col = (std::min)(a, b);
       const int* begin = m_lower.innerIndexPtr() + m_lower.outerIndexPtr()[col];
       const int* end = m_lower.innerIndexPtr() + m_lower.outerIndexPtr()[col + 1];
-      m_slot.push_back(std::size_t(std::lower_bound(begin, end, int(row)) - m_lower.innerIndexPtr()));
-      m_weight.push_back(weight);
-    });
-    while (m_element_begin.size() <= elements.size()) m_element_begin.push_back(m_slot.size());
-    m_diagonal.resize(std::size_t(m));
-    for (Eigen::Index c = 0; c < m; ++c) {
-      const int* begin = m_lower.innerIndexPtr() + m_lower.outerIndexPtr()[c];
-      const int* end = m_lower.innerIndexPtr() + m_lower.outerIndexPtr()[c + 1];
-      m_diagonal[std::size_t(c)] = std::size_t(std::lower_bound(begin, end, int(c)) - m_lower.innerIndexPtr());
+      return Index(std::lower_bound(begin, end, int(row)) - m_lower.innerIndexPtr());
+    };
+    m_slots_begin.assign(1, 0);
+    for (std::size_t k = 0; k < elements.size(); ++k) {
+      for (std::size_t i = m_columns_begin[k]; i < m_columns_begin[k + 1]; ++i)
+        for (std::size_t j = i; j < m_columns_begin[k + 1]; ++j) m_slots.push_back(slot_of(m_columns[i], m_columns[j]));
+      m_slots_begin.push_back(m_slots.size());
     }
-    m_elements = elements;
+    m_diagonal.resize(std::size_t(m));
+    for (Eigen::Index c = 0; c < m; ++c) m_diagonal[std::size_t(c)] = slot_of(Index(c), Index(c));
   }
 
   void clear(Eigen::VectorXd& gradient)
@@ -243,52 +287,67 @@ public:
   /// adds element k's gradient `g` and Hessian `h` (row-major, size count x count) on its variables
   void add(std::size_t k, const double* g, const double* h, Eigen::VectorXd& gradient)
   {
-    const std::vector<std::size_t>& vars = m_elements[k];
-    const std::size_t count = vars.size();
-    for (std::size_t a = 0; a < count; ++a)
-      for (std::size_t t = m_terms_begin[vars[a]]; t < m_terms_begin[vars[a] + 1]; ++t)
-        gradient[Eigen::Index(m_terms[t].first)] += m_terms[t].second * g[a];
-    // the same enumeration as in the constructor
-    std::size_t slot = m_element_begin[k];
+    add_gradient(k, g, gradient);
+    const std::size_t count = m_count_begin[k + 1] - m_count_begin[k];
+    const std::size_t r = m_columns_begin[k + 1] - m_columns_begin[k];
+    const Index* slot = m_slots.data() + m_slots_begin[k];
     double* values = m_lower.valuePtr();
+    if (m_terms_begin[k] == m_terms_begin[k + 1]) { // T = I: the block itself
+      for (std::size_t i = 0; i < count; ++i)
+        for (std::size_t j = i; j < count; ++j) values[*slot++] += h[i * count + j];
+      return;
+    }
+    // H T, then T^T (H T), of which the entries i <= j are scattered
+    const double* t = m_terms.data() + m_terms_begin[k];
+    m_ht.assign(count * r, 0.);
     for (std::size_t a = 0; a < count; ++a)
       for (std::size_t b = 0; b < count; ++b) {
         const double hab = h[a * count + b];
-        for (std::size_t s = m_terms_begin[vars[a]]; s < m_terms_begin[vars[a] + 1]; ++s)
-          for (std::size_t t = m_terms_begin[vars[b]]; t < m_terms_begin[vars[b] + 1]; ++t) {
-            if (m_terms[s].first < m_terms[t].first) continue;
-            values[m_slot[slot]] += m_weight[slot] * hab;
-            ++slot;
-          }
+        if (hab == 0.) continue;
+        for (std::size_t c = 0; c < r; ++c) m_ht[a * r + c] += hab * t[b * r + c];
       }
+    for (std::size_t i = 0; i < r; ++i)
+      for (std::size_t j = i; j < r; ++j) {
+        double sum = 0.;
+        for (std::size_t a = 0; a < count; ++a) sum += t[a * r + j] * m_ht[a * r + i];
+        values[*slot++] += sum;
+      }
+  }
+
+  /// adds element k's gradient `g` alone (T^T g; the matrix as it is)
+  void add_gradient(std::size_t k, const double* g, Eigen::VectorXd& gradient) const
+  {
+    const std::size_t count = m_count_begin[k + 1] - m_count_begin[k];
+    const Index* columns = m_columns.data() + m_columns_begin[k];
+    if (m_terms_begin[k] == m_terms_begin[k + 1]) {
+      for (std::size_t a = 0; a < count; ++a) gradient[Eigen::Index(columns[a])] += g[a];
+      return;
+    }
+    const std::size_t r = m_columns_begin[k + 1] - m_columns_begin[k];
+    const double* t = m_terms.data() + m_terms_begin[k];
+    for (std::size_t c = 0; c < r; ++c) {
+      double sum = 0.;
+      for (std::size_t a = 0; a < count; ++a) sum += t[a * r + c] * g[a];
+      gradient[Eigen::Index(columns[c])] += sum;
+    }
   }
 
   /// the lower triangle of N^T H N (every diagonal entry present)
   const Sparse_matrix& lower() const { return m_lower; }
+  Sparse_matrix& lower() { return m_lower; }
   /// the position of diagonal entry c in the value array
-  std::size_t diagonal_slot(std::size_t c) const { return m_diagonal[c]; }
+  std::size_t diagonal_slot(std::size_t c) const { return std::size_t(m_diagonal[c]); }
 
 private:
-  template <typename F>
-  void for_each_pair(const std::vector<std::vector<std::size_t>>& elements, const F& f) const
-  {
-    for (std::size_t k = 0; k < elements.size(); ++k) {
-      const std::vector<std::size_t>& vars = elements[k];
-      for (std::size_t a = 0; a < vars.size(); ++a)
-        for (std::size_t b = 0; b < vars.size(); ++b)
-          for (std::size_t s = m_terms_begin[vars[a]]; s < m_terms_begin[vars[a] + 1]; ++s)
-            for (std::size_t t = m_terms_begin[vars[b]]; t < m_terms_begin[vars[b] + 1]; ++t) {
-              if (m_terms[s].first < m_terms[t].first) continue;
-              f(k, a, m_terms[s].first, m_terms[t].first, m_terms[s].second * m_terms[t].second);
-            }
-    }
-  }
-
-  std::vector<std::pair<std::size_t, double>> m_terms; ///< the rows of N, one after the other
+  using Index = std::uint32_t; // columns and value slots: a mesh has far fewer than 2^32
+  std::vector<std::size_t> m_variables, m_count_begin; ///< each element's variables
+  std::vector<Index> m_columns;                        ///< each element's free columns
+  std::vector<std::size_t> m_columns_begin;
+  std::vector<double> m_terms; ///< each element's T, row-major; empty for T = I
   std::vector<std::size_t> m_terms_begin;
-  std::vector<std::vector<std::size_t>> m_elements;
-  std::vector<std::size_t> m_element_begin, m_slot, m_diagonal;
-  std::vector<double> m_weight;
+  std::vector<Index> m_slots, m_diagonal;
+  std::vector<std::size_t> m_slots_begin;
+  std::vector<double> m_ht; ///< scratch: H T of the element being added
   Sparse_matrix m_lower;
 };
 
