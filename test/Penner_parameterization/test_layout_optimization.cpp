@@ -9,6 +9,7 @@
 #include "intrinsic_test_utilities.h"
 
 #include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
+#include <CGAL/Penner_parameterization/compute_seamless_parameterization.h>
 #include <CGAL/Penner_parameterization/layout/optimize_parameterization.h>
 #include <CGAL/Penner_parameterization/layout/refine_distorted_faces.h>
 #include <CGAL/Penner_parameterization/validation/measure_distortion.h>
@@ -531,6 +532,34 @@ TEST(UvRefinement, PipelineRefinesWhereTheOptimizedMapStaysDistorted)
   EXPECT_EQ(v.soft_misaligned, p.validation.soft_misaligned);
   const auto input_face = PP::face_input_face_map(refined);
   for (auto f : refined.faces()) EXPECT_LT(get(input_face, f), mesh.number_of_faces());
+}
+
+TEST(UvRefinement, SeamlessParameterizationPassesTheRoundsThrough)
+{
+  // no feature-free map of CGAL's meshes stays above p99 10 after the optimization (the sweep of the
+  // manual), so eight's map is refined towards a target of 5 instead: the wrapper passes the target
+  // and the rounds through and says how many rounds its map kept
+  Mesh mesh = penner_test::load_mesh("eight.off");
+  Mesh refined, plain;
+  PP::Seamless_parameterization_options strict;
+  strict.quality_target = 5.;
+  const PP::Seamless_parameterization_result r = PP::compute_seamless_parameterization(mesh, refined, strict);
+  ASSERT_TRUE(r.ok());
+  strict.refinement_rounds = 0;
+  const PP::Seamless_parameterization_result p = PP::compute_seamless_parameterization(mesh, plain, strict);
+  ASSERT_TRUE(p.ok());
+  const double p99 = PP::measure_distortion(refined, PP::halfedge_uv_map(refined)).symmetric_dirichlet_p99;
+  const double p99_plain = PP::measure_distortion(plain, PP::halfedge_uv_map(plain)).symmetric_dirichlet_p99;
+  std::cout << "eight, target 5: " << r.refinement_rounds << " rounds, " << plain.number_of_faces() << " -> "
+            << refined.number_of_faces() << " faces, p99 " << p99_plain << " -> " << p99 << "\n";
+  EXPECT_EQ(p.refinement_rounds, 0);
+  EXPECT_GT(p99_plain, 5.);
+  EXPECT_GE(r.refinement_rounds, 1);
+  EXPECT_GT(refined.number_of_faces(), plain.number_of_faces());
+  EXPECT_LT(p99, p99_plain);
+  EXPECT_EQ(r.validation.inverted + r.validation.degenerate, 0u);
+  EXPECT_LE(r.validation.max_seam_angle_error, 1e-10);
+  EXPECT_LE(r.validation.max_cone_error, 1e-10);
 }
 
 } // namespace

@@ -354,9 +354,11 @@ double chart_sector_error(CGAL::Surface_mesh<P>& charts, const Penner_triangulat
 /// double cover of the feature-cut mesh (Algorithm 1 with its fallbacks); the overlay and layout of
 /// one uv chart per region between features, each rotated so its hard features are axis-aligned; the
 /// charts stitched across the feature edges (appendix E); simplification; validation with exact
-/// predicates. Without feature edges it is the seamless parameterization of the mesh.
+/// predicates; the post-optimization of the map's shape (appendix D) and, where it stays too
+/// distorted, refinement rounds. Without feature edges it is the seamless parameterization of the mesh.
 ///
-/// On return `refined` is the mesh refined by the overlay (and the stitching), with the uv of every
+/// On return `refined` is the mesh refined by the overlay (and the stitching, and the refinement
+/// rounds, which add vertices inside input faces: `refinement_rounds`), with the uv of every
 /// corner in `halfedge_uv_map(refined)`, CGAL's `e:is_feature` flag and `edge_is_hard_map()` on its
 /// edges, and `vertex_input_vertex_map()`, `edge_input_edge_map()` into `result.feature_mesh` and
 /// `face_input_face_map()` into `mesh` itself. When `ok()`, every uv triangle is positively oriented

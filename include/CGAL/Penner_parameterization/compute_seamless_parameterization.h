@@ -27,6 +27,11 @@ struct Seamless_parameterization_options
   Layout_options layout;
   /// the post-optimization of the map (`optimize_parameterization()` with the pipeline's budget)
   bool optimize = true;
+  /// rounds of refinement where the optimized map stays above `quality_target`
+  /// (`Feature_aligned_parameterization_options::refinement_rounds`); 0: none
+  int refinement_rounds = 3;
+  /// the p99 above which they run (`Feature_aligned_parameterization_options::quality_target`)
+  double quality_target = 10.;
   /// the seam, cone and orientation checks of the result
   double tolerance = 1e-10;
 };
@@ -50,6 +55,7 @@ struct Seamless_parameterization_result
   Parameterization_validation validation;
   Uv_optimization_report optimization; ///< of the post-optimization, when it ran
   bool optimized = false;               ///< the optimized map was kept
+  int refinement_rounds = 0;            ///< refinement rounds kept (their map passed the checks)
   bool ok() const { return status == Status::success; }
   /// whether `refined` holds a valid map: `ok()`, or valid with errors above the tolerance
   bool has_map() const { return status == Status::success || status == Status::above_tolerance; }
@@ -66,7 +72,9 @@ struct Seamless_parameterization_result
 /// Delaunay edges, with the uv of every corner in `halfedge_uv_map(refined)` (CGAL's convention: the
 /// uv of `target(h)` in `face(h)`) and the maps to the input in `vertex_input_vertex_map()`,
 /// `edge_input_edge_map()` and `face_input_face_map()` (a boundary face with two boundary edges is
-/// split in three first, whose new vertex has an index past the input's). Every uv triangle is
+/// split in three first, whose new vertex has an index past the input's). Where the optimized map
+/// stays too distorted, the refinement rounds split faces further, with vertices inside input faces
+/// (`refine_distorted_faces()`; `refinement_rounds`). Every uv triangle is
 /// positively oriented, checked with exact predicates, when `ok()`.
 /// \throws std::invalid_argument if `mesh` is not a triangle mesh.
 template <typename P>
@@ -81,6 +89,8 @@ compute_seamless_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL::Surfa
   pipeline.layout = options.layout;
   pipeline.tolerance = options.tolerance;
   pipeline.optimize = options.optimize;
+  pipeline.refinement_rounds = options.refinement_rounds;
+  pipeline.quality_target = options.quality_target;
   const Feature_aligned_parameterization_result<P> r = compute_feature_aligned_parameterization(mesh, refined, pipeline);
   using Status = typename Feature_aligned_parameterization_result<P>::Status;
   Seamless_parameterization_result result;
@@ -90,6 +100,7 @@ compute_seamless_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL::Surfa
   result.validation = r.validation;
   result.optimization = r.optimization;
   result.optimized = r.optimized;
+  result.refinement_rounds = r.refinement.rounds;
   result.status = r.status == Status::success      ? Seamless_parameterization_result::Status::success
                   : r.status == Status::invalid_map ? Seamless_parameterization_result::Status::invalid_map
                   : r.status == Status::above_tolerance ? Seamless_parameterization_result::Status::above_tolerance

@@ -17,7 +17,8 @@ namespace Penner_parameterization {
 
 /// \ingroup PkgPennerParameterizationLayout
 /// Names of the `Surface_mesh` properties of the *refined mesh* written by the layout stage: the
-/// input mesh with extra vertices inserted on its edges (never inside its faces), triangulated, with
+/// input mesh with extra vertices inserted on its edges (and inside its faces where
+/// `refine_distorted_faces()` ran, as the pipeline's refinement rounds do), triangulated, with
 /// a piecewise-linear uv map. Later stages should go through the accessors below rather than spell
 /// the names, so that a rename stays in one place.
 ///
