@@ -155,8 +155,9 @@ Options parse_arguments(int argc, char** argv, bool& help)
     ->check(CLI::NonNegativeNumber);
   app.add_option("--refinement-rounds", options.refinement_rounds,
                  wrap("when the optimized map's p99 symmetric Dirichlet energy is above 10: rounds of midpoint refinement of "
-                      "the faces above it, each optimized again (default 3; 0: none). The surface, seams, cones and features "
-                      "stay as they are; the output gains vertices inside input faces"))
+                      "the faces above it and the faces around their vertices, each optimized again and checked (default 3, "
+                      "while the mesh has at most 4 times its faces; 0: none). The surface, seams, cones and features stay as "
+                      "they are; the output gains vertices inside input faces"))
     ->type_name("N")
     ->check(CLI::NonNegativeNumber);
   app.add_flag("--repair", options.repair.repair,
