@@ -150,7 +150,8 @@ Options parse_arguments(int argc, char** argv, bool& help)
     ->type_name("X")
     ->check(CLI::NonNegativeNumber);
   app.add_option("--optimization-steps", options.optimization_iterations,
-                 wrap("Newton steps of the post-optimization (default 12; 0: until it converges, at most 500 per norm)"))
+                 wrap("Newton steps of the post-optimization (default 12, fewer once a step would decrease the energy by less "
+                      "than 0.1% and the worst triangle by less than 10%; 0: until then, at most 500 per norm)"))
     ->type_name("N")
     ->check(CLI::NonNegativeNumber);
   app.add_option("--refinement-rounds", options.refinement_rounds,
@@ -400,14 +401,13 @@ Json refinement_to_json(const PP::Feature_aligned_parameterization_result<Mesh::
   j["faces_after"] = refinement.faces_after;
   j["split_edges"] = refinement.split_edges;
   j["p99"] = refinement.p99;
-  int steps = 0, factorizations = 0;
+  int factorizations = 0;
   double seconds = 0.;
   for (const PP::Uv_optimization_report& pass : refinement.optimizations) {
-    steps += pass.iterations_first_norm + pass.iterations_fallback_norm;
     factorizations += pass.factorizations;
     seconds += pass.seconds;
   }
-  j["newton_steps"] = steps;
+  j["newton_steps"] = refinement.newton_steps();
   j["factorizations"] = factorizations;
   j["optimization_seconds"] = seconds;
   if (!refinement.rejected.empty()) j["rejected"] = refinement.rejected;
@@ -747,10 +747,8 @@ int main(int argc, char** argv)
                   << (result.optimized ? "kept" : "not kept: " + result.optimization_rejected) << "\n";
         const auto& r = result.refinement;
         if (r.rounds > 0 || !r.rejected.empty()) {
-          int steps = 0;
-          for (const PP::Uv_optimization_report& pass : r.optimizations) steps += pass.iterations_first_norm + pass.iterations_fallback_norm;
           std::cout << "refinement: " << r.rounds << " round(s), " << r.faces_before << " -> " << r.faces_after << " faces ("
-                    << r.split_edges << " edges split), " << steps << " more Newton steps, p99";
+                    << r.split_edges << " edges split), " << r.newton_steps() << " more Newton steps, p99";
           for (double p : r.p99) std::cout << " " << p;
           std::cout << (r.rejected.empty() ? std::string() : "; " + r.rejected) << "\n";
         }

@@ -46,6 +46,43 @@ PP::internal::Uv_energy_face random_face(std::mt19937& rng)
   return face;
 }
 
+// The closed-form projection of the Hessian of e^p (an energy of |J|² and det J) is the
+// eigen-decomposition's: negative eigenvalues clamped to 0, the rest kept
+TEST(UvOptimization, ClosedFormHessianProjectionMatchesTheEigensolver)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> d(-1., 1.);
+  std::vector<Eigen::Vector4d> jacobians = {
+    Eigen::Vector4d(1., 0., 0., 1.),                            // the isometry: j - g = 0
+    Eigen::Vector4d(0.6, -0.8, 0.8, 0.6),                       // a rotation
+    Eigen::Vector4d(2., 0., 0., 2.),                            // a similarity
+    Eigen::Vector4d(3., 0.1, 0., 0.01),                         // nearly degenerate
+    Eigen::Vector4d(0.2, 1.5, -0.3, 0.4)};                      // sheared
+  for (int sample = 0; sample < 200; ++sample) {
+    Eigen::Vector4d j(d(rng), d(rng), d(rng), d(rng));
+    if (j[0] * j[3] - j[1] * j[2] <= 0.) std::swap(j[0], j[1]), std::swap(j[2], j[3]); // a positive det
+    if (j[0] * j[3] - j[1] * j[2] > 1e-3) jacobians.push_back(j);
+  }
+  int indefinite = 0;
+  for (int p : {1, 2, 6}) {
+    for (const Eigen::Vector4d& j : jacobians) {
+      Eigen::Vector4d ge;
+      Eigen::Matrix4d he;
+      const double e = PP::internal::symmetric_dirichlet(j, &ge, &he);
+      ASSERT_TRUE(std::isfinite(e));
+      Eigen::Matrix4d h = p * std::pow(e, p - 1) * he;
+      if (p > 1) h += p * (p - 1) * std::pow(e, p - 2) * ge * ge.transpose();
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eigen(h);
+      if (eigen.eigenvalues().minCoeff() < 0.) ++indefinite;
+      const Eigen::Matrix4d expected =
+        eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.).asDiagonal() * eigen.eigenvectors().transpose();
+      const Eigen::Matrix4d projected = PP::internal::project_symmetric_dirichlet_hessian(h, j, p * std::pow(e, p - 1));
+      EXPECT_LE((projected - expected).norm(), 1e-10 * (1. + h.norm())) << "p = " << p << ", J = " << j.transpose();
+    }
+  }
+  EXPECT_GT(indefinite, 10); // the test sees the clamping, not only positive definite blocks
+}
+
 TEST(UvOptimization, FaceEnergyDerivativesMatchFiniteDifferences)
 {
   std::mt19937 rng(7);
@@ -524,6 +561,23 @@ TEST(UvRefinement, PipelineRefinesWhereTheOptimizedMapStaysDistorted)
   EXPECT_NEAR(r.refinement.p99.front(), p99_plain, 1e-9 * p99_plain);
   EXPECT_NEAR(r.refinement.p99.back(), p99, 1e-9 * p99);
   EXPECT_LE(p99, 10.);
+  // each round's optimization keeps to the rounds' budget, and improves its start
+  const PP::Feature_aligned_parameterization_options<Point> defaults;
+  const int budget = defaults.refinement_iterations > 0 ? defaults.refinement_iterations : defaults.optimization.max_total_iterations;
+  ASSERT_EQ(r.refinement.optimizations.size(), std::size_t(r.refinement.rounds));
+  for (const PP::Uv_optimization_report& round : r.refinement.optimizations) {
+    EXPECT_LE(round.iterations_first_norm + round.iterations_fallback_norm, budget);
+    EXPECT_LT(round.energy_end, round.energy_start_final_norm);
+  }
+  // a budget of 2 steps per round is kept to
+  PP::Feature_aligned_parameterization_options<Point> short_rounds;
+  short_rounds.refinement_iterations = 2;
+  Mesh short_refined;
+  const auto s = PP::compute_feature_aligned_parameterization(mesh, short_refined, short_rounds);
+  ASSERT_TRUE(s.ok()) << s.message;
+  ASSERT_GE(s.refinement.rounds, 1);
+  for (const PP::Uv_optimization_report& round : s.refinement.optimizations)
+    EXPECT_LE(round.iterations_first_norm + round.iterations_fallback_norm, 2);
   const PP::Parameterization_validation& v = r.validation;
   EXPECT_EQ(v.inverted + v.degenerate, 0u);
   EXPECT_LE(v.max_seam_angle_error, 1e-10);
@@ -532,6 +586,42 @@ TEST(UvRefinement, PipelineRefinesWhereTheOptimizedMapStaysDistorted)
   EXPECT_EQ(v.soft_misaligned, p.validation.soft_misaligned);
   const auto input_face = PP::face_input_face_map(refined);
   for (auto f : refined.faces()) EXPECT_LT(get(input_face, f), mesh.number_of_faces());
+}
+
+TEST(UvOptimization, PipelineStopsOnceTheDecrementIsSmall)
+{
+  // The pipeline's stopping rule (a decrement below 1e-3 of the energy, and the worst face's energy
+  // no longer falling by 10% a step) stops eight's optimization before its 12-step budget, and the
+  // steps it leaves out would barely move the 99th percentile or the maximum (with the decrement
+  // alone it stopped a step earlier, at a maximum 11% above)
+  Mesh mesh = penner_test::load_mesh("eight.off");
+  Mesh early, full;
+  PP::Feature_aligned_parameterization_options<Point> options;
+  options.refinement_rounds = 0;
+  const auto e = PP::compute_feature_aligned_parameterization(mesh, early, options);
+  options.optimization.decrement_tolerance = 1e-12;
+  const auto f = PP::compute_feature_aligned_parameterization(mesh, full, options);
+  ASSERT_TRUE(e.ok() && f.ok()) << e.message << f.message;
+  ASSERT_TRUE(e.optimized && f.optimized);
+  const int early_steps = e.optimization.iterations_first_norm + e.optimization.iterations_fallback_norm;
+  const int full_steps = f.optimization.iterations_first_norm + f.optimization.iterations_fallback_norm;
+  const double p99_early = e.optimization.quality_after.symmetric_dirichlet_p99;
+  const double p99_full = f.optimization.quality_after.symmetric_dirichlet_p99;
+  std::cout << "eight: " << early_steps << " steps (" << PP::to_string(e.optimization.stop) << "), p99 " << p99_early << "; "
+            << full_steps << " steps, p99 " << p99_full << "\n";
+  EXPECT_EQ(e.optimization.stop, PP::Uv_optimization_report::Stop::converged);
+  EXPECT_LT(early_steps, full_steps);
+  EXPECT_LE(full_steps, options.optimization.max_total_iterations);
+  EXPECT_LE(std::abs(p99_early - p99_full), 0.02 * p99_full);
+  const double max_early = e.optimization.quality_after.symmetric_dirichlet_max;
+  const double max_full = f.optimization.quality_after.symmetric_dirichlet_max;
+  std::cout << "eight: maximum " << max_early << " against " << max_full << "\n";
+  EXPECT_LE(max_early, 1.05 * max_full);
+  // the step it stopped at decreased the energy by less than the tolerance's share
+  ASSERT_GE(e.optimization.energy_history.size(), 2u);
+  const std::vector<double>& h = f.optimization.energy_history;
+  ASSERT_GT(h.size(), std::size_t(early_steps));
+  EXPECT_LT(h[early_steps - 1] - h[early_steps], 1e-3 * h[early_steps - 1]);
 }
 
 TEST(UvRefinement, SeamlessParameterizationPassesTheRoundsThrough)

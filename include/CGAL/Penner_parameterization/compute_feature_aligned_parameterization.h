@@ -93,6 +93,12 @@ Uv_optimization_options<P> pipeline_optimization_options()
   // 20 steps with p = 6, 7.1 after 6 steps with p = 2; manual, section PennerOptimization)
   options.first_norm = 2;
   options.fallback_norm = 2;
+  // Stop once a step's Newton decrement (twice the decrease the quadratic model predicts) is below
+  // 1e-3 of the energy and the worst face's energy has stopped falling (`worst_face_progress`): the
+  // 99th percentile and the maximum have settled by then while the energy creeps on (CGAL's
+  // elephant: 9 steps instead of 12, p99 5.920 and maximum 16.3 both ways; manual, section
+  // PennerOptimization)
+  options.decrement_tolerance = 1e-3;
   // A factorization at every step: reusing each for two more full steps (`reuse_factorization` = 2)
   // saves a third of the time on smooth meshes (CGAL's bunny00: 4.5 s instead of 6.6 s, p99 5.67
   // instead of 5.60) but costs the hard ones their 99th percentile (part: 131 instead of 82 after 12
@@ -153,6 +159,11 @@ struct Feature_aligned_parameterization_options
   double quality_target = 10.;
   /// no round starts once the refined mesh has more than this many times the faces of the map laid out
   double refinement_growth = 4.;
+  /// the Newton-step budget (`max_total_iterations`) of each round's optimization; 0: that of
+  /// `optimization`. Its stopping rule ends most rounds earlier; a budget of 6 would save a third of
+  /// the rounds' time but leave the refined fans' worst triangles (CGAL's triceratops: maximum
+  /// 5.7e3 against 307; manual, section PennerRefinement)
+  int refinement_iterations = 0;
   /// seams, cones and hard-feature alignment of the result (radians, uv units)
   double tolerance = 1e-10;
 };
@@ -215,6 +226,13 @@ struct Feature_aligned_parameterization_result
     /// why the last round's map was not kept (the map of the round before then was; `rounds`
     /// counts the rounds kept, `optimizations` every round that ran)
     std::string rejected;
+    /// the Newton steps of every round's optimization
+    int newton_steps() const
+    {
+      int steps = 0;
+      for (const Uv_optimization_report& pass : optimizations) steps += pass.iterations_first_norm + pass.iterations_fallback_norm;
+      return steps;
+    }
   } refinement;
   /// max sector-angle error of the feature-cut charts before stitching (0 without features)
   double max_sector_error = 0.;
@@ -602,20 +620,29 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
     } catch (const std::exception& e) {
       result.optimization.message = e.what();
     }
-    // refinement rounds where the optimized map stays too distorted; the unrefined mesh is kept
-    // until the refined map has passed the checks
-    std::unique_ptr<Mesh> unrefined;
-    bool refinement_changed = false;
-    if (result.optimization.changed && options.refinement_rounds > 0) {
+    // what the validation found, for a map that is not kept
+    auto failed_checks = [&]() {
+      std::ostringstream m;
+      m << result.validation.inverted << " inverted, " << result.validation.degenerate << " degenerate, seam error "
+        << (std::max)(result.validation.max_seam_angle_error, result.validation.max_seam_length_error) << ", cone error "
+        << result.validation.max_cone_error << ", hard alignment error " << result.validation.max_hard_alignment_error;
+      return m.str();
+    };
+    // Refinement rounds where the optimized (and checked) map stays too distorted. Every round's map
+    // is checked again: halving edges makes uv edges short, and a seam's angle error is its rounding
+    // (about 1e-16 times the uv coordinates) over the edge's length (CGAL's anchor remeshed to 0.07:
+    // 1.1e-9 after its first round). A round that fails a check, or whose optimization throws, is
+    // undone, so the mesh always holds a map that passed.
+    auto refine_where_distorted = [&](const Uv_optimization_options<P>& first_optimization) {
+      Uv_optimization_options<P> round_optimization = first_optimization;
+      if (options.refinement_iterations > 0) round_optimization.max_total_iterations = options.refinement_iterations;
       std::vector<double> energy;
       double p99 = internal::measure_distortion(refined, uv, energy).symmetric_dirichlet_p99;
       result.refinement.faces_before = result.refinement.faces_after = refined.number_of_faces();
       result.refinement.p99.push_back(p99);
       while (result.refinement.rounds < options.refinement_rounds && p99 > options.quality_target &&
              double(refined.number_of_faces()) <= options.refinement_growth * double(result.refinement.faces_before) &&
-             !(optimization.time_limit > 0. && internal::seconds_since(stage) > optimization.time_limit)) {
-        if (!unrefined) unrefined = std::make_unique<Mesh>(refined);
-        Mesh previous = refined; // the map of the last round, kept if this one fails a check
+             !(round_optimization.time_limit > 0. && internal::seconds_since(stage) > round_optimization.time_limit)) {
         // the faces above the target and those around their vertices: a corner or a cone needs its
         // whole fan refined (CGAL's hand: p99 12.7 after three rounds on the faces above the target
         // alone, 9.4 with their vertices' fans)
@@ -626,78 +653,54 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
         for (auto f : refined.faces())
           for (auto v : CGAL::vertices_around_face(refined.halfedge(f), refined))
             if (distorted_vertex[std::size_t(v)]) selected[std::size_t(f)] = 1;
+        Mesh previous = refined;
         const Face_refinement_report split =
           refine_distorted_faces(refined, [&](typename Mesh::Face_index f) { return bool(selected[std::size_t(f)]); });
         if (split.split_edges == 0) break;
-        refinement_changed = true;
-        ++result.refinement.rounds;
-        result.refinement.split_edges += split.split_edges;
-        if (!optimization.face_directions.empty()) {
+        if (!round_optimization.face_directions.empty()) {
           std::vector<typename Uv_optimization_options<P>::Vector_3> directions(split.parent_face.size());
           for (std::size_t f = 0; f < directions.size(); ++f)
-            if (split.parent_face[f] < optimization.face_directions.size()) directions[f] = optimization.face_directions[split.parent_face[f]];
-          optimization.face_directions.swap(directions);
+            if (split.parent_face[f] < round_optimization.face_directions.size())
+              directions[f] = round_optimization.face_directions[split.parent_face[f]];
+          round_optimization.face_directions.swap(directions);
         }
         uv = halfedge_uv_map(refined);
+        std::string failure;
         try {
-          result.refinement.optimizations.push_back(optimize_parameterization(refined, uv, optimization));
+          result.refinement.optimizations.push_back(optimize_parameterization(refined, uv, round_optimization));
+          validate();
+          if (!(first_ok ? result.ok() : result.has_map())) failure = "failed a check the first map passed: " + failed_checks();
         } catch (const std::exception& e) {
           result.refinement.optimizations.emplace_back();
           result.refinement.optimizations.back().message = e.what();
-          break;
+          failure = std::string("threw: ") + e.what();
         }
-        // every round is checked: halving edges makes uv edges short, and a seam's angle error is its
-        // rounding (about 1e-16 times the uv coordinates) over the edge's length (CGAL's anchor
-        // remeshed to 0.07: 1.1e-9 after its first round)
-        validate();
-        if (!(first_ok ? result.ok() : result.has_map())) {
-          std::ostringstream m;
-          m << "round " << result.refinement.rounds << " failed a check the first map passed: " << result.validation.inverted
-            << " inverted, " << result.validation.degenerate << " degenerate, seam error "
-            << (std::max)(result.validation.max_seam_angle_error, result.validation.max_seam_length_error) << ", cone error "
-            << result.validation.max_cone_error << ", hard alignment error " << result.validation.max_hard_alignment_error
-            << "; the map of the round before is kept";
-          result.refinement.rejected = m.str();
-          --result.refinement.rounds;
-          result.refinement.split_edges -= split.split_edges;
+        if (!failure.empty()) {
+          result.refinement.rejected =
+            "round " + std::to_string(result.refinement.rounds + 1) + " " + failure + "; the map of the round before is kept";
           refined = previous;
           uv = halfedge_uv_map(refined);
-          if (result.refinement.rounds == 0) refinement_changed = false;
+          validate();
           break;
         }
+        ++result.refinement.rounds;
+        result.refinement.split_edges += split.split_edges;
         p99 = internal::measure_distortion(refined, uv, energy).symmetric_dirichlet_p99;
         result.refinement.p99.push_back(p99);
       }
       result.refinement.faces_after = refined.number_of_faces();
-    }
+    };
     if (result.optimization.changed) {
       validate();
-      bool kept = first_ok ? result.ok() : result.has_map();
-      if (!kept && refinement_changed) { // back to the optimized map before the refinement
-        std::ostringstream m;
-        m << "the refined map failed a check the first one passed: " << result.validation.inverted << " inverted, "
-          << result.validation.degenerate << " degenerate, seam error "
-          << (std::max)(result.validation.max_seam_angle_error, result.validation.max_seam_length_error) << ", cone error "
-          << result.validation.max_cone_error << ", hard alignment error " << result.validation.max_hard_alignment_error;
-        result.refinement.rejected = m.str();
-        refined = *unrefined;
-        uv = halfedge_uv_map(refined);
-        validate();
-        kept = first_ok ? result.ok() : result.has_map();
-      }
-      if (kept) {
-        result.optimized = true;
-      } else {
-        std::ostringstream m;
-        m << "the optimized map failed a check the first one passed: " << result.validation.inverted << " inverted, "
-          << result.validation.degenerate << " degenerate, seam error "
-          << (std::max)(result.validation.max_seam_angle_error, result.validation.max_seam_length_error) << ", cone error "
-          << result.validation.max_cone_error << ", hard alignment error " << result.validation.max_hard_alignment_error;
-        result.optimization_rejected = m.str();
+      if (!(first_ok ? result.ok() : result.has_map())) {
+        result.optimization_rejected = "the optimized map failed a check the first one passed: " + failed_checks();
         for (auto h : refined.halfedges()) put(uv, h, first_uv[std::size_t(h)]);
         result.validation = first_validation;
         result.status = first_status;
         result.message = first_message;
+      } else {
+        result.optimized = true;
+        if (options.refinement_rounds > 0) refine_where_distorted(optimization);
       }
     } else if (!result.optimization.message.empty()) {
       result.optimization_rejected = "the optimization did not run: " + result.optimization.message;

@@ -58,6 +58,10 @@ struct Uv_optimization_options
   int reuse_factorization = 0;
   /// convergence: the Newton decrement -g.d below this times the energy
   double decrement_tolerance = 1e-9;
+  /// ... unless the largest symmetric Dirichlet energy of a face fell by more than this share in the
+  /// last step: the area-weighted energy can settle while the worst triangles still open up (0: the
+  /// decrement alone decides). A decrement below 1e-12 times the energy always stops
+  double worst_face_progress = 0.1;
   /// stop (keeping the map reached, valid) after this many seconds; 0: no limit
   double time_limit = 0.;
   /// per face (by `std::size_t(f)`): a 3D tangent direction of the cross field, which the
@@ -513,13 +517,16 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
   const double penalty = options.soft_penalty / area_3d;
   std::vector<double> multiplier(rows.soft.size(), 0.);
 
-  auto energy_at = [&](const std::vector<double>& x, const internal::Uv_energy_weights& w) {
+  // the energy at x; `worst`, when given, gets the largest symmetric Dirichlet energy of a face
+  auto energy_at = [&](const std::vector<double>& x, const internal::Uv_energy_weights& w, double* worst = nullptr) {
     double total = 0.;
+    if (worst) *worst = 0.;
     for (std::size_t i = 0; i < faces.size(); ++i) {
-      double x6[6];
+      double x6[6], distortion = 0.;
       gather(x, i, x6);
-      total += internal::face_energy(faces[i], x6, w);
+      total += internal::face_energy(faces[i], x6, w, nullptr, nullptr, true, worst ? &distortion : nullptr);
       if (!std::isfinite(total)) return total;
+      if (worst) *worst = (std::max)(*worst, distortion);
     }
     for (std::size_t r = 0; r < rows.soft.size(); ++r) {
       const double c = internal::row_value(rows.soft[r], x);
@@ -608,7 +615,9 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
     }
     int& iterations = phase == 0 ? report.iterations_first_norm : report.iterations_fallback_norm;
     reuse_left = 0; // the factorization of the other norm's Hessian
-    double energy = energy_at(x, weights);
+    double worst = 0., worst_before = 0.;
+    double energy = energy_at(x, weights, &worst);
+    worst_before = worst;
     int updates = 0;
     while (iterations < options.max_iterations) {
       if (options.max_total_iterations > 0 &&
@@ -666,12 +675,16 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
       }
       if (!descent) dz = -gz;
       const double decrement = -gz.dot(dz);
-      if (!(decrement > options.decrement_tolerance * (std::max)(std::abs(energy), 1e-300))) {
+      const double energy_scale = (std::max)(std::abs(energy), 1e-300);
+      const bool worst_still_falls = worst < (1. - options.worst_face_progress) * worst_before;
+      if (!(decrement > options.decrement_tolerance * energy_scale) &&
+          (!worst_still_falls || !(decrement > 1e-12 * energy_scale))) {
         if (!rows.soft.empty() && updates < options.multiplier_updates) {
           for (std::size_t r = 0; r < rows.soft.size(); ++r) multiplier[r] += penalty * internal::row_value(rows.soft[r], x);
           ++updates;
           ++report.multiplier_updates;
-          energy = energy_at(x, weights);
+          energy = energy_at(x, weights, &worst);
+          worst_before = worst;
           continue;
         }
         converged = true;
@@ -691,10 +704,10 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
       if (alpha < 1.) ++report.steps_limited_by_flips;
       const double slope = gz.dot(dz);
       bool accepted = false;
-      double trial_energy = energy;
+      double trial_energy = energy, trial_worst = worst;
       for (int trial_count = 0; trial_count < 60 && alpha > 0.; ++trial_count, alpha *= 0.5) {
         map_of(z + alpha * dz, trial);
-        trial_energy = energy_at(trial, weights);
+        trial_energy = energy_at(trial, weights, &trial_worst);
         if (std::isfinite(trial_energy) && trial_energy <= energy + 1e-4 * alpha * slope && trial_energy < energy &&
             all_positive(trial)) {
           accepted = true;
@@ -718,6 +731,8 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
       z += alpha * dz;
       x.swap(trial);
       energy = trial_energy;
+      worst_before = worst;
+      worst = trial_worst;
       ++iterations;
       report.energy_history.push_back(energy);
       report.norm_history.push_back(weights.norm);

@@ -105,14 +105,69 @@ inline double symmetric_dirichlet(const Eigen::Vector4d& j, Eigen::Vector4d* gra
   return frobenius * (1 + inv2);
 }
 
+/// The projection to positive semidefinite of the Hessian `h`, with respect to vec(J), of Ψ = e^p
+/// (e the symmetric Dirichlet energy; `dp` = p e^(p-1)): its negative eigenvalues clamped to 0, in
+/// closed form. Ψ depends on |J|² and det J alone. With g = d det / d vec(J) and D = d² det / d vec(J)²
+/// (D j = g, D g = j, D² = I), the plane S of j and g is invariant under h, and on its orthogonal
+/// complement h = 2 Ψ_|J|² I + Ψ_det D. So the eigenvectors of D (eigenvalue +1: d = a, c = -b; -1:
+/// d = -a, c = b, for J = [a b; c d]) split into j + g and j - g, which span S, and the two vectors
+/// orthogonal to them, which are eigenvectors of h with the eigenvalues 2 Ψ_|J|² ± Ψ_det (the twist
+/// and flip modes of Smith et al. 2019, "Analytic eigensystems for isotropic distortion energies").
+/// Those two come from the scalars, not from `h`: on a nearly degenerate face they are many orders
+/// below its largest entries, whose rounding would swamp them. Only a 2 x 2 block on S is left.
+/// Eigen's 4 x 4 eigensolver, used before, took a tenth of the optimization of CGAL's elephant.
+inline Eigen::Matrix4d project_symmetric_dirichlet_hessian(const Eigen::Matrix4d& h, const Eigen::Vector4d& j, double dp)
+{
+  const double r = std::sqrt(0.5);
+  auto unit = [](double x, double y, double& cx, double& cy) {
+    const double n = std::sqrt(x * x + y * y);
+    if (n > 0.) {
+      cx = x / n;
+      cy = y / n;
+    } else { // j - g = 0 (J a similarity): any direction of its eigenspace
+      cx = 1.;
+      cy = 0.;
+    }
+  };
+  double s1, t1, s2, t2;
+  unit(j[0] + j[3], j[1] - j[2], s1, t1); // j + g in the basis (1, 0, 0, 1) / √2, (0, 1, -1, 0) / √2
+  unit(j[0] - j[3], j[1] + j[2], s2, t2); // j - g in the basis (1, 0, 0, -1) / √2, (0, 1, 1, 0) / √2
+  Eigen::Matrix4d q;
+  q.col(0) << r * s1, r * t1, -r * t1, r * s1;   // along j + g
+  q.col(1) << -r * t1, r * s1, -r * s1, -r * t1; // its +1 complement: an eigenvector
+  q.col(2) << r * s2, r * t2, r * t2, -r * s2;   // along j - g
+  q.col(3) << -r * t2, r * s2, r * s2, r * t2;   // its -1 complement: an eigenvector
+  const Eigen::Matrix4d m = q.transpose() * h * q;
+  // the block on S, [m00 m02; m02 m22]
+  const double mean = 0.5 * (m(0, 0) + m(2, 2)), half = 0.5 * (m(0, 0) - m(2, 2)), off = 0.5 * (m(0, 2) + m(2, 0));
+  const double radius = std::sqrt(half * half + off * off);
+  const double high = mean + radius, low = mean - radius;
+  // the eigenvector of `high`: (cos, sin) of half the angle of (half, off)
+  const double angle = 0.5 * std::atan2(off, half);
+  const Eigen::Vector4d v_high = std::cos(angle) * q.col(0) + std::sin(angle) * q.col(2);
+  const Eigen::Vector4d v_low = -std::sin(angle) * q.col(0) + std::cos(angle) * q.col(2);
+  Eigen::Matrix4d projected = Eigen::Matrix4d::Zero();
+  if (high > 0.) projected += high * v_high * v_high.transpose();
+  if (low > 0.) projected += low * v_low * v_low.transpose();
+  // 2 Ψ_|J|² ± Ψ_det, with e = |J|² (1 + det⁻²): Ψ_|J|² = dp (1 + det⁻²), Ψ_det = -2 dp |J|² det⁻³
+  const double det = j[0] * j[3] - j[1] * j[2];
+  const double twice_by_norm = 2 * (1 + 1 / (det * det)), by_det = 2 * j.squaredNorm() / (det * det * det);
+  const double plus = dp * (twice_by_norm - by_det), minus = dp * (twice_by_norm + by_det);
+  if (plus > 0.) projected += plus * q.col(1) * q.col(1).transpose();
+  if (minus > 0.) projected += minus * q.col(3) * q.col(3).transpose();
+  return projected;
+}
+
 /// the face's term of eq. 18, weight_f (w_s e^p + w_o |J - T|^2), and when asked its gradient and
 /// its Hessian with respect to the six corner values; with `project` the symmetric Dirichlet part
 /// of the Hessian is projected to positive semidefinite (its negative eigenvalues clamped to 0), so
-/// that the Newton system is positive definite (the orientation part already is)
+/// that the Newton system is positive definite (the orientation part already is); `distortion`, when
+/// given, gets e (0 for a face left out, infinity for an inverted one)
 inline double face_energy(const Uv_energy_face& face, const double x[6], const Uv_energy_weights& w,
                           Eigen::Matrix<double, 6, 1>* gradient = nullptr, Eigen::Matrix<double, 6, 6>* hessian = nullptr,
-                          bool project = true)
+                          bool project = true, double* distortion = nullptr)
 {
+  if (distortion) *distortion = 0.;
   if (!(face.weight > 0.)) {
     if (gradient) gradient->setZero();
     if (hessian) hessian->setZero();
@@ -129,23 +184,25 @@ inline double face_energy(const Uv_energy_face& face, const double x[6], const U
     if (hessian) hessian->setZero();
     return std::numeric_limits<double>::infinity();
   }
+  if (distortion) *distortion = e;
   const int p = w.norm;
-  const double ep = std::pow(e, p);
+  // e^(p-2), e^(p-1), e^p by multiplication: std::pow was a few percent of an optimization
+  double ep2 = 1.;
+  for (int k = 2; k < p; ++k) ep2 *= e;
+  const double ep1 = p >= 2 ? ep2 * e : std::pow(e, p - 1);
+  const double ep = ep1 * e;
   const double value = face.weight * (w.symmetric_dirichlet * ep + w.orientation * (j - target).squaredNorm());
   if (!derivatives) return value;
   const Eigen::Matrix<double, 4, 6> b = face_jacobian_map(face);
-  const double dp = p * std::pow(e, p - 1);
+  const double dp = p * ep1;
   const Eigen::Vector4d gj = face.weight * (w.symmetric_dirichlet * dp * ge + 2 * w.orientation * (j - target));
   if (gradient) *gradient = b.transpose() * gj;
   if (hessian) {
     Eigen::Matrix4d hs = dp * he;
-    if (p > 1) hs += p * (p - 1) * std::pow(e, p - 2) * ge * ge.transpose();
-    // a positive definite block (every face near an isometry) needs no projection
-    if (project && Eigen::LLT<Eigen::Matrix4d>(hs).info() != Eigen::Success) {
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eigen(hs);
-      const Eigen::Vector4d clamped = eigen.eigenvalues().cwiseMax(0.);
-      hs = eigen.eigenvectors() * clamped.asDiagonal() * eigen.eigenvectors().transpose();
-    }
+    if (p > 1) hs += p * (p - 1) * ep2 * ge * ge.transpose();
+    // A positive definite block is kept as it is: rebuilt from its eigenvalues, a nearly degenerate
+    // face's small ones drown in the rounding of its large ones (about 1e-16 times the largest)
+    if (project && Eigen::LLT<Eigen::Matrix4d>(hs).info() != Eigen::Success) hs = project_symmetric_dirichlet_hessian(hs, j, dp);
     const Eigen::Matrix4d hj = face.weight * (w.symmetric_dirichlet * hs + 2 * w.orientation * Eigen::Matrix4d::Identity());
     *hessian = b.transpose() * hj * b;
   }
