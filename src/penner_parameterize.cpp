@@ -78,7 +78,7 @@ struct Options
   int optimization_iterations = -1; // Newton steps of the post-optimization; -1: the pipeline's default, 0: no cap
   int refinement_rounds = -1;       // refinement rounds after the optimization; -1: the pipeline's default
   bool remesh = false;
-  double remesh_length = 0.; // 0: the mean edge length of the input
+  double remesh_length = 0.; // 0: remesh_input()'s default, about as many faces as the input
   bool quiet = false;
   double time_limit = 0.; // seconds, 0: none
   PP::Input_repair_options repair;
@@ -195,8 +195,9 @@ Options parse_arguments(int argc, char** argv, bool& help)
   std::string remesh_value;
   CLI::Option* remesh = app.add_option("--remesh", remesh_value,
                                        wrap("remesh the input first (CGAL's isotropic remeshing, sharp and boundary edges "
-                                            "kept), for inputs whose triangles are too poor to map well; EDGE_LENGTH "
-                                            "defaults to the mean edge length"))
+                                            "and their vertices kept), for inputs whose triangles are too poor to map well; "
+                                            "EDGE_LENGTH defaults to that of equilateral triangles with the input's area "
+                                            "and number of faces"))
                           ->type_name("[EDGE_LENGTH]")
                           ->expected(0, 1);
   app.add_flag("-q,--quiet", options.quiet, wrap("print errors only"));
@@ -578,12 +579,14 @@ int main(int argc, char** argv)
       j["faces_before"] = r.faces_before;
       j["faces_after"] = r.faces_after;
       j["protected_edges"] = r.protected_edges_before;
+      j["fixed_vertices"] = r.fixed_vertices;
       j["min_angle_degrees_before"] = r.min_angle_degrees_before;
       j["min_angle_degrees_after"] = r.min_angle_degrees_after;
       if (!options.quiet)
         std::cout << "remesh: edge length " << r.target_edge_length << ", " << r.faces_before << " -> " << r.faces_after
                   << " faces, smallest angle " << r.min_angle_degrees_before << " -> " << r.min_angle_degrees_after
-                  << " degrees, " << r.protected_edges_before << " sharp and boundary edges kept\n";
+                  << " degrees, " << r.protected_edges_before << " sharp and boundary edges kept as polylines ("
+                  << r.fixed_vertices << " vertices fixed)\n";
     }
     const PP::Mesh_statistics stats = PP::compute_mesh_statistics(mesh);
     timings["input"] = seconds_since(stage_start);
@@ -760,6 +763,11 @@ int main(int argc, char** argv)
                 << quality.symmetric_dirichlet_p99 << ", max " << quality.symmetric_dirichlet_max << " (4: isometric); "
                 << 100 * quality.conformal_above_2_share << "% of the area with conformal distortion above 2, smallest uv angle "
                 << check.min_uv_angle * 180 / CGAL_PI << " degrees\n";
+      if (result.optimized && !options.remesh && quality.symmetric_dirichlet_p99 > 10.)
+        std::cout << "  notice: the 99th percentile is above 10 after the optimization; an input whose triangles are "
+                     "too poor (smallest angle here "
+                  << PP::internal::smallest_triangle_angle_degrees(mesh)
+                  << " degrees) maps better remeshed first: --remesh (manual, section PennerTool)\n";
       if (result.has_features)
         std::cout << "features in uv: " << check.hard_feature_edges << " hard edges aligned to " << check.max_hard_alignment_error
                   << " rad; soft edges " << check.soft_met << " met, " << check.soft_misaligned << " misaligned; "

@@ -3,6 +3,7 @@
 
 #include <CGAL/Penner_parameterization/input/mesh_statistics.h>
 #include <CGAL/Penner_parameterization/input/read_triangle_mesh.h>
+#include <CGAL/Penner_parameterization/input/remesh_input.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -12,7 +13,12 @@
 #include <CGAL/boost/graph/IO/OFF.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+
+#include <cmath>
 #include <cstdio>
+#include <map>
+#include <set>
 #include <sstream>
 #include <fstream>
 #include <string>
@@ -352,4 +358,76 @@ TEST(Input, TextOffProblemsAreNamed)
   EXPECT_EQ(mesh.number_of_faces(), 1u);
   PP::read_triangle_mesh(write_temp("colored.off", "COFF\n3 1 0\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n0 1 0 0 0 1 1\n3 0 1 2\n"), mesh);
   EXPECT_EQ(mesh.number_of_vertices(), 3u);
+}
+
+// remesh_input(): the sharp and boundary polylines keep every vertex and every segment (a
+// segment of the input becomes a chain of edges on it), while their neighbourhood is remeshed.
+// CGAL's anchor: its feature curves run between long fans, 1050 faces, smallest angle 0.017 degrees.
+TEST(Input_remesh, FeaturePolylinesKeepTheirVerticesAndSegments)
+{
+  using Point = CGAL::Epick::Point_3;
+  Mesh mesh;
+  PP::read_triangle_mesh(CGAL::data_file_path("meshes/anchor.off"), mesh);
+  const std::size_t faces_before = mesh.number_of_faces();
+  auto sharp = mesh.add_property_map<Mesh::Edge_index, bool>("e:test_sharp", false).first;
+  CGAL::Polygon_mesh_processing::detect_sharp_edges(mesh, 60., sharp);
+  std::vector<std::pair<Point, Point>> segments;
+  std::set<Point> fixed;
+  double area = 0.;
+  for (auto e : mesh.edges())
+    if (get(sharp, e) || mesh.is_border(e)) {
+      segments.emplace_back(mesh.point(mesh.vertex(e, 0)), mesh.point(mesh.vertex(e, 1)));
+      fixed.insert(segments.back().first);
+      fixed.insert(segments.back().second);
+    }
+  for (auto f : mesh.faces()) {
+    const auto h = mesh.halfedge(f);
+    area += std::sqrt(CGAL::squared_area(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)), mesh.point(mesh.target(mesh.next(h)))));
+  }
+  mesh.remove_property_map(sharp);
+  ASSERT_GT(segments.size(), 400u);
+
+  const PP::Remeshing_report report = PP::remesh_input(mesh, 0., 60.);
+  EXPECT_EQ(report.protected_edges_before, segments.size());
+  EXPECT_EQ(report.fixed_vertices, fixed.size());
+  // the default length: equilateral triangles with the input's area and number of faces
+  EXPECT_NEAR(report.target_edge_length, std::sqrt(4. * area / (std::sqrt(3.) * double(faces_before))), 1e-12);
+  EXPECT_EQ(report.faces_after, mesh.number_of_faces());
+  EXPECT_GT(mesh.number_of_faces(), faces_before / 2);
+  EXPECT_LT(mesh.number_of_faces(), 4 * faces_before);
+  EXPECT_GT(report.min_angle_degrees_after, 50. * report.min_angle_degrees_before);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh));
+
+  std::map<Point, Mesh::Vertex_index> vertex_at;
+  for (auto v : mesh.vertices()) vertex_at.emplace(mesh.point(v), v);
+  for (const Point& p : fixed) EXPECT_EQ(vertex_at.count(p), 1u) << "feature vertex " << p << " moved or removed";
+  // each input segment (a, b): from a, step to the neighbour on the segment nearest ahead until b
+  std::size_t broken = 0, chained_edges = 0;
+  for (const auto& s : segments) {
+    if (!vertex_at.count(s.first) || !vertex_at.count(s.second)) continue; // counted above
+    const auto ab = s.second - s.first;
+    const double length2 = ab.squared_length();
+    Mesh::Vertex_index v = vertex_at[s.first];
+    double t = 0.;
+    while (v != vertex_at[s.second]) {
+      Mesh::Vertex_index next = Mesh::null_vertex();
+      double next_t = 2.;
+      for (auto h : CGAL::halfedges_around_target(v, mesh)) {
+        const auto ap = mesh.point(mesh.source(h)) - s.first;
+        const double tw = (ap * ab) / length2;
+        const double off = std::sqrt((ap - tw * ab).squared_length() / length2);
+        if (off <= 1e-12 && tw > t + 1e-12 && tw <= 1. + 1e-12 && tw < next_t) {
+          next = mesh.source(h);
+          next_t = tw;
+        }
+      }
+      if (next == Mesh::null_vertex()) break;
+      v = next;
+      t = next_t;
+      ++chained_edges;
+    }
+    broken += v == vertex_at[s.second] ? 0 : 1;
+  }
+  EXPECT_EQ(broken, 0u) << "input feature segments that are no longer a chain of edges on the segment";
+  EXPECT_GE(chained_edges, segments.size());
 }

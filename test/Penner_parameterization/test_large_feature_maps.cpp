@@ -95,61 +95,90 @@ double distance_to_quarter_turn(double angle)
   return std::abs(angle - q * std::round(angle / q));
 }
 
+// Runs the tool on CGAL's mesh `name` with `arguments` and checks its OBJ as an outside reader
+// would; returns the report.
+std::string expect_valid_feature_aligned_obj(const std::string& name, const std::string& arguments = "")
+{
+  const std::string obj = temp_path(name + ".obj"), report = temp_path(name + ".json");
+  const std::string command = std::string(CGAL_PENNER_TEST_TOOL) + " '" + CGAL::data_file_path("meshes/" + name + ".off") +
+                              "' -q " + arguments + " -o '" + obj + "' --report '" + report + "'";
+  const int raw = std::system(command.c_str());
+  EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << name;
+  const std::string json = read_all(report);
+  EXPECT_LE(json_number(json, "layout", "max_cone_error"), 1e-10) << name;
+  EXPECT_LE(json_number(json, "layout", "hard_max_error"), 1e-10) << name;
+  EXPECT_GT(json_number(json, "layout", "hard_edges"), 0.) << name;
+
+  const Obj_map m = read_obj(obj);
+  if (m.v.empty()) {
+    ADD_FAILURE() << name << ": no faces in the OBJ";
+    return json;
+  }
+  // exact orientation of every uv triangle
+  std::size_t not_positive = 0;
+  for (const auto& t : m.t) {
+    const CGAL::Epick::Point_2 a(m.vt[t[0]][0], m.vt[t[0]][1]), b(m.vt[t[1]][0], m.vt[t[1]][1]), c(m.vt[t[2]][0], m.vt[t[2]][1]);
+    not_positive += CGAL::orientation(a, b, c) == CGAL::POSITIVE ? 0 : 1;
+  }
+  EXPECT_EQ(not_positive, 0u) << name;
+  // seams: the two uv images of every interior edge differ by a rotation by k pi/2, lengths agree
+  std::map<std::pair<std::size_t, std::size_t>, std::array<double, 2>> image; // oriented edge -> uv vector
+  for (std::size_t f = 0; f < m.v.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const auto& p = m.vt[m.t[f][k]];
+      const auto& q = m.vt[m.t[f][(k + 1) % 3]];
+      image[{m.v[f][k], m.v[f][(k + 1) % 3]}] = {q[0] - p[0], q[1] - p[1]};
+    }
+  double seam_angle = 0., seam_length = 0.;
+  std::size_t interior = 0;
+  for (const auto& e : image) {
+    const auto other = image.find({e.first.second, e.first.first});
+    if (other == image.end() || e.first.first > e.first.second) continue;
+    ++interior;
+    const double x0 = e.second[0], y0 = e.second[1], x1 = -other->second[0], y1 = -other->second[1];
+    seam_angle = std::max(seam_angle, distance_to_quarter_turn(std::atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1)));
+    seam_length = std::max(seam_length, std::abs(std::hypot(x0, y0) - std::hypot(x1, y1)));
+  }
+  EXPECT_GT(interior, m.v.size()) << name;
+  EXPECT_LE(seam_angle, 1e-10) << name;
+  EXPECT_LE(seam_length, 1e-10) << name;
+  // hard feature lines: parallel to an axis in every face that has them
+  EXPECT_FALSE(m.hard_lines.empty()) << name;
+  double hard_error = 0.;
+  for (const auto& l : m.hard_lines)
+    for (const auto& key : {std::make_pair(l[0], l[1]), std::make_pair(l[1], l[0])}) {
+      const auto it = image.find(key);
+      if (it != image.end()) hard_error = std::max(hard_error, distance_to_quarter_turn(std::atan2(it->second[1], it->second[0])));
+    }
+  EXPECT_LE(hard_error, 1e-10) << name;
+  return json;
+}
+
 } // namespace
 
 TEST(FeatureMapsLarge, CadMeshesGiveValidFeatureAlignedObjFiles)
 {
-  for (const char* name : {"fandisk", "joint", "part", "blade"}) {
-    const std::string obj = temp_path(std::string(name) + ".obj"), report = temp_path(std::string(name) + ".json");
-    const std::string command = std::string(CGAL_PENNER_TEST_TOOL) + " '" + CGAL::data_file_path(std::string("meshes/") + name + ".off") +
-                                "' -q -o '" + obj + "' --report '" + report + "'";
-    const int raw = std::system(command.c_str());
-    ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << name;
-    const std::string json = read_all(report);
-    EXPECT_LE(json_number(json, "layout", "max_cone_error"), 1e-10) << name;
-    EXPECT_LE(json_number(json, "layout", "hard_max_error"), 1e-10) << name;
-    EXPECT_GT(json_number(json, "layout", "hard_edges"), 0.) << name;
+  for (const char* name : {"fandisk", "joint", "part", "blade"}) expect_valid_feature_aligned_obj(name);
+}
 
-    const Obj_map m = read_obj(obj);
-    ASSERT_FALSE(m.v.empty()) << name;
-    // exact orientation of every uv triangle
-    std::size_t not_positive = 0;
-    for (const auto& t : m.t) {
-      const CGAL::Epick::Point_2 a(m.vt[t[0]][0], m.vt[t[0]][1]), b(m.vt[t[1]][0], m.vt[t[1]][1]), c(m.vt[t[2]][0], m.vt[t[2]][1]);
-      not_positive += CGAL::orientation(a, b, c) == CGAL::POSITIVE ? 0 : 1;
-    }
-    EXPECT_EQ(not_positive, 0u) << name;
-    // seams: the two uv images of every interior edge differ by a rotation by k pi/2, lengths agree
-    std::map<std::pair<std::size_t, std::size_t>, std::array<double, 2>> image; // oriented edge -> uv vector
-    for (std::size_t f = 0; f < m.v.size(); ++f)
-      for (int k = 0; k < 3; ++k) {
-        const auto& p = m.vt[m.t[f][k]];
-        const auto& q = m.vt[m.t[f][(k + 1) % 3]];
-        image[{m.v[f][k], m.v[f][(k + 1) % 3]}] = {q[0] - p[0], q[1] - p[1]};
-      }
-    double seam_angle = 0., seam_length = 0.;
-    std::size_t interior = 0;
-    for (const auto& e : image) {
-      const auto other = image.find({e.first.second, e.first.first});
-      if (other == image.end() || e.first.first > e.first.second) continue;
-      ++interior;
-      const double x0 = e.second[0], y0 = e.second[1], x1 = -other->second[0], y1 = -other->second[1];
-      seam_angle = std::max(seam_angle, distance_to_quarter_turn(std::atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1)));
-      seam_length = std::max(seam_length, std::abs(std::hypot(x0, y0) - std::hypot(x1, y1)));
-    }
-    EXPECT_GT(interior, m.v.size()) << name;
-    EXPECT_LE(seam_angle, 1e-10) << name;
-    EXPECT_LE(seam_length, 1e-10) << name;
-    // hard feature lines: parallel to an axis in every face that has them
-    ASSERT_FALSE(m.hard_lines.empty()) << name;
-    double hard_error = 0.;
-    for (const auto& l : m.hard_lines)
-      for (const auto& key : {std::make_pair(l[0], l[1]), std::make_pair(l[1], l[0])}) {
-        const auto it = image.find(key);
-        if (it != image.end()) hard_error = std::max(hard_error, distance_to_quarter_turn(std::atan2(it->second[1], it->second[0])));
-      }
-    EXPECT_LE(hard_error, 1e-10) << name;
-  }
+// CGAL's anchor, whose flat regions are long fans between the feature curves, keeps a 99th
+// percentile of 38 after the optimization and the refinement (manual, section PennerRefinement);
+// remeshed first (--remesh, features kept as polylines), it maps below 10 (manual, section PennerTool).
+TEST(FeatureMapsLarge, AnchorRemeshedMapsBelowTen)
+{
+  const std::string json = expect_valid_feature_aligned_obj("anchor", "--remesh");
+  EXPECT_GT(json_number(json, "remesh", "faces_after"), json_number(json, "remesh", "faces_before"));
+  EXPECT_LE(json_number(json, "quality", "symmetric_dirichlet_p99"), 10.);
+  EXPECT_TRUE(std::isfinite(json_number(json, "quality", "symmetric_dirichlet_max")));
+  EXPECT_LE(json_number(json, "layout", "max_seam_error"), 1e-10);
+  EXPECT_EQ(json_number(json, "layout", "inverted"), 0.);
+  // without --remesh the tool says that the input may need it
+  const std::string out = temp_path("anchor_default.txt");
+  const int raw = std::system((std::string(CGAL_PENNER_TEST_TOOL) + " '" + CGAL::data_file_path("meshes/anchor.off") + "' -o '" +
+                               temp_path("anchor_default.obj") + "' > '" + out + "'").c_str());
+  EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0);
+  EXPECT_NE(read_all(out).find("notice: the 99th percentile is above 10 after the optimization"), std::string::npos) << read_all(out);
+  EXPECT_EQ(read_all(out).find("remesh: "), std::string::npos);
 }
 
 TEST(FeatureMapsLarge, ARotatedInputGivesTheSameAlignment)

@@ -544,6 +544,7 @@ TEST(Tool, RemeshKeepsTheFeaturesAndIsReported)
   EXPECT_GT(r["faces_after"].get<int>(), 12);
   EXPECT_EQ(j["input"]["faces"].get<int>(), r["faces_after"].get<int>());
   EXPECT_EQ(r["protected_edges"].get<int>(), 12); // the cube's sharp edges
+  EXPECT_EQ(r["fixed_vertices"].get<int>(), 8);    // and its corners
   EXPECT_DOUBLE_EQ(r["target_edge_length"].get<double>(), 0.25);
   EXPECT_GT(r["min_angle_degrees_after"].get<double>(), 15.);
   // the cube's 12 edges, split, are still its features, all aligned

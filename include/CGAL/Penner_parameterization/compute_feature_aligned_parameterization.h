@@ -609,6 +609,8 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
     const typename Result::Status first_status = result.status;
     const std::string first_message = result.message;
     const bool first_ok = result.ok();
+    // a later map is kept only if it passes every check the first map passed
+    auto passes_what_the_first_map_passed = [&]() { return first_ok ? result.ok() : result.has_map(); };
     Uv_optimization_options<P> optimization = options.optimization;
     if (optimization.face_directions.empty() && options.optimization_follows_field)
       optimization.face_directions = internal::refined_face_field_directions(refined, work, result.field);
@@ -630,8 +632,8 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
     };
     // Refinement rounds where the optimized (and checked) map stays too distorted. Every round's map
     // is checked again: halving edges makes uv edges short, and a seam's angle error is its rounding
-    // (about 1e-16 times the uv coordinates) over the edge's length (CGAL's anchor remeshed to 0.07:
-    // 1.1e-9 after its first round). A round that fails a check, or whose optimization throws, is
+    // (about 1e-16 times the uv coordinates) over the edge's length (CGAL's anchor after an earlier
+    // remeshing to 0.07: 1.1e-9 after its first round). A round that fails a check, or whose optimization throws, is
     // undone, so the mesh always holds a map that passed.
     auto refine_where_distorted = [&](const Uv_optimization_options<P>& first_optimization) {
       Uv_optimization_options<P> round_optimization = first_optimization;
@@ -669,7 +671,7 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
         try {
           result.refinement.optimizations.push_back(optimize_parameterization(refined, uv, round_optimization));
           validate();
-          if (!(first_ok ? result.ok() : result.has_map())) failure = "failed a check the first map passed: " + failed_checks();
+          if (!passes_what_the_first_map_passed()) failure = "failed a check the first map passed: " + failed_checks();
         } catch (const std::exception& e) {
           result.refinement.optimizations.emplace_back();
           result.refinement.optimizations.back().message = e.what();
@@ -692,7 +694,7 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
     };
     if (result.optimization.changed) {
       validate();
-      if (!(first_ok ? result.ok() : result.has_map())) {
+      if (!passes_what_the_first_map_passed()) {
         result.optimization_rejected = "the optimized map failed a check the first one passed: " + failed_checks();
         for (auto h : refined.halfedges()) put(uv, h, first_uv[std::size_t(h)]);
         result.validation = first_validation;
