@@ -763,9 +763,9 @@ int main(int argc, char** argv)
                 << quality.symmetric_dirichlet_p99 << ", max " << quality.symmetric_dirichlet_max << " (4: isometric); "
                 << 100 * quality.conformal_above_2_share << "% of the area with conformal distortion above 2, smallest uv angle "
                 << check.min_uv_angle * 180 / CGAL_PI << " degrees\n";
-      if (result.optimized && !options.remesh && quality.symmetric_dirichlet_p99 > 10.)
-        std::cout << "  notice: the 99th percentile is above 10 after the optimization; an input whose triangles are "
-                     "too poor (smallest angle here "
+      if (result.optimized && !options.remesh && quality.symmetric_dirichlet_p99 > pipeline.quality_target)
+        std::cout << "  notice: the 99th percentile is above " << pipeline.quality_target
+                  << " after the optimization; an input whose triangles are too poor (smallest angle here "
                   << PP::internal::smallest_triangle_angle_degrees(mesh)
                   << " degrees) maps better remeshed first: --remesh (manual, section PennerTool)\n";
       if (result.has_features)

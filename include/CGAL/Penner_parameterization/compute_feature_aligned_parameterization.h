@@ -633,8 +633,8 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
     // Refinement rounds where the optimized (and checked) map stays too distorted. Every round's map
     // is checked again: halving edges makes uv edges short, and a seam's angle error is its rounding
     // (about 1e-16 times the uv coordinates) over the edge's length (CGAL's anchor after an earlier
-    // remeshing to 0.07: 1.1e-9 after its first round). A round that fails a check, or whose optimization throws, is
-    // undone, so the mesh always holds a map that passed.
+    // remeshing to 0.07: 1.1e-9 after its first round). A round that fails a check, or whose
+    // optimization throws, is undone, so the mesh always holds a map that passed.
     auto refine_where_distorted = [&](const Uv_optimization_options<P>& first_optimization) {
       Uv_optimization_options<P> round_optimization = first_optimization;
       if (options.refinement_iterations > 0) round_optimization.max_total_iterations = options.refinement_iterations;

@@ -5,6 +5,7 @@
 #define CGAL_PENNER_PARAMETERIZATION_INPUT_REMESH_INPUT_H
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -73,8 +74,7 @@ Remeshing_report remesh_input(CGAL::Surface_mesh<P>& mesh, double target_edge_le
   report.faces_before = mesh.number_of_faces();
   report.min_angle_degrees_before = internal::smallest_triangle_angle_degrees(mesh);
   if (!(target_edge_length > 0.)) {
-    double area = 0.;
-    for (auto f : mesh.faces()) area += std::sqrt(CGAL::to_double(CGAL::squared_area(mesh.point(mesh.source(mesh.halfedge(f))), mesh.point(mesh.target(mesh.halfedge(f))), mesh.point(mesh.target(mesh.next(mesh.halfedge(f)))))));
+    const double area = CGAL::to_double(PMP::area(mesh));
     // an equilateral triangle of side l has area sqrt(3) / 4 l^2
     target_edge_length = mesh.number_of_faces() > 0 ? std::sqrt(4. * area / (std::sqrt(3.) * double(mesh.number_of_faces()))) : 0.;
   }
