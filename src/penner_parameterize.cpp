@@ -77,6 +77,7 @@ struct Options
   double optimization_share = 0.; // of the run's time before the optimization; 0: no time limit
   int optimization_iterations = -1; // Newton steps of the post-optimization; -1: the pipeline's default, 0: no cap
   int refinement_rounds = -1;       // refinement rounds after the optimization; -1: the pipeline's default
+  bool input_refinement = true;     // the run on the refined input where the map stays distorted
   bool remesh = false;
   double remesh_length = 0.; // 0: remesh_input()'s default, about as many faces as the input
   bool quiet = false;
@@ -123,7 +124,7 @@ Options parse_arguments(int argc, char** argv, bool& help)
     };
   };
   std::string precision = "auto";
-  bool no_simplify = false, no_optimize = false;
+  bool no_simplify = false, no_optimize = false, no_input_refinement = false;
   app.add_option("INPUT", options.input, wrap("mesh file (.off, .obj, .ply, .stl); default: CGAL's meshes/fandisk.off"))
     ->type_name("");
   app.add_option("-o,--output", options.output,
@@ -161,6 +162,10 @@ Options parse_arguments(int argc, char** argv, bool& help)
                       "they are; the output gains vertices inside input faces"))
     ->type_name("N")
     ->check(CLI::NonNegativeNumber);
+  app.add_flag("--no-input-refinement", no_input_refinement,
+               wrap("when the map stays above p99 10 after the refinement rounds: do not run again on the input with its faces "
+                    "refined (every input edge cut to 0.7 times the edge length of equilateral triangles of the input's area, "
+                    "every face Delaunay-refined inside itself; the better valid map is written)"));
   app.add_flag("--repair", options.repair.repair,
                wrap("mend the input first: merge duplicate points, drop duplicate and zero-area faces, split non-manifold edges "
                "and vertices, orient it (CGAL's polygon-soup repair); every change is a notice and in the report"));
@@ -211,6 +216,7 @@ Options parse_arguments(int argc, char** argv, bool& help)
     throw Usage_error(e.what());
   }
   options.simplify = !no_simplify;
+  options.input_refinement = !no_input_refinement;
   options.optimize = !no_optimize;
   options.remesh = remesh->count() > 0;
   if (options.remesh && !remesh_value.empty()) {
@@ -412,6 +418,26 @@ Json refinement_to_json(const PP::Feature_aligned_parameterization_result<Mesh::
   j["factorizations"] = factorizations;
   j["optimization_seconds"] = seconds;
   if (!refinement.rejected.empty()) j["rejected"] = refinement.rejected;
+  return j;
+}
+
+Json input_refinement_to_json(const PP::Feature_aligned_parameterization_result<Mesh::Point>& r)
+{
+  const auto& i = r.input_refinement;
+  Json j = Json::object();
+  j["kept"] = i.kept;
+  j["target_edge_length"] = i.faces.target_edge_length;
+  j["faces_before"] = i.faces.faces_before;
+  j["faces_after"] = i.faces.faces_after;
+  j["vertices_added"] = i.faces.vertices_added;
+  j["edges_split"] = i.faces.edges_split;
+  j["capped_faces"] = i.faces.capped_faces;
+  j["min_angle_degrees_before"] = i.faces.min_angle_degrees_before;
+  j["min_angle_degrees_after"] = i.faces.min_angle_degrees_after;
+  j["p99_before"] = i.p99_before;
+  j["p99_after"] = i.p99_after;
+  j["seconds"] = i.seconds;
+  if (!i.rejected.empty()) j["rejected"] = i.rejected;
   return j;
 }
 
@@ -631,6 +657,7 @@ int main(int argc, char** argv)
     pipeline.optimization_time_share = options.optimization_share;
     if (options.optimization_iterations >= 0) pipeline.optimization.max_total_iterations = options.optimization_iterations;
     if (options.refinement_rounds >= 0) pipeline.refinement_rounds = options.refinement_rounds;
+    pipeline.refine_input_where_distorted = options.input_refinement;
 
     PP::Parameterization_visitor visitor;
     // --time-limit: every callback of the pipeline may stop it
@@ -733,6 +760,7 @@ int main(int argc, char** argv)
       report["quality"]["before_optimization"] =
         quality_to_json(result.optimization.quality_before, result.unoptimized_validation.min_uv_angle);
       report["refinement"] = refinement_to_json(result);
+      if (result.input_refinement.ran) report["input_refinement"] = input_refinement_to_json(result);
     }
     if (!options.quiet) {
       std::cout << "layout: " << check.faces << " faces, " << num_vertices(refined) << " vertices ("
@@ -755,6 +783,12 @@ int main(int argc, char** argv)
           for (double p : r.p99) std::cout << " " << p;
           std::cout << (r.rejected.empty() ? std::string() : "; " + r.rejected) << "\n";
         }
+        const auto& i = result.input_refinement;
+        if (i.ran)
+          std::cout << "input refinement: the map stayed at p99 " << i.p99_before << "; the input's faces refined, "
+                    << i.faces.faces_before << " -> " << i.faces.faces_after << " faces (edge length " << i.faces.target_edge_length
+                    << "), mapped again at p99 " << i.p99_after << " in " << i.seconds << " s; "
+                    << (i.kept ? "kept (the lines above are of that run)" : "not kept: " + i.rejected) << "\n";
         const PP::Distortion_statistics& b = o.quality_before;
         std::cout << "quality before optimization: symmetric Dirichlet mean " << b.symmetric_dirichlet_mean << ", p99 "
                   << b.symmetric_dirichlet_p99 << ", max " << b.symmetric_dirichlet_max << "\n";

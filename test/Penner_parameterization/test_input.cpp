@@ -3,6 +3,7 @@
 
 #include <CGAL/Penner_parameterization/input/mesh_statistics.h>
 #include <CGAL/Penner_parameterization/input/read_triangle_mesh.h>
+#include <CGAL/Penner_parameterization/input/refine_input_faces.h>
 #include <CGAL/Penner_parameterization/input/remesh_input.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -15,6 +16,7 @@
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -53,6 +55,46 @@ void expect_input_error(const std::string& path, const std::string& expected)
 
 const std::string tetrahedron_vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
 const std::string tetrahedron_faces = "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+
+// How many of the segments (a, b) are not a chain of edges of `mesh` on the segment: from a, step
+// to the neighbour on the segment nearest ahead until b. `chained_edges` counts the steps.
+std::size_t segments_not_chained(const Mesh& mesh, const std::vector<std::pair<CGAL::Epick::Point_3, CGAL::Epick::Point_3>>& segments,
+                                 std::size_t& chained_edges)
+{
+  std::map<CGAL::Epick::Point_3, Mesh::Vertex_index> vertex_at;
+  for (auto v : mesh.vertices()) vertex_at.emplace(mesh.point(v), v);
+  std::size_t broken = 0;
+  chained_edges = 0;
+  for (const auto& s : segments) {
+    if (!vertex_at.count(s.first) || !vertex_at.count(s.second)) {
+      ++broken;
+      continue;
+    }
+    const auto ab = s.second - s.first;
+    const double length2 = ab.squared_length();
+    Mesh::Vertex_index v = vertex_at[s.first];
+    double t = 0.;
+    while (v != vertex_at[s.second]) {
+      Mesh::Vertex_index next = Mesh::null_vertex();
+      double next_t = 2.;
+      for (auto h : CGAL::halfedges_around_target(v, mesh)) {
+        const auto ap = mesh.point(mesh.source(h)) - s.first;
+        const double tw = (ap * ab) / length2;
+        const double off = std::sqrt((ap - tw * ab).squared_length() / length2);
+        if (off <= 1e-12 && tw > t + 1e-12 && tw <= 1. + 1e-12 && tw < next_t) {
+          next = mesh.source(h);
+          next_t = tw;
+        }
+      }
+      if (next == Mesh::null_vertex()) break;
+      v = next;
+      t = next_t;
+      ++chained_edges;
+    }
+    broken += v == vertex_at[s.second] ? 0 : 1;
+  }
+  return broken;
+}
 
 } // namespace
 
@@ -401,33 +443,71 @@ TEST(Input_remesh, FeaturePolylinesKeepTheirVerticesAndSegments)
   std::map<Point, Mesh::Vertex_index> vertex_at;
   for (auto v : mesh.vertices()) vertex_at.emplace(mesh.point(v), v);
   for (const Point& p : fixed) EXPECT_EQ(vertex_at.count(p), 1u) << "feature vertex " << p << " moved or removed";
-  // each input segment (a, b): from a, step to the neighbour on the segment nearest ahead until b
-  std::size_t broken = 0, chained_edges = 0;
-  for (const auto& s : segments) {
-    if (!vertex_at.count(s.first) || !vertex_at.count(s.second)) continue; // counted above
-    const auto ab = s.second - s.first;
-    const double length2 = ab.squared_length();
-    Mesh::Vertex_index v = vertex_at[s.first];
-    double t = 0.;
-    while (v != vertex_at[s.second]) {
-      Mesh::Vertex_index next = Mesh::null_vertex();
-      double next_t = 2.;
-      for (auto h : CGAL::halfedges_around_target(v, mesh)) {
-        const auto ap = mesh.point(mesh.source(h)) - s.first;
-        const double tw = (ap * ab) / length2;
-        const double off = std::sqrt((ap - tw * ab).squared_length() / length2);
-        if (off <= 1e-12 && tw > t + 1e-12 && tw <= 1. + 1e-12 && tw < next_t) {
-          next = mesh.source(h);
-          next_t = tw;
-        }
-      }
-      if (next == Mesh::null_vertex()) break;
-      v = next;
-      t = next_t;
-      ++chained_edges;
-    }
-    broken += v == vertex_at[s.second] ? 0 : 1;
-  }
-  EXPECT_EQ(broken, 0u) << "input feature segments that are no longer a chain of edges on the segment";
+  std::size_t chained_edges = 0;
+  EXPECT_EQ(segments_not_chained(mesh, segments, chained_edges), 0u)
+    << "input feature segments that are no longer a chain of edges on the segment";
   EXPECT_GE(chained_edges, segments.size());
+}
+
+// refine_input_faces(): the input's vertices first and in place, every input edge a chain of refined
+// edges no longer than the target, every refined face inside the input face it names, and the faces
+// of an input face covering it. CGAL's anchor: long fans, smallest angle 0.017 degrees.
+TEST(Input_refine_faces, InputVerticesEdgesAndFacesKept)
+{
+  using Point = CGAL::Epick::Point_3;
+  Mesh mesh;
+  PP::read_triangle_mesh(CGAL::data_file_path("meshes/anchor.off"), mesh);
+  Mesh refined;
+  const PP::Input_face_refinement_report report = PP::refine_input_faces(mesh, refined);
+  EXPECT_NEAR(report.target_edge_length, 0.7 * PP::internal::equilateral_edge_length(mesh), 1e-15);
+  EXPECT_EQ(report.faces_before, mesh.number_of_faces());
+  EXPECT_EQ(report.faces_after, refined.number_of_faces());
+  EXPECT_GT(refined.number_of_faces(), 4 * mesh.number_of_faces());
+  EXPECT_EQ(report.vertices_added, refined.number_of_vertices() - mesh.number_of_vertices());
+  EXPECT_EQ(report.capped_faces, 0u);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(refined));
+  EXPECT_TRUE(CGAL::is_closed(refined)); // anchor is closed
+  for (auto v : mesh.vertices()) EXPECT_EQ(refined.point(v), mesh.point(v)) << "input vertex " << v;
+
+  std::vector<std::pair<Point, Point>> segments;
+  for (auto e : mesh.edges()) segments.emplace_back(mesh.point(mesh.vertex(e, 0)), mesh.point(mesh.vertex(e, 1)));
+  std::size_t chained_edges = 0;
+  EXPECT_EQ(segments_not_chained(refined, segments, chained_edges), 0u) << "input edges that are no longer a chain of edges";
+  // each input edge in equal pieces no longer than the target: ceil(length / target) of them
+  std::size_t pieces = 0, split = 0;
+  for (const auto& s : segments) {
+    const std::size_t n = std::max<std::size_t>(1, std::size_t(std::ceil(std::sqrt(CGAL::squared_distance(s.first, s.second)) / report.target_edge_length)));
+    pieces += n;
+    split += n > 1 ? 1 : 0;
+  }
+  EXPECT_EQ(chained_edges, pieces);
+  EXPECT_EQ(report.edges_split, split);
+  EXPECT_GT(split, segments.size() / 2);
+
+  ASSERT_EQ(report.parent_face.size(), refined.number_of_faces());
+  std::vector<double> covered(mesh.number_of_faces(), 0.);
+  std::size_t outside = 0;
+  for (auto f : refined.faces()) {
+    const auto parent = Mesh::Face_index(static_cast<Mesh::size_type>(report.parent_face[std::size_t(f)]));
+    ASSERT_LT(std::size_t(parent), mesh.number_of_faces());
+    const auto g = mesh.halfedge(parent);
+    const Point a = mesh.point(mesh.source(g)), b = mesh.point(mesh.target(g)), c = mesh.point(mesh.target(mesh.next(g)));
+    const auto n = CGAL::cross_product(b - a, c - a);
+    const double twice_area = std::sqrt(n.squared_length());
+    for (auto v : CGAL::vertices_around_face(refined.halfedge(f), refined)) {
+      const Point& p = refined.point(v);
+      // barycentric coordinates of p in (a, b, c), and its distance to their plane
+      const double u = CGAL::cross_product(c - b, p - b) * n / (twice_area * twice_area),
+                   w = CGAL::cross_product(a - c, p - c) * n / (twice_area * twice_area);
+      const double plane = std::abs((p - a) * n) / twice_area;
+      outside += (u < -1e-9 || w < -1e-9 || 1. - u - w < -1e-9 || plane > 1e-12) ? 1 : 0;
+    }
+    const auto h = refined.halfedge(f);
+    const Point p = refined.point(refined.source(h)), q = refined.point(refined.target(h)), r = refined.point(refined.target(refined.next(h)));
+    const auto m = CGAL::cross_product(q - p, r - p);
+    EXPECT_GT(m * n, 0.) << "refined face " << f << " turned against its input face";
+    covered[std::size_t(parent)] += std::sqrt(m.squared_length()) / twice_area;
+  }
+  EXPECT_EQ(outside, 0u) << "refined vertices off their input face";
+  for (std::size_t f = 0; f < covered.size(); ++f) EXPECT_NEAR(covered[f], 1., 1e-9) << "input face " << f;
 }

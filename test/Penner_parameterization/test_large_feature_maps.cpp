@@ -162,23 +162,74 @@ TEST(FeatureMapsLarge, CadMeshesGiveValidFeatureAlignedObjFiles)
 }
 
 // CGAL's anchor, whose flat regions are long fans between the feature curves, keeps a 99th
-// percentile of 38 after the optimization and the refinement (manual, section PennerRefinement);
-// remeshed first (--remesh, features kept as polylines), it maps below 10 (manual, section PennerTool).
-TEST(FeatureMapsLarge, AnchorRemeshedMapsBelowTen)
+// percentile of 38 after the optimization and the refinement rounds. The pipeline then runs again on
+// the input with its faces refined inside themselves and keeps that map, below 10 (manual, section
+// PennerRefinement); remeshed first (--remesh, features kept as polylines), it maps below 10 too
+// (manual, section PennerTool).
+TEST(FeatureMapsLarge, AnchorMapsBelowTenByDefaultAndRemeshed)
 {
-  const std::string json = expect_valid_feature_aligned_obj("anchor", "--remesh");
-  EXPECT_GT(json_number(json, "remesh", "faces_after"), json_number(json, "remesh", "faces_before"));
-  EXPECT_LE(json_number(json, "quality", "symmetric_dirichlet_p99"), 10.);
-  EXPECT_TRUE(std::isfinite(json_number(json, "quality", "symmetric_dirichlet_max")));
-  EXPECT_LE(json_number(json, "layout", "max_seam_error"), 1e-10);
-  EXPECT_EQ(json_number(json, "layout", "inverted"), 0.);
-  // without --remesh the tool says that the input may need it
+  for (const std::string arguments : {"", "--remesh"}) {
+    const std::string json = expect_valid_feature_aligned_obj("anchor", arguments);
+    EXPECT_LE(json_number(json, "quality", "symmetric_dirichlet_p99"), 10.) << arguments;
+    EXPECT_TRUE(std::isfinite(json_number(json, "quality", "symmetric_dirichlet_max"))) << arguments;
+    EXPECT_LE(json_number(json, "layout", "max_seam_error"), 1e-10) << arguments;
+    EXPECT_EQ(json_number(json, "layout", "inverted"), 0.) << arguments;
+    if (arguments.empty()) {
+      EXPECT_GT(json_number(json, "input_refinement", "p99_before"), 10.);
+      EXPECT_LE(json_number(json, "input_refinement", "p99_after"), 10.);
+      EXPECT_GT(json_number(json, "input_refinement", "faces_after"), json_number(json, "input_refinement", "faces_before"));
+      EXPECT_NE(json.find("\"kept\": true"), std::string::npos);
+    } else {
+      EXPECT_GT(json_number(json, "remesh", "faces_after"), json_number(json, "remesh", "faces_before"));
+      EXPECT_EQ(json.find("input_refinement"), std::string::npos) << "the remeshed anchor maps below 10 on its own";
+    }
+  }
+  // without the run on the refined input the tool says that the input may need --remesh
   const std::string out = temp_path("anchor_default.txt");
   const int raw = std::system((std::string(CGAL_PENNER_TEST_TOOL) + " '" + CGAL::data_file_path("meshes/anchor.off") + "' -o '" +
-                               temp_path("anchor_default.obj") + "' > '" + out + "'").c_str());
+                               temp_path("anchor_default.obj") + "' --no-input-refinement > '" + out + "'").c_str());
   EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0);
   EXPECT_NE(read_all(out).find("notice: the 99th percentile is above 10 after the optimization"), std::string::npos) << read_all(out);
-  EXPECT_EQ(read_all(out).find("remesh: "), std::string::npos);
+  EXPECT_EQ(read_all(out).find("input refinement: "), std::string::npos);
+}
+
+// The map of the refined input keeps the output's contract with the input itself: the input's
+// vertices in place, every face of the map inside the input face that face_input_face_map() names.
+TEST(FeatureMapsLarge, TheRefinedInputsMapRefersToTheInput)
+{
+  Mesh mesh, refined;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/anchor.off"), mesh));
+  const auto r = PP::compute_feature_aligned_parameterization(mesh, refined);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_TRUE(r.input_refinement.ran);
+  ASSERT_TRUE(r.input_refinement.kept) << r.input_refinement.rejected;
+  EXPECT_GT(r.input_refinement.p99_before, 10.);
+  EXPECT_LE(r.input_refinement.p99_after, 10.);
+  EXPECT_EQ(r.validation.inverted, 0u);
+  const auto& feature_mesh = r.feature_mesh;
+  ASSERT_GT(feature_mesh.number_of_vertices(), mesh.number_of_vertices());
+  for (auto v : mesh.vertices()) EXPECT_EQ(feature_mesh.point(v), mesh.point(v)) << "input vertex " << v;
+  const auto input_vertex = PP::vertex_input_vertex_map(refined);
+  const auto input_face = PP::face_input_face_map(refined);
+  std::size_t moved = 0, outside = 0;
+  for (auto v : refined.vertices()) {
+    const std::size_t w = get(input_vertex, v);
+    if (w < feature_mesh.number_of_vertices()) moved += refined.point(v) == feature_mesh.point(Mesh::Vertex_index(Mesh::size_type(w))) ? 0 : 1;
+  }
+  for (auto f : refined.faces()) {
+    const std::size_t g = get(input_face, f);
+    ASSERT_LT(g, mesh.number_of_faces());
+    const auto h = mesh.halfedge(Mesh::Face_index(Mesh::size_type(g)));
+    const auto a = mesh.point(mesh.source(h)), b = mesh.point(mesh.target(h)), c = mesh.point(mesh.target(mesh.next(h)));
+    const auto n = CGAL::cross_product(b - a, c - a);
+    const double n2 = n.squared_length();
+    const auto k = refined.halfedge(f);
+    const auto p = CGAL::centroid(refined.point(refined.source(k)), refined.point(refined.target(k)), refined.point(refined.target(refined.next(k))));
+    const double u = CGAL::cross_product(c - b, p - b) * n / n2, w = CGAL::cross_product(a - c, p - c) * n / n2;
+    outside += (u < -1e-9 || w < -1e-9 || 1. - u - w < -1e-9 || std::abs((p - a) * n) / std::sqrt(n2) > 1e-9) ? 1 : 0;
+  }
+  EXPECT_EQ(moved, 0u) << "map vertices away from the feature-mesh vertex they name";
+  EXPECT_EQ(outside, 0u) << "map faces outside the input face they name";
 }
 
 TEST(FeatureMapsLarge, ARotatedInputGivesTheSameAlignment)

@@ -541,6 +541,7 @@ TEST(UvRefinement, PipelineRefinesWhereTheOptimizedMapStaysDistorted)
   Mesh plain, refined;
   PP::Feature_aligned_parameterization_options<Point> no_refinement;
   no_refinement.refinement_rounds = 0;
+  no_refinement.refine_input_where_distorted = false; // the map of part's own faces
   const auto p = PP::compute_feature_aligned_parameterization(mesh, plain, no_refinement);
   ASSERT_TRUE(p.ok()) << p.message;
   EXPECT_EQ(p.refinement.rounds, 0);
@@ -572,6 +573,7 @@ TEST(UvRefinement, PipelineRefinesWhereTheOptimizedMapStaysDistorted)
   // a budget of 2 steps per round is kept to
   PP::Feature_aligned_parameterization_options<Point> short_rounds;
   short_rounds.refinement_iterations = 2;
+  short_rounds.refine_input_where_distorted = false; // the rounds alone
   Mesh short_refined;
   const auto s = PP::compute_feature_aligned_parameterization(mesh, short_refined, short_rounds);
   ASSERT_TRUE(s.ok()) << s.message;
@@ -633,6 +635,7 @@ TEST(UvRefinement, SeamlessParameterizationPassesTheRoundsThrough)
   Mesh refined, plain;
   PP::Seamless_parameterization_options strict;
   strict.quality_target = 5.;
+  strict.refine_input_where_distorted = false; // the rounds alone
   const PP::Seamless_parameterization_result r = PP::compute_seamless_parameterization(mesh, refined, strict);
   ASSERT_TRUE(r.ok());
   strict.refinement_rounds = 0;

@@ -81,7 +81,7 @@ TEST(Tool, Help)
 {
   const Tool_run run = run_tool("--help");
   EXPECT_EQ(run.status, 0);
-  for (const char* option : {"--output", "--features", "--feature-angle", "--report", "--quiet"})
+  for (const char* option : {"--output", "--features", "--feature-angle", "--report", "--quiet", "--no-input-refinement"})
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
 }
 
@@ -523,11 +523,38 @@ TEST(Tool, RefinementRoundsAreReportedAndCanBeTurnedOff)
   int faces = 0;
   while (std::getline(lines, line)) faces += line.rfind("f ", 0) == 0;
   EXPECT_EQ(faces, j["refinement"]["faces_after"].get<int>());
-  const Tool_run none = run_tool(input + " -q --refinement-rounds 0 -o '" + temp_path("part_plain.obj") + "' --report '" + plain + "'");
+  EXPECT_FALSE(j.contains("input_refinement")) << "the rounds bring part below 10";
+  const Tool_run none = run_tool(input + " -q --refinement-rounds 0 --no-input-refinement -o '" + temp_path("part_plain.obj") +
+                                 "' --report '" + plain + "'");
   ASSERT_EQ(none.status, 0) << none.err;
   const nlohmann::ordered_json p = nlohmann::ordered_json::parse(read_all(plain));
   EXPECT_EQ(p["refinement"]["rounds"].get<int>(), 0);
+  EXPECT_FALSE(p.contains("input_refinement"));
   EXPECT_DOUBLE_EQ(p["quality"]["symmetric_dirichlet_p99"].get<double>(), j["refinement"]["p99"][0].get<double>());
+
+  // Without rounds, the map of part's own faces stays above 10, so the run on the input with its
+  // faces refined follows, and its map is kept: valid, better, with the input's faces in the face map
+  const std::string refined_report = temp_path("part_input_refined.json"), face_map = temp_path("part_input_refined.faces");
+  const Tool_run again = run_tool(input + " -q --refinement-rounds 0 -o '" + temp_path("part_input_refined.obj") + "' --report '" +
+                                  refined_report + "' --face-map '" + face_map + "'");
+  ASSERT_EQ(again.status, 0) << again.err;
+  const nlohmann::ordered_json q = nlohmann::ordered_json::parse(read_all(refined_report));
+  ASSERT_TRUE(q.contains("input_refinement"));
+  const auto& i = q["input_refinement"];
+  EXPECT_TRUE(i["kept"].get<bool>());
+  EXPECT_DOUBLE_EQ(i["p99_before"].get<double>(), p["quality"]["symmetric_dirichlet_p99"].get<double>());
+  EXPECT_DOUBLE_EQ(i["p99_after"].get<double>(), q["quality"]["symmetric_dirichlet_p99"].get<double>());
+  EXPECT_LT(i["p99_after"].get<double>(), i["p99_before"].get<double>());
+  EXPECT_EQ(i["faces_before"].get<int>(), 346);
+  EXPECT_GT(i["faces_after"].get<int>(), 346);
+  EXPECT_EQ(q["layout"]["inverted"].get<int>() + q["layout"]["degenerate"].get<int>(), 0);
+  EXPECT_LE(q["layout"]["max_seam_error"].get<double>(), 1e-10);
+  EXPECT_LE(q["layout"]["max_cone_error"].get<double>(), 1e-10);
+  std::istringstream face_lines(read_all(face_map));
+  std::size_t listed = 0, outside = 0;
+  for (long f; face_lines >> f; ++listed) outside += (f < 0 || f >= 346) ? 1 : 0;
+  EXPECT_EQ(outside, 0u) << "face map entries that are not faces of the input";
+  EXPECT_EQ(listed, q["layout"]["faces"].get<std::size_t>());
 }
 
 // --remesh remeshes the input with its sharp edges kept, and says what it did.

@@ -13,6 +13,7 @@
 #include <CGAL/Penner_parameterization/field/prescribed_cones.h>
 #include <CGAL/Penner_parameterization/field/salient_curvature_directions.h>
 #include <CGAL/Penner_parameterization/input/mesh_statistics.h>
+#include <CGAL/Penner_parameterization/input/refine_input_faces.h>
 #include <CGAL/Penner_parameterization/internal/features/mesh_splits.h>
 #include <CGAL/Penner_parameterization/intrinsic/Penner_triangulation.h>
 #include <CGAL/Penner_parameterization/layout/align_to_hard_features.h>
@@ -164,6 +165,18 @@ struct Feature_aligned_parameterization_options
   /// the rounds' time but leave the refined fans' worst triangles (CGAL's triceratops: maximum
   /// 5.7e3 against 307; manual, section PennerRefinement)
   int refinement_iterations = 0;
+  /// when the map, optimized and refined, stays above `quality_target`: the whole run once more on
+  /// the input with its faces refined by `refine_input_faces()` (every input vertex and edge kept,
+  /// every new face inside an input face), and that map instead when it passes what the first one
+  /// passed with a lower 99th percentile. Long, thin input triangles leave the cross field no
+  /// interior vertex for its cones: on CGAL's anchor the field puts two cones and turns 15 feature
+  /// sectors by a quarter turn, and the map stays at p99 38.5; on the refined input the field has
+  /// 40 cones and no sector off its 3D angle, and the map is at 8.7 (manual, section
+  /// PennerRefinement). Only for features found by `Feature_source::automatic` or none, without
+  /// `cone_angles` or a `cross_field`, which refer to the input's own edges and vertices
+  bool refine_input_where_distorted = true;
+  /// the target edge length of that refinement; <= 0: `refine_input_faces()`'s default
+  double input_refinement_edge_length = 0.;
   /// seams, cones and hard-feature alignment of the result (radians, uv units)
   double tolerance = 1e-10;
 };
@@ -234,6 +247,19 @@ struct Feature_aligned_parameterization_result
       return steps;
     }
   } refinement;
+  /// the run on the refined input (`refine_input_where_distorted`): whether it ran and its map was
+  /// kept, what the refinement did (without its `parent_face`), the p99 of the first map and of the
+  /// second, the seconds it took, and why the second map was not kept. When it was, every other member
+  /// describes the second run (its `feature_mesh` refines the refined input, whose first vertices are
+  /// still the input's), and `face_input_face_map()` still gives faces of the input itself
+  struct Input_refinement
+  {
+    bool ran = false, kept = false;
+    Input_face_refinement_report faces;
+    double p99_before = 0., p99_after = 0.;
+    double seconds = 0.;
+    std::string rejected;
+  } input_refinement;
   /// max sector-angle error of the feature-cut charts before stitching (0 without features)
   double max_sector_error = 0.;
   struct Seconds
@@ -376,7 +402,8 @@ double chart_sector_error(CGAL::Surface_mesh<P>& charts, const Penner_triangulat
 /// distorted, refinement rounds. Without feature edges it is the seamless parameterization of the mesh.
 ///
 /// On return `refined` is the mesh refined by the overlay (and the stitching, and the refinement
-/// rounds, which add vertices inside input faces: `refinement_rounds`), with the uv of every
+/// rounds, which add vertices inside input faces: `refinement_rounds`, and the refinement of the
+/// input's faces when the run on it is kept: `refine_input_where_distorted`), with the uv of every
 /// corner in `halfedge_uv_map(refined)`, CGAL's `e:is_feature` flag and `edge_is_hard_map()` on its
 /// edges, and `vertex_input_vertex_map()`, `edge_input_edge_map()` into `result.feature_mesh` and
 /// `face_input_face_map()` into `mesh` itself. When `ok()`, every uv triangle is positively oriented
@@ -389,7 +416,16 @@ template <typename P>
 Feature_aligned_parameterization_result<P>
 compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL::Surface_mesh<P>& refined,
                                          const Feature_aligned_parameterization_options<P>& options,
-                                         const Parameterization_visitor& visitor = Parameterization_visitor())
+                                         const Parameterization_visitor& visitor = Parameterization_visitor());
+
+namespace internal {
+
+// one run of the pipeline on `mesh`, without the run on the refined input
+template <typename P>
+Feature_aligned_parameterization_result<P>
+compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh, CGAL::Surface_mesh<P>& refined,
+                                              const Feature_aligned_parameterization_options<P>& options,
+                                              const Parameterization_visitor& visitor)
 {
   using Mesh = CGAL::Surface_mesh<P>;
   using Result = Feature_aligned_parameterization_result<P>;
@@ -717,6 +753,69 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
       put(input_face, f, get(original, SM_Face_index(static_cast<typename Mesh::size_type>(get(input_face, f)))));
   }
   return finish();
+}
+
+} // namespace internal
+
+template <typename P>
+Feature_aligned_parameterization_result<P>
+compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL::Surface_mesh<P>& refined,
+                                         const Feature_aligned_parameterization_options<P>& options,
+                                         const Parameterization_visitor& visitor)
+{
+  using Mesh = CGAL::Surface_mesh<P>;
+  const auto start = std::chrono::steady_clock::now();
+  auto result = internal::compute_feature_aligned_parameterization_once(mesh, refined, options, visitor);
+  const bool applies = options.refine_input_where_distorted && result.optimized && result.has_map() &&
+                       options.cone_angles.empty() && !options.cross_field && !options.features.hard_edges_given &&
+                       (options.features.source == Feature_source::automatic || options.features.source == Feature_source::none);
+  if (!applies) return result;
+  std::vector<double> energy;
+  const double p99 = internal::measure_distortion(refined, halfedge_uv_map(refined), energy).symmetric_dirichlet_p99;
+  if (!(p99 > options.quality_target)) return result;
+
+  const auto second_start = std::chrono::steady_clock::now();
+  typename Feature_aligned_parameterization_result<P>::Input_refinement record;
+  record.ran = true;
+  record.p99_before = p99;
+  Mesh refined_input;
+  try {
+    record.faces = refine_input_faces(mesh, refined_input, options.input_refinement_edge_length);
+  } catch (const std::exception& e) {
+    record.rejected = std::string("the refinement threw: ") + e.what();
+  }
+  if (record.rejected.empty()) {
+    const std::vector<std::size_t> parent = std::move(record.faces.parent_face);
+    record.faces.parent_face.clear();
+    Feature_aligned_parameterization_options<P> second_options = options;
+    second_options.refine_input_where_distorted = false;
+    Mesh second_refined;
+    auto second = internal::compute_feature_aligned_parameterization_once(refined_input, second_refined, second_options, visitor);
+    if (second.has_map())
+      record.p99_after =
+        internal::measure_distortion(second_refined, halfedge_uv_map(second_refined), energy).symmetric_dirichlet_p99;
+    // the second map replaces the first only if it passes every check the first one passed, and is better
+    const bool passes = result.ok() ? second.ok() : second.has_map();
+    if (!passes)
+      record.rejected = "the map of the refined input failed a check the first one passed" +
+                        (second.message.empty() ? std::string() : ": " + second.message);
+    else if (!(record.p99_after < p99))
+      record.rejected = "the map of the refined input is not better";
+    if (record.rejected.empty()) {
+      auto input_face = face_input_face_map(second_refined);
+      for (auto f : second_refined.faces()) put(input_face, f, parent[get(input_face, f)]);
+      refined = std::move(second_refined);
+      record.kept = true;
+      record.seconds = internal::seconds_since(second_start);
+      second.input_refinement = std::move(record);
+      second.seconds.total = internal::seconds_since(start);
+      return second;
+    }
+  }
+  record.seconds = internal::seconds_since(second_start);
+  result.input_refinement = std::move(record);
+  result.seconds.total = internal::seconds_since(start);
+  return result;
 }
 
 /// \ingroup PkgPennerParameterizationRef

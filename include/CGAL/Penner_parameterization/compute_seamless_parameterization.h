@@ -32,6 +32,9 @@ struct Seamless_parameterization_options
   int refinement_rounds = 3;
   /// the p99 above which they run (`Feature_aligned_parameterization_options::quality_target`)
   double quality_target = 10.;
+  /// where the map stays above it after the rounds: the run on the input with its faces refined
+  /// (`Feature_aligned_parameterization_options::refine_input_where_distorted`)
+  bool refine_input_where_distorted = true;
   /// the seam, cone and orientation checks of the result
   double tolerance = 1e-10;
 };
@@ -56,6 +59,7 @@ struct Seamless_parameterization_result
   Uv_optimization_report optimization; ///< of the post-optimization, when it ran
   bool optimized = false;               ///< the optimized map was kept
   int refinement_rounds = 0;            ///< refinement rounds kept (their map passed the checks)
+  bool input_refined = false;           ///< the map is that of the input with its faces refined
   bool ok() const { return status == Status::success; }
   /// whether `refined` holds a valid map: `ok()`, or valid with errors above the tolerance
   bool has_map() const { return status == Status::success || status == Status::above_tolerance; }
@@ -74,7 +78,9 @@ struct Seamless_parameterization_result
 /// `edge_input_edge_map()` and `face_input_face_map()` (a boundary face with two boundary edges is
 /// split in three first, whose new vertex has an index past the input's). Where the optimized map
 /// stays too distorted, the refinement rounds split faces further, with vertices inside input faces
-/// (`refine_distorted_faces()`; `refinement_rounds`). Every uv triangle is
+/// (`refine_distorted_faces()`; `refinement_rounds`), and where it stays so after them, the map may
+/// be that of the input with its faces refined inside themselves (`refine_input_where_distorted`).
+/// Every uv triangle is
 /// positively oriented, checked with exact predicates, when `ok()`.
 /// \throws std::invalid_argument if `mesh` is not a triangle mesh.
 template <typename P>
@@ -91,6 +97,7 @@ compute_seamless_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL::Surfa
   pipeline.optimize = options.optimize;
   pipeline.refinement_rounds = options.refinement_rounds;
   pipeline.quality_target = options.quality_target;
+  pipeline.refine_input_where_distorted = options.refine_input_where_distorted;
   const Feature_aligned_parameterization_result<P> r = compute_feature_aligned_parameterization(mesh, refined, pipeline);
   using Status = typename Feature_aligned_parameterization_result<P>::Status;
   Seamless_parameterization_result result;
@@ -101,6 +108,7 @@ compute_seamless_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL::Surfa
   result.optimization = r.optimization;
   result.optimized = r.optimized;
   result.refinement_rounds = r.refinement.rounds;
+  result.input_refined = r.input_refinement.kept;
   result.status = r.status == Status::success      ? Seamless_parameterization_result::Status::success
                   : r.status == Status::invalid_map ? Seamless_parameterization_result::Status::invalid_map
                   : r.status == Status::above_tolerance ? Seamless_parameterization_result::Status::above_tolerance

@@ -47,6 +47,16 @@ double smallest_triangle_angle_degrees(const CGAL::Surface_mesh<P>& mesh)
   return smallest;
 }
 
+/// the edge length of equilateral triangles that cover the area of `mesh` with its number of faces
+/// (an equilateral triangle of side l has area sqrt(3) / 4 l^2); 0 for an empty mesh
+template <typename P>
+double equilateral_edge_length(const CGAL::Surface_mesh<P>& mesh)
+{
+  if (mesh.number_of_faces() == 0) return 0.;
+  const double area = CGAL::to_double(CGAL::Polygon_mesh_processing::area(mesh));
+  return std::sqrt(4. * area / (std::sqrt(3.) * double(mesh.number_of_faces())));
+}
+
 } // namespace internal
 
 /// \ingroup PkgPennerParameterizationInput
@@ -73,11 +83,7 @@ Remeshing_report remesh_input(CGAL::Surface_mesh<P>& mesh, double target_edge_le
   Remeshing_report report;
   report.faces_before = mesh.number_of_faces();
   report.min_angle_degrees_before = internal::smallest_triangle_angle_degrees(mesh);
-  if (!(target_edge_length > 0.)) {
-    const double area = CGAL::to_double(PMP::area(mesh));
-    // an equilateral triangle of side l has area sqrt(3) / 4 l^2
-    target_edge_length = mesh.number_of_faces() > 0 ? std::sqrt(4. * area / (std::sqrt(3.) * double(mesh.number_of_faces()))) : 0.;
-  }
+  if (!(target_edge_length > 0.)) target_edge_length = internal::equilateral_edge_length(mesh);
   if (!(target_edge_length > 0.) || !std::isfinite(target_edge_length))
     throw std::invalid_argument("remesh: no positive target edge length");
   report.target_edge_length = target_edge_length;
