@@ -169,10 +169,10 @@ struct Feature_aligned_parameterization_options
   /// the input with its faces refined by `refine_input_faces()` (every input vertex and edge kept,
   /// every new face inside an input face), and that map instead when it passes what the first one
   /// passed with a lower 99th percentile. Long, thin input triangles leave the cross field no
-  /// interior vertex for its cones: on CGAL's anchor the field puts two cones and turns 15 feature
-  /// sectors by a quarter turn, and the map stays at p99 38.5; on the refined input the field has
-  /// 40 cones and no sector off its 3D angle, and the map is at 8.7 (manual, section
-  /// PennerRefinement). Only for features found by `Feature_source::automatic` or none, without
+  /// interior vertex for its cones: on CGAL's anchor the field puts two cones and 31 feature sectors
+  /// off their 3D angle, and the map stays at p99 38.5; on the refined input the field has 42 cones
+  /// and all sectors but two at their 3D angle rounded, and the map is at 8.73 (manual, section
+  /// PennerInputRefinement). Only for features found by `Feature_source::automatic` or none, without
   /// `cone_angles` or a `cross_field`, which refer to the input's own edges and vertices
   bool refine_input_where_distorted = true;
   /// the target edge length of that refinement; <= 0: `refine_input_faces()`'s default

@@ -43,7 +43,7 @@ struct Input_face_refinement_report
 /// \ingroup PkgPennerParameterizationInput
 /// refines every face of `mesh` into `refined` without moving the surface or the input's edges,
 /// for inputs whose long, thin triangles leave the cross field no room for its cones (CGAL's anchor,
-/// manual, section PennerRefinement):
+/// manual, section PennerInputRefinement):
 /// - every input edge longer than `target_edge_length` is cut into equal pieces no longer than it,
 ///   the same pieces for both of its faces;
 /// - every face is then triangulated in its own plane by CGAL's 2D constrained Delaunay mesher
@@ -55,8 +55,9 @@ struct Input_face_refinement_report
 /// input face `parent_face` names, and the faces of an input face cover it. What the refinement cannot
 /// change is an input angle: a sliver's tip stays a sliver. `target_edge_length` <= 0 takes 0.7 times
 /// the edge length of equilateral triangles that cover the input's area with its number of faces
-/// (the `remesh_input()` default): on anchor, 0.7 gave p99 7.9 after one refinement round of the map
-/// and 1.0 gave 9.4 after two (manual, section PennerRefinement).
+/// (the `remesh_input()` default): on anchor the pipeline's map is then at p99 8.73 after two
+/// refinement rounds, against 9.37 after two with 1.0 and 9.74 after three with 0.5 (manual, section
+/// PennerInputRefinement).
 /// \pre `mesh` is a triangle mesh without garbage and without degenerate faces.
 template <typename P>
 Input_face_refinement_report refine_input_faces(const CGAL::Surface_mesh<P>& mesh, CGAL::Surface_mesh<P>& refined,
@@ -136,6 +137,7 @@ Input_face_refinement_report refine_input_faces(const CGAL::Surface_mesh<P>& mes
     // the budget ends such a face instead of filling its tip.
     const std::size_t budget = 64 + std::size_t(8. * area / face_area_of_target);
     Mesher mesher(cdt, CGAL::Delaunay_mesh_size_criteria_2<CDT>(0.125, target_edge_length));
+    mesher.clear_seeds(); // CGAL 5.5's constructor leaves the seeds' mark unset, and init() reads it
     mesher.init();
     std::size_t inserted = 0;
     while (!mesher.is_refinement_done() && inserted < budget)
