@@ -164,7 +164,7 @@ Options parse_arguments(int argc, char** argv, bool& help)
     ->check(CLI::NonNegativeNumber);
   app.add_flag("--no-input-refinement", no_input_refinement,
                wrap("when the map stays above p99 10 after the refinement rounds: do not run again on the input with its faces "
-                    "refined (every input edge cut to 0.7 times the edge length of equilateral triangles of the input's area, "
+                    "refined (every input edge cut into pieces of at most 0.7 times the edge length of equilateral triangles of the input's area, "
                     "every face Delaunay-refined inside itself; the better valid map is written)"));
   app.add_flag("--repair", options.repair.repair,
                wrap("mend the input first: merge duplicate points, drop duplicate and zero-area faces, split non-manifold edges "

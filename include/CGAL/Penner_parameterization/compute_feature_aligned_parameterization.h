@@ -420,6 +420,13 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
 
 namespace internal {
 
+// the rule for replacing a map: the later one must pass every check the first one passed
+template <typename P>
+bool passes_what_the_first_map_passed(bool first_ok, const Feature_aligned_parameterization_result<P>& later)
+{
+  return first_ok ? later.ok() : later.has_map();
+}
+
 // one run of the pipeline on `mesh`, without the run on the refined input
 template <typename P>
 Feature_aligned_parameterization_result<P>
@@ -645,8 +652,6 @@ compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh,
     const typename Result::Status first_status = result.status;
     const std::string first_message = result.message;
     const bool first_ok = result.ok();
-    // a later map is kept only if it passes every check the first map passed
-    auto passes_what_the_first_map_passed = [&]() { return first_ok ? result.ok() : result.has_map(); };
     Uv_optimization_options<P> optimization = options.optimization;
     if (optimization.face_directions.empty() && options.optimization_follows_field)
       optimization.face_directions = internal::refined_face_field_directions(refined, work, result.field);
@@ -707,7 +712,7 @@ compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh,
         try {
           result.refinement.optimizations.push_back(optimize_parameterization(refined, uv, round_optimization));
           validate();
-          if (!passes_what_the_first_map_passed()) failure = "failed a check the first map passed: " + failed_checks();
+          if (!passes_what_the_first_map_passed(first_ok, result)) failure = "failed a check the first map passed: " + failed_checks();
         } catch (const std::exception& e) {
           result.refinement.optimizations.emplace_back();
           result.refinement.optimizations.back().message = e.what();
@@ -730,7 +735,7 @@ compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh,
     };
     if (result.optimization.changed) {
       validate();
-      if (!passes_what_the_first_map_passed()) {
+      if (!passes_what_the_first_map_passed(first_ok, result)) {
         result.optimization_rejected = "the optimized map failed a check the first one passed: " + failed_checks();
         for (auto h : refined.halfedges()) put(uv, h, first_uv[std::size_t(h)]);
         result.validation = first_validation;
@@ -795,8 +800,7 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
       record.p99_after =
         internal::measure_distortion(second_refined, halfedge_uv_map(second_refined), energy).symmetric_dirichlet_p99;
     // the second map replaces the first only if it passes every check the first one passed, and is better
-    const bool passes = result.ok() ? second.ok() : second.has_map();
-    if (!passes)
+    if (!internal::passes_what_the_first_map_passed(result.ok(), second))
       record.rejected = "the map of the refined input failed a check the first one passed" +
                         (second.message.empty() ? std::string() : ": " + second.message);
     else if (!(record.p99_after < p99))

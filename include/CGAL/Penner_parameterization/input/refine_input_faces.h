@@ -65,7 +65,12 @@ Input_face_refinement_report refine_input_faces(const CGAL::Surface_mesh<P>& mes
 {
   using K = CGAL::Epick;
   using Mesh = CGAL::Surface_mesh<P>;
-  using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K, CGAL::Delaunay_mesh_vertex_base_2<K>>;
+  // a vertex's index in `points`; the mesher's new vertices start without one
+  struct Point_index
+  {
+    std::size_t value = std::size_t(-1);
+  };
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<Point_index, K, CGAL::Delaunay_mesh_vertex_base_2<K>>;
   using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
   using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, CGAL::Triangulation_data_structure_2<Vb, Fb>,
                                                          CGAL::Exact_predicates_tag>;
@@ -128,7 +133,7 @@ Input_face_refinement_report refine_input_faces(const CGAL::Surface_mesh<P>& mes
     std::vector<typename CDT::Vertex_handle> handles;
     for (std::size_t i : ring) {
       handles.push_back(cdt.insert(to_plane(points[i])));
-      handles.back()->info() = i;
+      handles.back()->info().value = i;
     }
     if (cdt.number_of_vertices() != ring.size())
       throw std::invalid_argument("refine_input_faces: face " + std::to_string(std::size_t(f)) + " is too thin to refine");
@@ -144,14 +149,14 @@ Input_face_refinement_report refine_input_faces(const CGAL::Surface_mesh<P>& mes
       if (mesher.step_by_step_refine_mesh()) ++inserted;
     if (!mesher.is_refinement_done()) ++report.capped_faces;
     for (typename CDT::Vertex_handle v : cdt.finite_vertex_handles()) {
-      if (std::find(handles.begin(), handles.end(), v) != handles.end()) continue; // a boundary vertex
+      if (v->info().value != std::size_t(-1)) continue; // a boundary vertex
       const K::Point_2 q = v->point();
       points.push_back(origin + ex * q.x() + ey * q.y());
-      v->info() = points.size() - 1;
+      v->info().value = points.size() - 1;
     }
     for (auto face : cdt.finite_face_handles()) {
       if (!face->is_in_domain()) continue;
-      triangles.push_back({face->vertex(0)->info(), face->vertex(1)->info(), face->vertex(2)->info()});
+      triangles.push_back({face->vertex(0)->info().value, face->vertex(1)->info().value, face->vertex(2)->info().value});
       report.parent_face.push_back(std::size_t(f));
     }
   }
