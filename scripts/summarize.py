@@ -6,7 +6,8 @@ Usage: scripts/summarize.py RESULTS.jsonl [MORE.jsonl ...] [--out DIR] [--title 
 Writes DIR/summary.md (default DIR: summary/ next to the first results file) with, for each set of
 tool options in the results, the counts by exit status, the table of the paper's section 8 (meshes,
 success, all soft constraints met at 1e-10, worst soft error above 0.01 rad, fallbacks taken, mean
-linear solves, median and max time, peak memory), the slowest meshes and one row per mesh; and, when
+linear solves, median and max time, peak memory) with the count of maps whose symmetric Dirichlet p99
+is at most 10 (the pipeline's quality target), the slowest meshes and one row per mesh; and, when
 matplotlib can be imported (Debian's python3-matplotlib, in /usr/bin/python3), the histograms
 time_per_face_count.png, linear_solves.png, symmetric_dirichlet_p99.png and soft_alignment_error.png.
 Several results files (a list split across machines) are read as one.
@@ -21,6 +22,7 @@ EXIT_NAMES = {0: "map", 1: "usage", 2: "invalid input", 3: "failure", 4: "map ab
               "timeout": "timed out", "error": "tool did not start"}
 SOFT_TOLERANCE = 1e-10
 LARGE_SOFT_ERROR = 0.01
+QUALITY_TARGET = 10.  # the pipeline's quality_target: symmetric Dirichlet p99 of a map good enough to keep
 
 
 def load(paths):
@@ -103,7 +105,14 @@ def paper_table(records):
         "max_seconds": max(times) if times else None,
         "median_peak_memory_mb": median(memory),
         "max_peak_memory_mb": max(memory) if memory else None,
+        "p99_at_most_target": sum(1 for r in maps if meets_quality_target(r)),
     }
+
+
+def meets_quality_target(record):
+    """Whether the run's map has a symmetric Dirichlet p99 of at most QUALITY_TARGET."""
+    p99 = get(record, "quality", "symmetric_dirichlet_p99")
+    return isinstance(p99, (int, float)) and p99 <= QUALITY_TARGET
 
 
 def exit_counts(records):
@@ -122,12 +131,13 @@ def section(records, title, plot_dir, plot_prefix):
     lines.append("")
     t = paper_table(records)
     lines += ["| meshes | success | all soft met (1e-10) | soft error > 0.01 | fallbacks | mean linear solves | "
-              "median time (s) | max time (s) | peak memory (MB, median / max) |",
-              "|---|---|---|---|---|---|---|---|---|",
-              "| %d | %d (%.1f%%) | %d | %d | %d | %s | %s | %s | %s / %s |" % (
+              "median time (s) | max time (s) | peak memory (MB, median / max) | maps with p99 ≤ %g |" % QUALITY_TARGET,
+              "|---|---|---|---|---|---|---|---|---|---|",
+              "| %d | %d (%.1f%%) | %d | %d | %d | %s | %s | %s | %s / %s | %d |" % (
                   t["meshes"], t["success"], 100. * t["success"] / max(1, t["meshes"]), t["all_soft_met"],
                   t["soft_error_above_0.01"], t["fallbacks"], fmt(t["mean_linear_solves"]), seconds(t["median_seconds"]),
-                  seconds(t["max_seconds"]), fmt(t["median_peak_memory_mb"]), fmt(t["max_peak_memory_mb"])), ""]
+                  seconds(t["max_seconds"]), fmt(t["median_peak_memory_mb"]), fmt(t["max_peak_memory_mb"]),
+                  t["p99_at_most_target"]), ""]
 
     others = sorted((r for r in records if r.get("exit") not in (0, 2)), key=lambda r: r.get("name", ""))
     if others:

@@ -158,12 +158,12 @@ Options parse_arguments(int argc, char** argv, bool& help)
   app.add_option("--refinement-rounds", options.refinement_rounds,
                  wrap("when the optimized map's p99 symmetric Dirichlet energy is above 10: rounds of midpoint refinement of "
                       "the faces above it and the faces around their vertices, each optimized again and checked (default 3, "
-                      "while the mesh has at most 4 times its faces; 0: none). The surface, seams, cones and features stay as "
+                      "while the mesh has at most 4 times its faces; 0: none); the round with the lowest p99 is kept. The surface, seams, cones and features stay as "
                       "they are; the output gains vertices inside input faces"))
     ->type_name("N")
     ->check(CLI::NonNegativeNumber);
   app.add_flag("--no-input-refinement", no_input_refinement,
-               wrap("when the map stays above p99 10 after the refinement rounds: do not run again on the input with its faces "
+               wrap("when the map stays above p99 10 after the refinement rounds (or the optimization could not take a step): do not run again on the input with its faces "
                     "refined (every input edge cut into pieces of at most 0.7 times the edge length of equilateral triangles of the input's area, "
                     "every face Delaunay-refined inside itself; the better valid map is written)"));
   app.add_flag("--repair", options.repair.repair,
@@ -358,6 +358,7 @@ Json layout_to_json(const PP::Feature_aligned_parameterization_result<Mesh::Poin
   j["stitch_insertions"] = r.stitching.insertions;
   j["stitch_merged_points"] = r.stitching.merged_points;
   j["charts_rotated"] = r.alignment.rotated;
+  j["charts_rotated_by_boundary"] = r.alignment.rotated_by_boundary;
   j["snapped_lines"] = r.alignment.snapped_lines;
   j["unsnapped_lines"] = r.alignment.unsnapped_lines;
   j["min_uv_angle"] = v.min_uv_angle;

@@ -10,6 +10,8 @@
 
 #include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
 #include <CGAL/Penner_parameterization/compute_seamless_parameterization.h>
+#include <CGAL/Penner_parameterization/input/read_triangle_mesh.h>
+#include <CGAL/Penner_parameterization/input/refine_input_faces.h>
 #include <CGAL/Penner_parameterization/layout/optimize_parameterization.h>
 #include <CGAL/Penner_parameterization/layout/refine_distorted_faces.h>
 #include <CGAL/Penner_parameterization/validation/measure_distortion.h>
@@ -324,6 +326,218 @@ TEST(UvOptimization, EliminationIsExactAndRevealsTheRankOfTheSeamRows)
   EXPECT_EQ(largest, 0.);
 }
 
+TEST(UvOptimization, ReducedSystemAssemblyMatchesTheDenseProductWithFixedElements)
+{
+  // N^T H N and N^T g assembled element by element against the dense products, for an element
+  // whose variables are all fixed (empty rows of N: no free column, so its block adds nothing), one
+  // whose rows of N are the identity and one with a general T. The fixed element comes first: an
+  // assembly that took its empty T for the identity added its block to the next element's entries
+  // (and out of bounds under the sanitizers), which is how CGAL's fold and boeing crashed.
+  const int n = 12, m = 6;
+  std::vector<Eigen::Triplet<double>> triplets;
+  // variables 0..2 fixed; 3..8 are z_0..z_5; 9..11 combinations
+  for (int i = 3; i < 9; ++i) triplets.emplace_back(i, i - 3, 1.);
+  triplets.emplace_back(9, 0, 1.);
+  triplets.emplace_back(9, 4, -1.);
+  triplets.emplace_back(10, 2, 1.);
+  triplets.emplace_back(11, 5, -1.);
+  triplets.emplace_back(11, 1, 1.);
+  Eigen::SparseMatrix<double> basis(n, m);
+  basis.setFromTriplets(triplets.begin(), triplets.end());
+  const std::vector<std::vector<std::size_t>> elements = {{0, 1, 2}, {3, 4, 5, 6}, {7, 9, 10, 11, 0}};
+  PP::internal::Reduced_system_assembly assembly(elements, basis);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> d(-1., 1.);
+  Eigen::MatrixXd dense_h = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd dense_g = Eigen::VectorXd::Zero(n), gz;
+  assembly.clear(gz);
+  for (std::size_t k = 0; k < elements.size(); ++k) {
+    const std::size_t c = elements[k].size();
+    Eigen::MatrixXd a = Eigen::MatrixXd::NullaryExpr(Eigen::Index(c), Eigen::Index(c), [&]() { return d(rng); });
+    const Eigen::MatrixXd h = a * a.transpose(); // symmetric: its column-major data is the row-major add() reads
+    const Eigen::VectorXd g = Eigen::VectorXd::NullaryExpr(Eigen::Index(c), [&]() { return d(rng); });
+    for (std::size_t i = 0; i < c; ++i) {
+      dense_g[Eigen::Index(elements[k][i])] += g[Eigen::Index(i)];
+      for (std::size_t j = 0; j < c; ++j)
+        dense_h(Eigen::Index(elements[k][i]), Eigen::Index(elements[k][j])) += h(Eigen::Index(i), Eigen::Index(j));
+    }
+    assembly.add(k, g.data(), h.data(), gz);
+  }
+  const Eigen::MatrixXd dn = Eigen::MatrixXd(basis);
+  const Eigen::MatrixXd expected = dn.transpose() * dense_h * dn;
+  const Eigen::VectorXd expected_g = dn.transpose() * dense_g;
+  const Eigen::MatrixXd lower = Eigen::MatrixXd(assembly.lower());
+  double error = 0.;
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j <= i; ++j) error = (std::max)(error, std::abs(lower(i, j) - expected(i, j)));
+  std::cout << "reduced system: largest entry error " << error << ", gradient error " << (gz - expected_g).lpNorm<Eigen::Infinity>() << "\n";
+  EXPECT_LE(error, 1e-12);
+  EXPECT_LE((gz - expected_g).lpNorm<Eigen::Infinity>(), 1e-12);
+  // the gradient alone, as the steps that reuse a factorization assemble it
+  Eigen::VectorXd gz2 = Eigen::VectorXd::Zero(m);
+  std::mt19937 again(3);
+  for (std::size_t k = 0; k < elements.size(); ++k) {
+    const std::size_t c = elements[k].size();
+    for (std::size_t i = 0; i < c * c; ++i) d(again); // the same draws as above
+    Eigen::VectorXd g(static_cast<Eigen::Index>(c));
+    for (std::size_t i = 0; i < c; ++i) g[Eigen::Index(i)] = d(again);
+    assembly.add_gradient(k, g.data(), gz2);
+  }
+  EXPECT_LE((gz2 - expected_g).lpNorm<Eigen::Infinity>(), 1e-12);
+}
+
+// faces of a map whose six uv variables the constraint rows all fix (no free variable left)
+std::size_t faces_without_free_variables(Mesh& refined)
+{
+  auto uv = PP::halfedge_uv_map(refined);
+  auto corner = [&](Mesh::Halfedge_index h) { return get(uv, h); };
+  const PP::internal::Uv_values values = PP::internal::group_uv_values(refined, corner);
+  std::function<bool(Mesh::Edge_index)> feature = PP::feature_edge_predicate(refined);
+  if (!feature) feature = [](Mesh::Edge_index) { return false; };
+  const auto rows = PP::internal::uv_constraint_rows(refined, corner, values, feature, 1e-9);
+  const PP::internal::Constraint_elimination elimination = PP::internal::eliminate_constraints(2 * values.count, rows.kept);
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> by_row = elimination.basis;
+  std::size_t count = 0;
+  for (Mesh::Face_index f : refined.faces()) {
+    bool fixed = true;
+    for (Mesh::Halfedge_index h : CGAL::halfedges_around_face(refined.halfedge(f), refined))
+      for (int c = 0; c < 2; ++c)
+        if (by_row.row(Eigen::Index(2 * values.of_corner[std::size_t(h)] + std::size_t(c))).nonZeros() > 0) fixed = false;
+    count += fixed;
+  }
+  return count;
+}
+
+TEST(UvOptimization, MapsWithFacesWithoutFreeVariablesAreOptimized)
+{
+  // CGAL's fold and boeing (122 components with boundary). The post-optimization crashed on them
+  // (SIGSEGV) when their boundary was off the axes: the pins of the unaligned boundary edges then fix
+  // every uv value of some faces. The pipeline now puts the boundary on the axes, so their maps are
+  // turned off them here, and optimized by the stage itself; then the whole pipeline runs on them.
+  for (const std::string name : {"fold.off", "boeing.off"}) {
+    Mesh mesh = penner_test::load_mesh(name);
+    PP::Feature_aligned_parameterization_options<Point> options;
+    options.refinement_rounds = 0; // the crash was in the first optimization; the rounds and the
+    options.refine_input_where_distorted = false; // refined input only repeat it (and cost the time)
+    Mesh plain;
+    auto without = options;
+    without.optimize = false;
+    const auto p = PP::compute_feature_aligned_parameterization(mesh, plain, without);
+    ASSERT_TRUE(p.ok()) << name << ": " << p.message;
+    auto uv = PP::halfedge_uv_map(plain);
+    const double c = std::cos(0.3), s = std::sin(0.3);
+    for (Mesh::Halfedge_index h : plain.halfedges())
+      if (!plain.is_border(h)) put(uv, h, Uv(c * get(uv, h).x() - s * get(uv, h).y(), s * get(uv, h).x() + c * get(uv, h).y()));
+    const std::size_t fixed = faces_without_free_variables(plain);
+    const PP::Uv_optimization_report o = PP::optimize_parameterization(plain, uv, options.optimization);
+    const PP::Parameterization_validation v = PP::validate_parameterization(plain, uv, CGAL::parameters::default_values());
+    std::cout << name << ": " << fixed << " faces without a free variable, " << o.unaligned_boundary_edges
+              << " unaligned boundary edges, " << PP::to_string(o.stop) << " after " << o.iterations_first_norm << " + "
+              << o.iterations_fallback_norm << " steps, p99 " << o.quality_before.symmetric_dirichlet_p99 << " -> "
+              << o.quality_after.symmetric_dirichlet_p99 << "\n";
+    EXPECT_GT(fixed, 0u) << name; // the case the test is about
+    EXPECT_NE(o.stop, PP::Uv_optimization_report::Stop::not_run) << name << ": " << o.message;
+    EXPECT_GT(o.iterations_first_norm + o.iterations_fallback_norm, 0) << name;
+    EXPECT_LT(o.energy_end, o.energy_start_final_norm) << name;
+    EXPECT_EQ(v.inverted + v.degenerate, 0u) << name;
+    EXPECT_LE(v.max_seam_angle_error, 1e-10) << name;
+
+    Mesh refined;
+    const auto r = PP::compute_feature_aligned_parameterization(mesh, refined, options);
+    ASSERT_TRUE(r.ok()) << name << ": " << r.message;
+    EXPECT_NE(r.optimization.stop, PP::Uv_optimization_report::Stop::not_run) << name << ": " << r.optimization.message;
+    EXPECT_EQ(r.validation.inverted + r.validation.degenerate, 0u) << name;
+    EXPECT_LE(r.validation.max_seam_angle_error, 1e-10) << name;
+    EXPECT_LE(r.validation.max_cone_error, 1e-10) << name;
+  }
+}
+
+// the largest angle of a boundary edge's uv image to the nearest axis
+double largest_boundary_axis_error(Mesh& mesh)
+{
+  auto uv = PP::halfedge_uv_map(mesh);
+  double largest = 0.;
+  for (Mesh::Halfedge_index h : mesh.halfedges()) {
+    if (mesh.is_border(h) || !mesh.is_border(mesh.opposite(h))) continue;
+    const Uv a = get(uv, mesh.prev(h)), b = get(uv, h);
+    const double angle = std::atan2(b.y() - a.y(), b.x() - a.x());
+    largest = (std::max)(largest, std::abs(std::remainder(angle, CGAL_PI / 2)));
+  }
+  return largest;
+}
+
+TEST(UvOptimization, BoundaryRotatedOntoTheAxesSlidesAlongThem)
+{
+  // A flat grid whose uv map is the grid turned by 0.3 rad: one rotation puts every boundary edge on
+  // an axis, keeps every uv angle, and the post-optimization then keeps the boundary on its lines
+  // instead of pinning it
+  std::vector<Mesh::Vertex_index> vertices;
+  Mesh mesh = flat_grid(4, vertices);
+  auto uv = PP::halfedge_uv_map(mesh);
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  for (Mesh::Halfedge_index h : mesh.halfedges()) {
+    if (mesh.is_border(h)) continue;
+    const Point& p = mesh.point(mesh.target(h));
+    put(uv, h, Uv(2 + c * p.x() - s * p.y(), -1 + s * p.x() + c * p.y()));
+  }
+  EXPECT_NEAR(largest_boundary_axis_error(mesh), 0.3, 1e-12);
+  const PP::Parameterization_validation before = PP::validate_parameterization(mesh, uv, CGAL::parameters::default_values());
+  EXPECT_EQ(PP::align_boundary_to_axes(mesh), 1u);
+  EXPECT_LE(largest_boundary_axis_error(mesh), 1e-14);
+  const PP::Parameterization_validation after = PP::validate_parameterization(mesh, uv, CGAL::parameters::default_values());
+  EXPECT_EQ(after.inverted + after.degenerate, 0u);
+  EXPECT_NEAR(after.min_uv_angle, before.min_uv_angle, 1e-12);
+
+  // CGAL's pig (7 boundary loops), a double torus with 3 holes and nefertiti, without features: the
+  // pipeline's map has its boundary on iso-lines, so the optimization pins no boundary edge
+  for (const std::string name : {"pig.off", "double-torus-3-holes.off", "nefertiti.off"}) {
+    Mesh input, refined;
+    PP::read_triangle_mesh(CGAL::data_file_path("meshes/" + name), input); // the double torus has quads
+    PP::Feature_aligned_parameterization_options<Point> options;
+    options.features.source = PP::Feature_source::none;
+    options.refinement_rounds = 0;
+    options.refine_input_where_distorted = false;
+    const auto r = PP::compute_feature_aligned_parameterization(input, refined, options);
+    ASSERT_TRUE(r.ok()) << name << ": " << r.message;
+    const double error = largest_boundary_axis_error(refined);
+    std::cout << name << ": " << r.alignment.rotated_by_boundary << " components rotated, boundary axis error " << error
+              << ", " << r.optimization.boundary_rows << " boundary rows, " << r.optimization.unaligned_boundary_edges
+              << " unaligned boundary edges, p99 " << r.optimization.quality_before.symmetric_dirichlet_p99 << " -> "
+              << r.optimization.quality_after.symmetric_dirichlet_p99 << "\n";
+    EXPECT_GE(r.alignment.rotated_by_boundary, 1u) << name;
+    EXPECT_LE(error, 1e-9) << name;
+    EXPECT_GT(r.optimization.boundary_rows, 0u) << name;
+    EXPECT_EQ(r.optimization.unaligned_boundary_edges, 0u) << name;
+    EXPECT_EQ(r.validation.inverted + r.validation.degenerate, 0u) << name;
+  }
+}
+
+TEST(UvOptimization, AnOptimizationThatRaisesTheP99AboveTheTargetIsNotKept)
+{
+  // CGAL's mpi with features, on its input refined as the pipeline's second run refines it: the first
+  // map is below 10, and eq. 18 with p = 2 lowers the largest face energies and raises the p99 far
+  // above 10; the pipeline keeps the first map
+  Mesh input, mesh;
+  PP::read_triangle_mesh(CGAL::data_file_path("meshes/mpi.off"), input); // quads
+  PP::refine_input_faces(input, mesh);
+  PP::Feature_aligned_parameterization_options<Point> options;
+  options.refine_input_where_distorted = false;
+  Mesh refined;
+  const auto r = PP::compute_feature_aligned_parameterization(mesh, refined, options);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const PP::Uv_optimization_report& o = r.optimization;
+  const double p99 = PP::measure_distortion(refined, PP::halfedge_uv_map(refined)).symmetric_dirichlet_p99;
+  std::cout << "mpi: p99 " << o.quality_before.symmetric_dirichlet_p99 << " -> " << o.quality_after.symmetric_dirichlet_p99
+            << " optimized, " << p99 << " kept; " << r.optimization_rejected << "\n";
+  EXPECT_TRUE(o.changed);
+  EXPECT_LE(o.quality_before.symmetric_dirichlet_p99, options.quality_target);
+  EXPECT_GT(o.quality_after.symmetric_dirichlet_p99, options.quality_target);
+  EXPECT_FALSE(r.optimized);
+  EXPECT_NE(r.optimization_rejected.find("p99"), std::string::npos) << r.optimization_rejected;
+  EXPECT_NEAR(p99, o.quality_before.symmetric_dirichlet_p99, 1e-9 * p99);
+  EXPECT_EQ(r.refinement.rounds, 0); // the rounds refine an optimized map only
+}
+
 // the pipeline's map with and without the optimization: the same checks pass, the energy decreases
 void expect_optimization_keeps_the_structure(const std::string& name, const Mesh& mesh,
                                              const PP::Feature_aligned_parameterization_options<Point>& options)
@@ -558,14 +772,16 @@ TEST(UvRefinement, PipelineRefinesWhereTheOptimizedMapStaysDistorted)
   EXPECT_TRUE(r.refinement.rejected.empty()) << r.refinement.rejected;
   EXPECT_EQ(r.refinement.faces_after, refined.number_of_faces());
   EXPECT_GT(r.refinement.faces_after, r.refinement.faces_before);
-  ASSERT_EQ(r.refinement.p99.size(), std::size_t(r.refinement.rounds) + 1);
+  ASSERT_GE(r.refinement.p99.size(), std::size_t(r.refinement.rounds) + 1);
   EXPECT_NEAR(r.refinement.p99.front(), p99_plain, 1e-9 * p99_plain);
-  EXPECT_NEAR(r.refinement.p99.back(), p99, 1e-9 * p99);
+  // the map kept is the round with the lowest p99
+  EXPECT_NEAR(r.refinement.p99[std::size_t(r.refinement.rounds)], p99, 1e-9 * p99);
+  EXPECT_EQ(*std::min_element(r.refinement.p99.begin(), r.refinement.p99.end()), r.refinement.p99[std::size_t(r.refinement.rounds)]);
   EXPECT_LE(p99, 10.);
   // each round's optimization keeps to the rounds' budget, and improves its start
   const PP::Feature_aligned_parameterization_options<Point> defaults;
   const int budget = defaults.refinement_iterations > 0 ? defaults.refinement_iterations : defaults.optimization.max_total_iterations;
-  ASSERT_EQ(r.refinement.optimizations.size(), std::size_t(r.refinement.rounds));
+  ASSERT_GE(r.refinement.optimizations.size(), std::size_t(r.refinement.rounds));
   for (const PP::Uv_optimization_report& round : r.refinement.optimizations) {
     EXPECT_LE(round.iterations_first_norm + round.iterations_fallback_norm, budget);
     EXPECT_LT(round.energy_end, round.energy_start_final_norm);

@@ -100,6 +100,14 @@ Uv_optimization_options<P> pipeline_optimization_options()
   // elephant: 9 steps instead of 12, p99 5.920 and maximum 16.3 both ways; manual, section
   // PennerOptimization)
   options.decrement_tolerance = 1e-3;
+  // w_orient = 0.1 instead of eq. 18's 1. The orientation targets are the start map's own rotations
+  // (`optimization_follows_field` is off), so the term only holds each face to its rotation; with
+  // the weight of 1 it outweighs the distortion within the budget. Swept over CGAL's data set (both
+  // feature modes, 278 maps): the p99 fell on 150 and rose on 39 (by at most 8%, oblong 8.8 -> 9.5),
+  // the maps at p99 <= 10 went from 134 to 138 with features and 135 to 139 without (three_peaks
+  // 12.1 -> 9.9, boeing 13.4 -> 9.98, mask_cone 11.0 -> 9.25), and the sweep took 813 s instead of
+  // 1106 (fewer refinement rounds; manual, section PennerOptimization)
+  options.orientation_weight = 0.1;
   // A factorization at every step: reusing each for two more full steps (`reuse_factorization` = 2)
   // saves a third of the time on smooth meshes (CGAL's bunny00: 4.5 s instead of 6.6 s, p99 5.67
   // instead of 5.60) but costs the hard ones their 99th percentile (part: 131 instead of 82 after 12
@@ -236,8 +244,10 @@ struct Feature_aligned_parameterization_result
     std::size_t faces_before = 0, faces_after = 0, split_edges = 0;
     std::vector<Uv_optimization_report> optimizations;
     std::vector<double> p99;
-    /// why the last round's map was not kept (the map of the round before then was; `rounds`
-    /// counts the rounds kept, `optimizations` every round that ran)
+    /// why the last round's map was not kept: it failed a check (the map of the round before then
+    /// was), or a round before it had a lower p99 (its map was). `rounds` counts the rounds up to
+    /// the map kept, `p99` has the p99 before the first round and after every round that passed its
+    /// checks, `optimizations` every round that ran
     std::string rejected;
     /// the Newton steps of every round's optimization
     int newton_steps() const
@@ -600,6 +610,9 @@ compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh,
         }
       } else {
         result.layout = compute_seamless_layout(work, *triangulation, lambda, refined, layout_options, correction);
+        // the boundary on iso-lines, as the charts of a map with features have it
+        result.alignment = Chart_alignment_report();
+        result.alignment.rotated = result.alignment.rotated_by_boundary = align_boundary_to_axes(refined);
         result.seconds.simplification = result.layout.seconds_simplification;
         auto hard = edge_is_hard_map(refined); // the feature-free map has no hard feature
         for (auto e : refined.edges()) put(hard, e, false);
@@ -683,7 +696,14 @@ compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh,
       double p99 = internal::measure_distortion(refined, uv, energy).symmetric_dirichlet_p99;
       result.refinement.faces_before = result.refinement.faces_after = refined.number_of_faces();
       result.refinement.p99.push_back(p99);
-      while (result.refinement.rounds < options.refinement_rounds && p99 > options.quality_target &&
+      // The rounds are for the p99, and a round can raise it (its optimization spends the steps on
+      // the largest energies; CGAL's mpi: 139, 58, then 202) while a later one lowers it again (eight
+      // towards a target of 5): every round runs, and the map of the round with the lowest p99 is kept.
+      Mesh best; // the map of round best_round, copied once a round has run
+      double best_p99 = p99;
+      int ran = 0, best_round = 0;
+      std::size_t split_edges = 0, best_split_edges = 0;
+      while (ran < options.refinement_rounds && p99 > options.quality_target &&
              double(refined.number_of_faces()) <= options.refinement_growth * double(result.refinement.faces_before) &&
              !(round_optimization.time_limit > 0. && internal::seconds_since(stage) > round_optimization.time_limit)) {
         // the faces above the target and those around their vertices: a corner or a cone needs its
@@ -697,6 +717,7 @@ compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh,
           for (auto v : CGAL::vertices_around_face(refined.halfedge(f), refined))
             if (distorted_vertex[std::size_t(v)]) selected[std::size_t(f)] = 1;
         Mesh previous = refined;
+        if (ran == 0) best = previous;
         const Face_refinement_report split =
           refine_distorted_faces(refined, [&](typename Mesh::Face_index f) { return bool(selected[std::size_t(f)]); });
         if (split.split_edges == 0) break;
@@ -718,25 +739,57 @@ compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh,
           result.refinement.optimizations.back().message = e.what();
           failure = std::string("threw: ") + e.what();
         }
+        ++ran;
         if (!failure.empty()) {
-          result.refinement.rejected =
-            "round " + std::to_string(result.refinement.rounds + 1) + " " + failure + "; the map of the round before is kept";
+          result.refinement.rejected = "round " + std::to_string(ran) + " " + failure + "; the map of the round before is kept";
           refined = previous;
           uv = halfedge_uv_map(refined);
           validate();
           break;
         }
-        ++result.refinement.rounds;
-        result.refinement.split_edges += split.split_edges;
+        split_edges += split.split_edges;
         p99 = internal::measure_distortion(refined, uv, energy).symmetric_dirichlet_p99;
         result.refinement.p99.push_back(p99);
+        if (p99 < best_p99) {
+          best = refined;
+          best_p99 = p99;
+          best_round = ran;
+          best_split_edges = split_edges;
+        }
       }
+      if (int(result.refinement.p99.size()) - 1 > best_round) {
+        // the last map is not the best one
+        std::ostringstream m;
+        m << "round" << (int(result.refinement.p99.size()) - 1 > best_round + 1 ? "s " : " ") << best_round + 1;
+        if (int(result.refinement.p99.size()) - 1 > best_round + 1) m << " to " << result.refinement.p99.size() - 1;
+        m << " did not lower the p99 below " << best_p99 << "; the map of ";
+        if (best_round == 0) m << "the optimization before the rounds is kept";
+        else m << "round " << best_round << " is kept";
+        if (!result.refinement.rejected.empty()) m << " (" << result.refinement.rejected << ")";
+        result.refinement.rejected = m.str();
+        refined = best;
+        uv = halfedge_uv_map(refined);
+        validate();
+      }
+      result.refinement.rounds = best_round;
+      result.refinement.split_edges = best_split_edges;
       result.refinement.faces_after = refined.number_of_faces();
     };
     if (result.optimization.changed) {
       validate();
-      if (!passes_what_the_first_map_passed(first_ok, result)) {
-        result.optimization_rejected = "the optimized map failed a check the first one passed: " + failed_checks();
+      // Eq. 18 with p = 2 spends the steps on the largest face energies, which can raise the p99 of
+      // a map whose worst triangles are far worse than the rest (CGAL's mpi on its refined input: 7.4
+      // before, 38.9 after): the optimization must not take a map that meets the quality target above it.
+      const double p99_before = result.optimization.quality_before.symmetric_dirichlet_p99;
+      const double p99_after = result.optimization.quality_after.symmetric_dirichlet_p99;
+      std::ostringstream rejection;
+      if (!passes_what_the_first_map_passed(first_ok, result))
+        rejection << "the optimized map failed a check the first one passed: " << failed_checks();
+      else if (p99_before <= options.quality_target && p99_after > options.quality_target)
+        rejection << "the optimization raised the symmetric Dirichlet p99 above the quality target (" << p99_before
+                  << " -> " << p99_after << ")";
+      if (!rejection.str().empty()) {
+        result.optimization_rejected = rejection.str();
         for (auto h : refined.halfedges()) put(uv, h, first_uv[std::size_t(h)]);
         result.validation = first_validation;
         result.status = first_status;
@@ -771,7 +824,9 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
   using Mesh = CGAL::Surface_mesh<P>;
   const auto start = std::chrono::steady_clock::now();
   auto result = internal::compute_feature_aligned_parameterization_once(mesh, refined, options, visitor);
-  const bool applies = options.refine_input_where_distorted && result.optimized && result.has_map() &&
+  // when the optimization ran: a map it could not improve at all (CGAL's b9_mesh, whose slivers stop
+  // the line search at its first step) is the one that most needs other triangles
+  const bool applies = options.refine_input_where_distorted && options.optimize && result.has_map() &&
                        options.cone_angles.empty() && !options.cross_field && !options.features.hard_edges_given &&
                        (options.features.source == Feature_source::automatic || options.features.source == Feature_source::none);
   if (!applies) return result;

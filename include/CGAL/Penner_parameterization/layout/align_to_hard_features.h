@@ -28,6 +28,8 @@ struct Chart_alignment_report
   std::size_t charts = 0;         ///< components of the cut mesh with faces
   std::size_t charts_with_hard = 0; ///< of those, the ones bounded by a hard feature edge
   std::size_t rotated = 0;        ///< charts rotated
+  /// charts without a hard side rotated by their longest mesh-boundary side instead
+  std::size_t rotated_by_boundary = 0;
   double max_rotation = 0.;       ///< largest rotation angle, radians
   std::size_t aligned_sides = 0;  ///< feature sides (hard or soft) aligned to the tolerance
   std::size_t snapped_lines = 0;  ///< lines of aligned sides made exactly axis-parallel
@@ -35,13 +37,99 @@ struct Chart_alignment_report
   double max_snap = 0.;           ///< largest uv distance a point moved
 };
 
+namespace internal {
+
+// the rotation angle that takes the uv vector (dx, dy) to the nearest axis
+inline double rotation_to_nearest_axis(double dx, double dy)
+{
+  const double quarter = CGAL_PI / 2, alpha = std::atan2(dy, dx);
+  return std::round(alpha / quarter) * quarter - alpha;
+}
+
+// rotates the uv of every corner of `faces` by `theta` about `pivot`
+template <typename Mesh, typename Uv_map, typename Faces>
+void rotate_corners(const Mesh& mesh, Uv_map uv, const Faces& faces, const CGAL::Epick::Point_2& pivot, double theta)
+{
+  using Uv = CGAL::Epick::Point_2;
+  const double c = std::cos(theta), s = std::sin(theta);
+  for (auto f : faces)
+    for (auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+      const Uv p = get(uv, h);
+      const double x = p.x() - pivot.x(), y = p.y() - pivot.y();
+      put(uv, h, Uv(pivot.x() + c * x - s * y, pivot.y() + s * x + c * y));
+    }
+}
+
+} // namespace internal
+
+/// \ingroup PkgPennerParameterizationLayout
+/// Rotates the uv map of every connected component of `refined` (a feature-free map of
+/// `compute_seamless_layout()`, with the uv of every corner in `halfedge_uv_map(refined)`) rigidly so
+/// that its longest boundary edge is parallel to the nearest axis, about that edge's first point. On
+/// the symmetric double cover the boundary is the symmetry line, so every boundary edge of the map is
+/// a straight segment, and its boundary vertices have angles that are multiples of pi/2 (twice the
+/// cross field's sector angle, paper section 6); the loops joining the boundary loops fix the
+/// rotations between them (eq. 12). One rotation therefore puts every boundary edge of the component
+/// on an iso-line (to the solve's accuracy), which the post-optimization then keeps as a constraint
+/// instead of pinning the boundary. A rotation by the same angle of every chart of a component keeps
+/// the seam transitions rotations by multiples of pi/2. Returns the number of components rotated.
+template <typename P>
+std::size_t align_boundary_to_axes(CGAL::Surface_mesh<P>& refined)
+{
+  using Mesh = CGAL::Surface_mesh<P>;
+  using F = typename Mesh::Face_index;
+  using H = typename Mesh::Halfedge_index;
+  auto uv = halfedge_uv_map(refined);
+  std::vector<std::size_t> component(refined.num_faces(), std::size_t(-1));
+  std::size_t rotated = 0, count = 0;
+  for (F start : refined.faces()) {
+    if (component[std::size_t(start)] != std::size_t(-1)) continue;
+    std::vector<F> faces{start}, stack{start};
+    component[std::size_t(start)] = count;
+    double longest = 0.;
+    H reference;
+    while (!stack.empty()) {
+      const F f = stack.back();
+      stack.pop_back();
+      for (H h : CGAL::halfedges_around_face(refined.halfedge(f), refined)) {
+        const H o = refined.opposite(h);
+        if (refined.is_border(o)) {
+          const auto a = get(uv, refined.prev(h)), b = get(uv, h);
+          const double length = std::hypot(b.x() - a.x(), b.y() - a.y());
+          if (length > longest) {
+            longest = length;
+            reference = h;
+          }
+          continue;
+        }
+        const F g = refined.face(o);
+        if (component[std::size_t(g)] != std::size_t(-1)) continue;
+        component[std::size_t(g)] = count;
+        faces.push_back(g);
+        stack.push_back(g);
+      }
+    }
+    ++count;
+    if (!(longest > 0.)) continue;
+    const auto a = get(uv, refined.prev(reference)), b = get(uv, reference);
+    const double theta = internal::rotation_to_nearest_axis(b.x() - a.x(), b.y() - a.y());
+    if (theta == 0.) continue;
+    internal::rotate_corners(refined, uv, faces, a, theta);
+    ++rotated;
+  }
+  return rotated;
+}
+
 /// \ingroup PkgPennerParameterizationLayout
 /// Rotates the uv chart of every component of the laid-out feature-cut mesh `refined_cut` (the output
 /// of `compute_seamless_layout()` on `cut.mesh`) rigidly so that its longest hard feature side is
 /// parallel to the nearest axis (paper section 7.3): the metric makes every other hard side, and
 /// every met soft side, parallel to an axis as well, so one rotation per chart aligns them all and
 /// turns the transitions across the feature edges into rotations by multiples of pi/2. The rotation
-/// is about the longest side's first point; a chart without a hard side is not rotated. Then every
+/// is about the longest side's first point. A chart without a hard side is rotated by its longest
+/// mesh-boundary side instead, which the double cover makes straight and at a multiple of pi/2 to
+/// the chart's other boundary sides (see `align_boundary_to_axes()`), and is not rotated when it has
+/// neither. Then every
 /// feature side whose angle to the nearest axis is at most `tolerance` (radians) gets exactly one
 /// constant coordinate, shared by the sides on the same line, so aligned features lie on iso-lines
 /// exactly.
@@ -80,16 +168,16 @@ Chart_alignment_report align_to_hard_features(const CGAL::Surface_mesh<P>& input
     return std::make_pair(dx, dy);
   };
 
-  // the hard sides: cut edge -> its segments (interior halfedges along the border)
-  std::map<std::size_t, std::vector<H>> hard_sides;
-  if (found_hard) {
-    for (H b : refined_cut.halfedges()) {
-      if (!refined_cut.is_border(b)) continue;
-      const std::size_t c = get(rc_edge, refined_cut.edge(b));
-      if (c == no_index) continue;
-      const E e = get(edge_ancestor, E(static_cast<typename Mesh::size_type>(c)));
-      if (!input.is_border(e) && get(input_hard, e)) hard_sides[c].push_back(refined_cut.opposite(b));
-    }
+  // the hard sides and the mesh-boundary sides: cut edge -> its segments (interior halfedges along
+  // the border)
+  std::map<std::size_t, std::vector<H>> hard_sides, boundary_sides;
+  for (H b : refined_cut.halfedges()) {
+    if (!refined_cut.is_border(b)) continue;
+    const std::size_t c = get(rc_edge, refined_cut.edge(b));
+    if (c == no_index) continue;
+    const E e = get(edge_ancestor, E(static_cast<typename Mesh::size_type>(c)));
+    if (input.is_border(e)) boundary_sides[c].push_back(refined_cut.opposite(b));
+    else if (found_hard && get(input_hard, e)) hard_sides[c].push_back(refined_cut.opposite(b));
   }
   // the longest hard side of every chart
   std::map<std::size_t, std::pair<double, std::size_t>> longest; // component -> (length, cut edge)
@@ -104,12 +192,20 @@ Chart_alignment_report align_to_hard_features(const CGAL::Surface_mesh<P>& input
     if (it == longest.end() || length > it->second.first) longest[k] = {length, side.first};
   }
   report.charts_with_hard = longest.size();
+  std::map<std::size_t, std::pair<double, std::size_t>> longest_boundary; // charts without a hard side
+  for (const auto& side : boundary_sides) {
+    const std::size_t k = component(refined_cut.face(side.second.front()));
+    if (longest.count(k)) continue;
+    const auto [dx, dy] = side_vector(side.second);
+    const double length = std::hypot(dx, dy);
+    auto it = longest_boundary.find(k);
+    if (it == longest_boundary.end() || length > it->second.first) longest_boundary[k] = {length, side.first};
+  }
 
   std::vector<std::vector<typename Mesh::Face_index>> chart_faces(cut.number_of_components);
   for (auto f : refined_cut.faces()) chart_faces[component(f)].push_back(f);
   const double quarter = CGAL_PI / 2;
-  for (const auto& entry : longest) {
-    const std::vector<H>& segments = hard_sides[entry.second.second];
+  auto rotate_chart = [&](std::size_t chart, const std::vector<H>& segments) {
     // the side's first point (a segment whose source is no other segment's target) is the pivot
     std::map<std::size_t, int> is_target;
     for (H g : segments) is_target[std::size_t(refined_cut.target(g))] = 1;
@@ -118,21 +214,16 @@ Chart_alignment_report align_to_hard_features(const CGAL::Surface_mesh<P>& input
       if (!is_target.count(std::size_t(refined_cut.source(g)))) first = g;
     const Uv pivot = get(uv, refined_cut.prev(first));
     const auto [dx, dy] = side_vector(segments);
-    const double alpha = std::atan2(dy, dx);
-    const double axis = std::round(alpha / quarter);
-    const double theta = axis * quarter - alpha;
-    const double c = std::cos(theta), s = std::sin(theta);
-    if (theta != 0.) {
-      ++report.rotated;
-      report.max_rotation = (std::max)(report.max_rotation, std::abs(theta));
-      for (auto f : chart_faces[entry.first])
-        for (H h : CGAL::halfedges_around_face(refined_cut.halfedge(f), refined_cut)) {
-          const Uv p = get(uv, h);
-          const double x = p.x() - pivot.x(), y = p.y() - pivot.y();
-          put(uv, h, Uv(pivot.x() + c * x - s * y, pivot.y() + s * x + c * y));
-        }
-    }
-  }
+    const double theta = internal::rotation_to_nearest_axis(dx, dy);
+    if (theta == 0.) return false;
+    ++report.rotated;
+    report.max_rotation = (std::max)(report.max_rotation, std::abs(theta));
+    internal::rotate_corners(refined_cut, uv, chart_faces[chart], pivot, theta);
+    return true;
+  };
+  for (const auto& entry : longest) rotate_chart(entry.first, hard_sides[entry.second.second]);
+  for (const auto& entry : longest_boundary)
+    report.rotated_by_boundary += rotate_chart(entry.first, boundary_sides[entry.second.second]);
 
   // Every side aligned to the tolerance gets exactly one constant coordinate. Sides that share a
   // point and run along the same axis lie on one line, so the constant is chosen per line: the

@@ -201,6 +201,7 @@ public:
     m_count_begin.assign(1, 0);
     m_columns_begin.assign(1, 0);
     m_terms_begin.assign(1, 0);
+    m_identity.reserve(elements.size());
     std::vector<Index> columns;
     for (const std::vector<std::size_t>& vars : elements) {
       m_variables.insert(m_variables.end(), vars.begin(), vars.end());
@@ -235,6 +236,7 @@ public:
             m_terms[base + a * r + c] += it.value();
           }
       }
+      m_identity.push_back(identity ? 1 : 0);
       m_columns.insert(m_columns.end(), columns.begin(), columns.end());
       m_columns_begin.push_back(m_columns.size());
       m_terms_begin.push_back(m_terms.size());
@@ -292,7 +294,7 @@ public:
     const std::size_t r = m_columns_begin[k + 1] - m_columns_begin[k];
     const Index* slot = m_slots.data() + m_slots_begin[k];
     double* values = m_lower.valuePtr();
-    if (m_terms_begin[k] == m_terms_begin[k + 1]) { // T = I: the block itself
+    if (m_identity[k]) { // T = I: the block itself
       for (std::size_t i = 0; i < count; ++i)
         for (std::size_t j = i; j < count; ++j) values[*slot++] += h[i * count + j];
       return;
@@ -319,7 +321,7 @@ public:
   {
     const std::size_t count = m_count_begin[k + 1] - m_count_begin[k];
     const Index* columns = m_columns.data() + m_columns_begin[k];
-    if (m_terms_begin[k] == m_terms_begin[k + 1]) {
+    if (m_identity[k]) {
       for (std::size_t a = 0; a < count; ++a) gradient[Eigen::Index(columns[a])] += g[a];
       return;
     }
@@ -345,6 +347,10 @@ private:
   std::vector<std::size_t> m_columns_begin;
   std::vector<double> m_terms; ///< each element's T, row-major; empty for T = I
   std::vector<std::size_t> m_terms_begin;
+  /// whether element k's T is the identity. Not to be told from an empty T: an element all of whose
+  /// variables are fixed (a face of a small chart whose boundary edges are pinned, CGAL's fold and
+  /// boeing) has no free column, hence an empty T too, and its block adds nothing
+  std::vector<char> m_identity;
   std::vector<Index> m_slots, m_diagonal;
   std::vector<std::size_t> m_slots_begin;
   std::vector<double> m_ht; ///< scratch: H T of the element being added
