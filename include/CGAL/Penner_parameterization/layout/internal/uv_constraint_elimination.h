@@ -87,6 +87,25 @@ inline void normalize_row(Sparse_row& row)
   row.swap(merged);
 }
 
+/// divides a row whose coefficients are all integers by their greatest common divisor
+inline void divide_by_integer_gcd(Sparse_row& row)
+{
+  long long g = 0;
+  for (const auto& entry : row) {
+    const double c = std::abs(entry.second);
+    if (c != std::floor(c) || c > 9e15) return;
+    long long a = static_cast<long long>(c), b = g;
+    while (b != 0) {
+      const long long r = a % b;
+      a = b;
+      b = r;
+    }
+    g = a;
+  }
+  if (g > 1)
+    for (auto& entry : row) entry.second /= double(g);
+}
+
 /// The null space of a set of homogeneous constraint rows on n variables, by exact sparse Gaussian
 /// elimination: every eliminated variable is a combination of the free ones, x = N z. The rows of
 /// the post-optimization have entries 0 and ±1 (seam rotations by k π/2, equal coordinates, pins),
@@ -102,7 +121,12 @@ struct Constraint_elimination
   static constexpr std::size_t none = std::size_t(-1);
 };
 
-inline Constraint_elimination eliminate_constraints(std::size_t variables, const std::vector<Sparse_row>& rows)
+/// With `unit_pivots`, a reduced row whose coefficients are integers is divided by their greatest
+/// common divisor and a coefficient of ±1 is taken as its pivot whenever there is one, so that N has
+/// integer entries when the rows do (the exact seams of `make_seams_exact()` need that); otherwise
+/// the largest coefficient is the pivot. Both give the same null space.
+inline Constraint_elimination eliminate_constraints(std::size_t variables, const std::vector<Sparse_row>& rows,
+                                                    bool unit_pivots = false)
 {
   Constraint_elimination result;
   result.variables = variables;
@@ -125,10 +149,15 @@ inline Constraint_elimination eliminate_constraints(std::size_t variables, const
       ++result.dependent_rows;
       continue;
     }
-    // the pivot: the largest coefficient, then the variable used by the fewest expressions
+    if (unit_pivots) divide_by_integer_gcd(reduced);
+    // the pivot: the largest coefficient (or a unit one), then the variable used by the fewest expressions
+    auto weight = [&](std::size_t i) {
+      const double a = std::abs(reduced[i].second);
+      return unit_pivots ? (a == 1. ? 2. : a > 1. ? 1. : 0.) : a;
+    };
     std::size_t pivot = 0;
     for (std::size_t i = 1; i < reduced.size(); ++i) {
-      const double a = std::abs(reduced[i].second), b = std::abs(reduced[pivot].second);
+      const double a = weight(i), b = weight(pivot);
       if (a > b || (a == b && users[reduced[i].first].size() < users[reduced[pivot].first].size())) pivot = i;
     }
     const std::size_t p = reduced[pivot].first;

@@ -1,0 +1,163 @@
+// Copyright (c) 2026 The CGAL Penner_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PENNER_PARAMETERIZATION_QUADS_INTERNAL_EXACT_CHARTS_H
+#define CGAL_PENNER_PARAMETERIZATION_QUADS_INTERNAL_EXACT_CHARTS_H
+
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Penner_parameterization {
+namespace internal {
+
+/// The exact number type of the quad stage: the uv of an exactly seamless map are doubles, and the
+/// points where iso-lines cross its edges are rationals of them (manual, section PennerTmesh).
+using Exact = CGAL::Exact_rational;
+
+struct Exact_point
+{
+  Exact x, y;
+  Exact& operator[](int i) { return i == 0 ? x : y; }
+  const Exact& operator[](int i) const { return i == 0 ? x : y; }
+  friend bool operator==(const Exact_point& a, const Exact_point& b) { return a.x == b.x && a.y == b.y; }
+  friend bool operator!=(const Exact_point& a, const Exact_point& b) { return !(a == b); }
+  friend bool operator<(const Exact_point& a, const Exact_point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+};
+
+inline Exact_point operator-(const Exact_point& a, const Exact_point& b) { return {a.x - b.x, a.y - b.y}; }
+inline Exact_point operator+(const Exact_point& a, const Exact_point& b) { return {a.x + b.x, a.y + b.y}; }
+
+/// sign of the cross product a x b
+inline int cross_sign(const Exact_point& a, const Exact_point& b) { return CGAL::sign(a.x * b.y - a.y * b.x); }
+inline Exact dot(const Exact_point& a, const Exact_point& b) { return a.x * b.x + a.y * b.y; }
+inline int orientation_sign(const Exact_point& a, const Exact_point& b, const Exact_point& c) { return cross_sign(b - a, c - a); }
+
+/// R^k p, k quarter turns counter-clockwise
+inline Exact_point rotate(int k, const Exact_point& p)
+{
+  switch (k & 3) {
+  case 1: return {-p.y, p.x};
+  case 2: return {-p.x, -p.y};
+  case 3: return {p.y, -p.x};
+  default: return p;
+  }
+}
+
+/// x -> R^r x + t, the transition of a seamless map between two charts
+struct Chart_transition
+{
+  int r = 0;
+  Exact_point t{Exact(0), Exact(0)};
+  Exact_point apply(const Exact_point& p) const { return rotate(r, p) + t; }
+  Exact_point apply_to_vector(const Exact_point& v) const { return rotate(r, v); }
+  Chart_transition inverse() const
+  {
+    Chart_transition i;
+    i.r = (4 - r) & 3;
+    const Exact_point minus_t{-t.x, -t.y};
+    i.t = rotate(i.r, minus_t);
+    return i;
+  }
+  /// this after `first`: x -> this(first(x))
+  Chart_transition after(const Chart_transition& first) const
+  {
+    Chart_transition c;
+    c.r = (r + first.r) & 3;
+    c.t = rotate(r, first.t) + t;
+    return c;
+  }
+  friend bool operator==(const Chart_transition& a, const Chart_transition& b) { return a.r == b.r && a.t == b.t; }
+};
+
+/// unit vector along axis `moving` (0: u, 1: v) with sign `sign`
+inline Exact_point axis_direction(int moving, int sign)
+{
+  Exact_point d{Exact(0), Exact(0)};
+  d[moving] = Exact(sign);
+  return d;
+}
+
+/// which axis direction d is: (moving coordinate, sign); d must be an axis vector
+inline std::pair<int, int> axis_of(const Exact_point& d)
+{
+  if (d.x != 0) return {0, CGAL::sign(d.x)};
+  return {1, CGAL::sign(d.y)};
+}
+
+/// The per-corner uv of an exactly seamless map of a triangle mesh as exact points, with the
+/// transition across every interior edge read from the two faces' corners (exact when the map is:
+/// `make_seams_exact()`), and each face's chart.
+template <typename P>
+class Exact_charts
+{
+public:
+  using Mesh = CGAL::Surface_mesh<P>;
+  using H = typename Mesh::Halfedge_index;
+  using F = typename Mesh::Face_index;
+  using V = typename Mesh::Vertex_index;
+
+  /// `uv(h)`: the double uv of target(h) in face(h)
+  template <typename Corner_uv>
+  Exact_charts(const Mesh& mesh, const Corner_uv& uv) : m_mesh(mesh), m_uv(mesh.num_halfedges()), m_transition(mesh.num_halfedges())
+  {
+    m_double.resize(mesh.num_halfedges(), {0., 0.});
+    for (H h : mesh.halfedges()) {
+      if (mesh.is_border(h)) continue;
+      const auto p = uv(h);
+      m_double[std::size_t(h)] = {CGAL::to_double(p.x()), CGAL::to_double(p.y())};
+      m_uv[std::size_t(h)] = {Exact(m_double[std::size_t(h)][0]), Exact(m_double[std::size_t(h)][1])};
+    }
+    for (H h : mesh.halfedges()) {
+      const H o = mesh.opposite(h);
+      if (mesh.is_border(h) || mesh.is_border(o)) continue;
+      // in face(h) the edge runs from uv(prev(h)) to uv(h); in face(o) from uv(o) to uv(prev(o))
+      const auto& a0 = m_double[std::size_t(mesh.prev(h))];
+      const auto& b0 = m_double[std::size_t(h)];
+      const auto& a1 = m_double[std::size_t(o)];
+      const auto& b1 = m_double[std::size_t(mesh.prev(o))];
+      const double x0 = b0[0] - a0[0], y0 = b0[1] - a0[1], x1 = b1[0] - a1[0], y1 = b1[1] - a1[1];
+      Chart_transition& t = m_transition[std::size_t(h)];
+      t.r = int(std::lround(std::atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1) / (CGAL_PI / 2))) & 3;
+      t.t = m_uv[std::size_t(o)] - rotate(t.r, m_uv[std::size_t(mesh.prev(h))]);
+      if (t.apply(m_uv[std::size_t(h)]) != m_uv[std::size_t(mesh.prev(o))])
+        throw std::invalid_argument("the transition across edge " + std::to_string(std::size_t(mesh.edge(h))) +
+                                    " is not exact: make the seams exact first (make_seams_exact())");
+    }
+  }
+
+  const Mesh& mesh() const { return m_mesh; }
+  /// the exact uv of target(h) in face(h)
+  const Exact_point& uv(H h) const { return m_uv[std::size_t(h)]; }
+  const std::array<double, 2>& uv_double(H h) const { return m_double[std::size_t(h)]; }
+  /// from the chart of face(h) to that of face(opposite(h)); h on an interior edge
+  const Chart_transition& across(H h) const { return m_transition[std::size_t(h)]; }
+  /// the corner of face f at vertex v
+  H corner(F f, V v) const
+  {
+    for (H h : CGAL::halfedges_around_face(m_mesh.halfedge(f), m_mesh))
+      if (m_mesh.target(h) == v) return h;
+    throw std::logic_error("Exact_charts: vertex not in face");
+  }
+
+private:
+  const Mesh& m_mesh;
+  std::vector<Exact_point> m_uv;
+  std::vector<std::array<double, 2>> m_double;
+  std::vector<Chart_transition> m_transition;
+};
+
+} // namespace internal
+} // namespace Penner_parameterization
+} // namespace CGAL
+
+#endif // CGAL_PENNER_PARAMETERIZATION_QUADS_INTERNAL_EXACT_CHARTS_H
