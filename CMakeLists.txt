@@ -25,6 +25,11 @@ endif()
 
 include(GNUInstallDirs)
 include(${PROJECT_SOURCE_DIR}/cmake/CGAL_Penner_parameterizationDependencies.cmake)
+# The quad stage's quantization (include/CGAL/Penner_parameterization/quads/internal/quantize_tmesh*.h)
+# needs LEMON; without it the package builds as before, without those headers and the quads tests.
+penner_parameterization_find_lemon()
+option(CGAL_PENNER_WITH_QUADS "Build the quad stage (T-mesh quantization; needs LEMON, Debian's liblemon-dev)"
+       ${CGAL_PENNER_LEMON_FOUND})
 
 add_library(Penner_parameterization INTERFACE)
 add_library(CGAL::Penner_parameterization ALIAS Penner_parameterization)
@@ -39,7 +44,12 @@ target_link_libraries(Penner_parameterization INTERFACE CGAL::Data)
 # find_package(CGAL_Penner_parameterization), which defines CGAL::Penner_parameterization
 include(CMakePackageConfigHelpers)
 set(penner_config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Penner_parameterization)
-install(DIRECTORY include/CGAL/Penner_parameterization DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/CGAL)
+if(CGAL_PENNER_WITH_QUADS)
+  install(DIRECTORY include/CGAL/Penner_parameterization DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/CGAL)
+else() # only the headers that include LEMON stay out
+  install(DIRECTORY include/CGAL/Penner_parameterization DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/CGAL
+          PATTERN quantize_tmesh* EXCLUDE)
+endif()
 configure_package_config_file(cmake/CGAL_Penner_parameterizationConfig.cmake.in
   ${PROJECT_BINARY_DIR}/CGAL_Penner_parameterizationConfig.cmake
   INSTALL_DESTINATION ${penner_config_dir} PATH_VARS CMAKE_INSTALL_INCLUDEDIR)

@@ -1,10 +1,24 @@
 # The dependencies of CGAL::Penner_parameterization: CGAL (with its Eigen support), Boost.Graph and,
-# when enabled and found, MPFR with GMP (the high-precision layout) and SuiteSparse's CHOLMOD (the
-# Newton systems). The source tree's CMakeLists.txt and the installed package configuration both
-# call penner_parameterization_link_dependencies(target), so that a downstream project gets the
-# same dependencies as the package's own programs.
+# when enabled and found, MPFR with GMP (the high-precision layout), SuiteSparse's CHOLMOD (the
+# Newton systems) and LEMON (the quad stage's quantization, quads/). The source tree's CMakeLists.txt
+# and the installed package configuration both call penner_parameterization_link_dependencies(target),
+# so that a downstream project gets the same dependencies as the package's own programs.
 #
-# Read: CGAL_PENNER_WITH_MPFR, CGAL_PENNER_WITH_CHOLMOD (ON when unset).
+# Read: CGAL_PENNER_WITH_MPFR, CGAL_PENNER_WITH_CHOLMOD (ON when unset), CGAL_PENNER_WITH_QUADS (when
+# unset: ON if LEMON is found; ON and not found is an error).
+
+# LEMON is found by its header and library: Debian's liblemon-dev 1.3.1 ships a lemonConfig.cmake that
+# names the static library only, and a lemon.pc whose libdir (/usr/lib) is not where the library is.
+# Sets CGAL_PENNER_LEMON_FOUND.
+macro(penner_parameterization_find_lemon)
+  find_path(CGAL_PENNER_LEMON_INCLUDE_DIR lemon/network_simplex.h)
+  find_library(CGAL_PENNER_LEMON_LIBRARY lemon)
+  if(EXISTS "${CGAL_PENNER_LEMON_INCLUDE_DIR}/lemon/network_simplex.h" AND EXISTS "${CGAL_PENNER_LEMON_LIBRARY}")
+    set(CGAL_PENNER_LEMON_FOUND ON)
+  else()
+    set(CGAL_PENNER_LEMON_FOUND OFF)
+  endif()
+endmacro()
 
 macro(penner_parameterization_link_dependencies target)
   find_package(CGAL 5.5 REQUIRED)
@@ -36,6 +50,19 @@ macro(penner_parameterization_link_dependencies target)
       message(STATUS "Penner_parameterization: CHOLMOD enabled")
     else()
       message(WARNING "CHOLMOD not found: Eigen's SimplicialLDLT is used instead")
+    endif()
+  endif()
+
+  if(NOT DEFINED CGAL_PENNER_WITH_QUADS OR CGAL_PENNER_WITH_QUADS)
+    penner_parameterization_find_lemon()
+    if(CGAL_PENNER_LEMON_FOUND)
+      # LEMON's INVALID is defined in its library, so the headers alone do not link
+      target_include_directories(${target} SYSTEM INTERFACE ${CGAL_PENNER_LEMON_INCLUDE_DIR})
+      target_link_libraries(${target} INTERFACE ${CGAL_PENNER_LEMON_LIBRARY})
+      target_compile_definitions(${target} INTERFACE CGAL_PENNER_HAS_LEMON)
+      message(STATUS "Penner_parameterization: LEMON found, quad stage enabled")
+    elseif(CGAL_PENNER_WITH_QUADS)
+      message(FATAL_ERROR "CGAL_PENNER_WITH_QUADS is ON but LEMON (Debian: liblemon-dev) was not found")
     endif()
   endif()
 endmacro()

@@ -7,6 +7,9 @@ include(GoogleTest)
 # once instead of once per file; that halves the suite's build (manual: section PennerTests). Every TEST
 # is still its own CTest entry.
 set(penner_test_stages features field input intrinsic layout loops solver validation tool large)
+if(CGAL_PENNER_WITH_QUADS)
+  list(APPEND penner_test_stages quads) # test_quads*: the quad stage; LEMON comes with the package target
+endif()
 foreach(stage ${penner_test_stages})
   if(CGAL_PENNER_SANITIZE AND stage STREQUAL "large")
     continue() # whole pipelines on CGAL's CAD meshes: not run under the sanitizers (scripts/test.sh)
