@@ -14,6 +14,9 @@
 #include <CGAL/Penner_parameterization/input/mesh_statistics.h>
 #include <CGAL/Penner_parameterization/input/read_triangle_mesh.h>
 #include <CGAL/Penner_parameterization/input/remesh_input.h>
+#ifdef CGAL_PENNER_HAS_LEMON
+#include <CGAL/Penner_parameterization/quads/compute_integer_grid_map.h>
+#endif
 #include <CGAL/Penner_parameterization/validation/measure_distortion.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -84,6 +87,8 @@ struct Options
   double time_limit = 0.; // seconds, 0: none
   PP::Input_repair_options repair;
   bool output_by_default = false; // no -o: <input stem>_uv.obj in the current folder
+  bool integer_grid = false;      // write the integer-grid map instead of the seamless map
+  double quad_size = 0.;          // its quad edge length; 0: about half as many quads as input faces
 };
 
 struct Usage_error : std::runtime_error
@@ -205,6 +210,22 @@ Options parse_arguments(int argc, char** argv, bool& help)
                                             "and number of faces"))
                           ->type_name("[EDGE_LENGTH]")
                           ->expected(0, 1);
+#ifdef CGAL_PENNER_HAS_LEMON
+  app.add_flag("--integer-grid", options.integer_grid,
+               wrap("take the seamless map on to an integer-grid map (exact seams, T-mesh, quantization; manual, "
+                    "section PennerIntegerGridMap) and write that instead: integer seam translations, cones at "
+                    "integer points, hard features on integer iso-lines"));
+  app.add_option("--quad-size", options.quad_size,
+                 wrap("with --integer-grid: the length of a quad edge in the mesh's units (default: about half as many "
+                      "quads as input faces)"))
+    ->type_name("L")
+    ->check([](const std::string& v) {
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      return (end != v.c_str() && *end == '\0' && x > 0. && std::isfinite(x)) ? std::string()
+                                                                            : "expects a positive length, got '" + v + "'";
+    });
+#endif
   app.add_flag("-q,--quiet", options.quiet, wrap("print errors only"));
   try {
     app.parse(argc, argv);
@@ -577,6 +598,85 @@ void write_report(const std::string& path, const Json& report)
 
 } // namespace
 
+#ifdef CGAL_PENNER_HAS_LEMON
+// the report's sections of --integer-grid: one per stage (manual, section PennerIntegerGridMap)
+void add_integer_grid_map_to_json(Json& report, const PP::Integer_grid_map_result& r)
+{
+  const PP::Seam_sanitization_report& s = r.sanitization;
+  Json& sanitization = report["sanitization"];
+  sanitization["ok"] = s.ok;
+  sanitization["r_length"] = s.r_length;
+  sanitization["r_angle"] = s.r_angle;
+  sanitization["max_length_error"] = s.max_length_error;
+  sanitization["max_angle_error"] = s.max_angle_error;
+  sanitization["grid_exponent"] = s.grid_exponent;
+  sanitization["max_displacement"] = s.max_displacement;
+  sanitization["moved_values"] = s.moved_values;
+  sanitization["seconds"] = r.seconds_sanitization;
+  const PP::Tmesh_report& t = r.tmesh;
+  Json& tmesh = report["tmesh"];
+  tmesh["ok"] = t.ok;
+  tmesh["cones"] = t.cones;
+  tmesh["wall_corners"] = t.wall_corners;
+  tmesh["traces"] = t.traces;
+  tmesh["retraces"] = t.retraces;
+  tmesh["nodes"] = t.nodes;
+  tmesh["arcs"] = t.arcs;
+  tmesh["wall_arcs"] = t.wall_arcs;
+  tmesh["patches"] = t.patches;
+  tmesh["refined_vertices"] = t.refined_vertices;
+  tmesh["refined_faces"] = t.refined_faces;
+  tmesh["seconds"] = r.seconds_tmesh;
+  Json& quantization = report["quantization"];
+  quantization["scale"] = r.scale;
+  quantization["quad_size"] = r.quad_size;
+  quantization["quads"] = r.quads;
+  quantization["cost"] = r.quantization_cost;
+  quantization["total_deviation"] = r.total_deviation;
+  quantization["zero_arcs"] = r.zero_arcs;
+  quantization["arcs_below_half"] = r.arcs_below_half;
+  quantization["exact"] = r.quantization_exact;
+  quantization["seconds"] = r.seconds_quantization;
+  Json& map = report["integer_grid_map"];
+  map["status"] = PP::to_string(r.status);
+  if (!r.message.empty()) map["error"] = r.message;
+  map["start_inverted"] = r.start_inverted;
+  map["uniform_weights"] = r.uniform_weights;
+  map["optimized"] = r.optimized;
+  if (!r.optimization_rejected.empty()) map["optimization_rejected"] = r.optimization_rejected;
+  const PP::Integer_grid_validation& v = r.validation;
+  map["valid"] = v.is_valid();
+  map["faces"] = v.faces;
+  map["inverted"] = v.inverted;
+  map["degenerate"] = v.degenerate;
+  map["inexact_transitions"] = v.inexact_transitions;
+  map["non_integer_translations"] = v.non_integer_translations;
+  map["cones"] = v.cones;
+  map["cones_off_grid"] = v.cones_off_grid;
+  map["misaligned_walls"] = v.misaligned_walls;
+  map["wall_sides_off_grid"] = v.wall_sides_off_grid;
+  map["symmetric_dirichlet_p99"] = r.quality.symmetric_dirichlet_p99;
+  map["symmetric_dirichlet_max"] = r.quality.symmetric_dirichlet_max;
+  map["seconds_start"] = r.seconds_start;
+  map["seconds_optimization"] = r.seconds_optimization;
+  map["seconds"] = r.seconds;
+}
+
+void print_integer_grid_map(std::ostream& out, const PP::Integer_grid_map_result& r)
+{
+  out << "sanitization: r_l " << r.sanitization.r_length << ", r_alpha " << r.sanitization.r_angle << ", "
+      << r.sanitization.moved_values << " uv values moved (at most " << r.sanitization.max_displacement << ")\n";
+  out << "T-mesh: " << r.tmesh.patches << " patches, " << r.tmesh.arcs << " arcs, " << r.tmesh.traces << " traced lines, "
+      << r.tmesh.refined_faces << " faces after the refinement along them, " << r.seconds_tmesh << " s\n";
+  out << "quantization: " << r.quads << " quads of size " << r.quad_size << ", total deviation " << r.total_deviation << ", "
+      << r.zero_arcs << " zero arcs, " << r.seconds_quantization << " s\n";
+  out << "integer-grid map: " << PP::to_string(r.status) << (r.message.empty() ? "" : " (" + r.message + ")") << ", "
+      << r.validation.inverted << " inverted, " << r.validation.degenerate << " degenerate, symmetric Dirichlet p99 "
+      << r.quality.symmetric_dirichlet_p99 << (r.optimized ? " optimized" : "")
+      << (r.optimization_rejected.empty() ? "" : " (" + r.optimization_rejected + ")") << ", " << r.seconds << " s in all\n";
+}
+#endif
+
 int main(int argc, char** argv)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -814,11 +914,32 @@ int main(int argc, char** argv)
       report["error"] = result.message;
       status = exit_above_tolerance;
     }
-    // options.output is never empty here: without -o it is the input's stem with _uv.obj
-    PP::IO::write_file_atomically(options.output, [&](std::ostream& out) {
-      PP::IO::write_parameterized_obj(out, refined, PP::halfedge_uv_map(refined), &check);
-    });
-    if (!options.quiet)
+#ifdef CGAL_PENNER_HAS_LEMON
+    if (options.integer_grid) {
+      PP::Integer_grid_map_options<Kernel::Point_3> igm_options;
+      igm_options.quad_size = options.quad_size;
+      igm_options.target_quads = double(mesh.number_of_faces()) / 2.;
+      Mesh igm;
+      const PP::Integer_grid_map_result igm_result = PP::compute_integer_grid_map(refined, igm, igm_options);
+      timings["integer_grid_map"] = igm_result.seconds;
+      add_integer_grid_map_to_json(report, igm_result);
+      if (!options.quiet) print_integer_grid_map(std::cout, igm_result);
+      if (!igm_result.ok()) throw std::runtime_error("the integer-grid map: " + igm_result.message);
+      PP::IO::write_file_atomically(options.output, [&](std::ostream& out) {
+        PP::IO::write_parameterized_obj(out, igm, PP::halfedge_uv_map(igm));
+      });
+      if (!options.quiet)
+        std::cout << "output: integer-grid map written to " << options.output
+                  << (options.output_by_default ? " (the default name; -o FILE chooses another)" : "") << "\n";
+    } else
+#endif
+    {
+      // options.output is never empty here: without -o it is the input's stem with _uv.obj
+      PP::IO::write_file_atomically(options.output, [&](std::ostream& out) {
+        PP::IO::write_parameterized_obj(out, refined, PP::halfedge_uv_map(refined), &check);
+      });
+    }
+    if (!options.quiet && !options.integer_grid)
       std::cout << "output: parameterized mesh written to " << options.output
                 << (options.output_by_default ? " (the default name; -o FILE chooses another)" : "") << "\n";
     if (!options.face_map.empty())

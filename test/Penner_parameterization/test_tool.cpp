@@ -597,3 +597,55 @@ TEST(Tool, DefaultOutputIsTheInputStemInTheCurrentFolder)
   EXPECT_TRUE(exists(expected));
   EXPECT_NE(read_all(out).find("written to joint_uv.obj (the default name"), std::string::npos) << read_all(out);
 }
+
+#ifdef CGAL_PENNER_HAS_LEMON
+// --integer-grid writes the integer-grid map: on the cube (side 2) with quads of size 1, 4 per face;
+// the OBJ is read back here, and its report has one section per stage (manual: PennerIntegerGridMap)
+TEST(Tool, IntegerGridWritesTheIntegerGridMap)
+{
+  const std::string report = temp_path("cube.json"), output = temp_path("cube_igm.obj");
+  const Tool_run run = run_tool("'" + CGAL::data_file_path("meshes/cube.off") + "' --integer-grid --quad-size 1 -o '" + output +
+                                "' --report '" + report + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("integer-grid map: success"), std::string::npos) << run.out;
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_all(report));
+  for (const char* section : {"sanitization", "tmesh", "quantization", "integer_grid_map"})
+    EXPECT_TRUE(j.contains(section)) << section;
+  EXPECT_EQ(j["tmesh"]["patches"].get<int>(), 6);
+  EXPECT_EQ(j["quantization"]["quads"].get<int>(), 24);
+  EXPECT_TRUE(j["integer_grid_map"]["valid"].get<bool>());
+  EXPECT_EQ(j["integer_grid_map"]["cones"].get<int>(), 8);
+  std::istringstream obj(read_all(output));
+  std::vector<std::array<double, 2>> vt;
+  std::string line;
+  double area = 0.;
+  std::size_t faces = 0, not_positive = 0, integer_points = 0;
+  while (std::getline(obj, line)) {
+    std::istringstream in(line);
+    std::string tag;
+    in >> tag;
+    if (tag == "vt") {
+      std::array<double, 2> p{};
+      in >> p[0] >> p[1];
+      vt.push_back(p);
+      integer_points += std::floor(p[0]) == p[0] && std::floor(p[1]) == p[1];
+    } else if (tag == "f") {
+      std::array<CGAL::Epick::Point_2, 3> q;
+      std::string corner;
+      for (auto& point : q) {
+        in >> corner;
+        const std::size_t t = std::stoul(corner.substr(corner.find('/') + 1)) - 1;
+        ASSERT_LT(t, vt.size());
+        point = CGAL::Epick::Point_2(vt[t][0], vt[t][1]);
+      }
+      ++faces;
+      not_positive += CGAL::orientation(q[0], q[1], q[2]) != CGAL::POSITIVE;
+      area += CGAL::area(q[0], q[1], q[2]);
+    }
+  }
+  EXPECT_GT(faces, 0u);
+  EXPECT_EQ(not_positive, 0u);
+  EXPECT_NEAR(area, 24., 1e-9);
+  EXPECT_GE(integer_points, 8u); // at least one uv point per cube corner
+}
+#endif

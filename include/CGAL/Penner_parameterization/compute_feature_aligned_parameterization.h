@@ -430,6 +430,13 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
 
 namespace internal {
 
+// the share of the soft feature edges a map aligns (1 without soft edges)
+inline double soft_share_met(const Parameterization_validation& v)
+{
+  const std::size_t soft = v.soft_met + v.soft_misaligned;
+  return soft == 0 ? 1. : double(v.soft_met) / double(soft);
+}
+
 // the rule for replacing a map: the later one must pass every check the first one passed
 template <typename P>
 bool passes_what_the_first_map_passed(bool first_ok, const Feature_aligned_parameterization_result<P>& later)
@@ -824,8 +831,8 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
   using Mesh = CGAL::Surface_mesh<P>;
   const auto start = std::chrono::steady_clock::now();
   auto result = internal::compute_feature_aligned_parameterization_once(mesh, refined, options, visitor);
-  // when the optimization ran: a map it could not improve at all (CGAL's b9_mesh, whose slivers stop
-  // the line search at its first step) is the one that most needs other triangles
+  // when the optimization ran: a map it could not improve at all (CGAL's cheese, whose hard features
+  // fix nearly every value: p99 9451, 6.74 on the refined input) is the one that most needs other triangles
   const bool applies = options.refine_input_where_distorted && options.optimize && result.has_map() &&
                        options.cone_angles.empty() && !options.cross_field && !options.features.hard_edges_given &&
                        (options.features.source == Feature_source::automatic || options.features.source == Feature_source::none);
@@ -860,6 +867,15 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
                         (second.message.empty() ? std::string() : ": " + second.message);
     else if (!(record.p99_after < p99))
       record.rejected = "the map of the refined input is not better";
+    else if (internal::soft_share_met(second.validation) < internal::soft_share_met(result.validation)) {
+      // the paper's point is the features: a lower p99 does not pay for soft features lost (CGAL's
+      // b9_mesh: 53 of 53 met on its own faces, 3 of 198 on the refined input's)
+      std::ostringstream m;
+      m << "the map of the refined input aligns a smaller share of the soft feature edges (" << second.validation.soft_met << " of "
+        << second.validation.soft_met + second.validation.soft_misaligned << " against " << result.validation.soft_met << " of "
+        << result.validation.soft_met + result.validation.soft_misaligned << ")";
+      record.rejected = m.str();
+    }
     if (record.rejected.empty()) {
       auto input_face = face_input_face_map(second_refined);
       for (auto f : second_refined.faces()) put(input_face, f, parent[get(input_face, f)]);

@@ -78,6 +78,17 @@ struct Uv_optimization_options
   /// and the number of multiplier updates
   double soft_penalty = 100.;
   int multiplier_updates = 5;
+  /// For an integer-grid map (`compute_integer_grid_map()`): the translation of every seam is kept
+  /// as it is (the rows hold for both ends of a seam edge, not only for its vector), every aligned
+  /// feature or boundary side keeps the value of its constant coordinate (not only the equality of
+  /// its ends), and every corner of a pinned vertex keeps its uv; so integer translations, cones at
+  /// integer points and walls on integer lines stay so.
+  bool keep_translations = false;
+  bool pin_aligned_lines = false;
+  std::function<bool(typename CGAL::Surface_mesh<P>::Vertex_index)> is_pinned_vertex;
+  /// per halfedge (`std::size_t(h)`): the rest shapes of the symmetric Dirichlet energy are these uv
+  /// triangles instead of the 3D ones (a quantized map against its seamless map); empty: 3D
+  std::vector<CGAL::Epick::Point_2> reference_uv;
 };
 
 /// \ingroup PkgPennerParameterizationLayout
@@ -160,9 +171,18 @@ inline double row_value(const Sparse_row& row, const std::vector<double>& x)
   return value;
 }
 
+/// what `uv_constraint_rows()` keeps besides the structure (see `Uv_optimization_options`)
+template <typename P>
+struct Uv_row_kinds
+{
+  bool keep_translations = false, pin_aligned_lines = false;
+  std::function<bool(typename CGAL::Surface_mesh<P>::Vertex_index)> is_pinned_vertex;
+};
+
 template <typename P, typename Corner_uv, typename Is_feature>
 Uv_constraint_rows uv_constraint_rows(const CGAL::Surface_mesh<P>& mesh, const Corner_uv& uv, const Uv_values& values,
-                                      const Is_feature& is_feature, double alignment_tolerance)
+                                      const Is_feature& is_feature, double alignment_tolerance,
+                                      const Uv_row_kinds<P>& kinds = Uv_row_kinds<P>())
 {
   using Halfedge_index = typename CGAL::Surface_mesh<P>::Halfedge_index;
   Uv_constraint_rows rows;
@@ -213,7 +233,12 @@ Uv_constraint_rows uv_constraint_rows(const CGAL::Surface_mesh<P>& mesh, const C
       const int c = std::abs(dx) <= std::abs(dy) ? 0 : 1;
       Sparse_row row{{var(h, c), 1.}, {var(mesh.prev(h), c), -1.}};
       if (error <= alignment_tolerance) {
-        rows.kept.push_back(row);
+        if (kinds.pin_aligned_lines) {
+          rows.kept.push_back({{var(h, c), 1.}});
+          rows.kept.push_back({{var(mesh.prev(h), c), 1.}});
+        } else {
+          rows.kept.push_back(row);
+        }
         ++(feature ? rows.feature : rows.boundary);
       } else if (feature) {
         rows.soft.push_back(row);
@@ -249,12 +274,37 @@ Uv_constraint_rows uv_constraint_rows(const CGAL::Surface_mesh<P>& mesh, const C
       u.insert(u.end(), {{var(b0, 1), s}, {var(a0, 1), -s}});
       v.insert(v.end(), {{var(b0, 0), -s}, {var(a0, 0), s}});
     }
-    normalize_row(u);
-    normalize_row(v);
-    rows.kept.push_back(u);
-    rows.kept.push_back(v);
+    if (kinds.keep_translations) {
+      // b1 = R_k b0 + t and a1 = R_k a0 + t with t kept: the rows on both ends
+      for (const auto& ends : {std::make_pair(b1, b0), std::make_pair(a1, a0)}) {
+        Sparse_row pu{{var(ends.first, 0), 1.}}, pv{{var(ends.first, 1), 1.}};
+        if (c != 0.) {
+          pu.push_back({var(ends.second, 0), -c});
+          pv.push_back({var(ends.second, 1), -c});
+        }
+        if (s != 0.) {
+          pu.push_back({var(ends.second, 1), s});
+          pv.push_back({var(ends.second, 0), -s});
+        }
+        normalize_row(pu);
+        normalize_row(pv);
+        rows.kept.push_back(pu);
+        rows.kept.push_back(pv);
+      }
+    } else {
+      normalize_row(u);
+      normalize_row(v);
+      rows.kept.push_back(u);
+      rows.kept.push_back(v);
+    }
     ++rows.seam;
   }
+  if (kinds.is_pinned_vertex)
+    for (auto h : mesh.halfedges()) {
+      if (mesh.is_border(h) || !kinds.is_pinned_vertex(mesh.target(h))) continue;
+      rows.kept.push_back({{var(h, 0), 1.}});
+      rows.kept.push_back({{var(h, 1), 1.}});
+    }
   return rows;
 }
 
@@ -364,8 +414,12 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
     if (found) is_feature = [map](typename Mesh::Edge_index e) { return bool(get(map, e)); };
     else is_feature = [](typename Mesh::Edge_index) { return false; };
   }
+  internal::Uv_row_kinds<P> kinds;
+  kinds.keep_translations = options.keep_translations;
+  kinds.pin_aligned_lines = options.pin_aligned_lines;
+  kinds.is_pinned_vertex = options.is_pinned_vertex;
   const internal::Uv_constraint_rows rows =
-    internal::uv_constraint_rows(mesh, corner_uv, values, is_feature, options.alignment_tolerance);
+    internal::uv_constraint_rows(mesh, corner_uv, values, is_feature, options.alignment_tolerance, kinds);
   const std::size_t n = 2 * values.count;
   const internal::Constraint_elimination elimination = internal::eliminate_constraints(n, rows.kept);
   report.uv_values = values.count;
@@ -459,9 +513,15 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
     }
   };
   std::vector<std::array<std::array<double, 3>, 3>> points(face_of.size());
+  const bool reference = options.reference_uv.size() == mesh.num_halfedges();
   for (std::size_t i = 0; i < face_of.size(); ++i) {
     int k = 0;
     for (Halfedge_index h : CGAL::halfedges_around_face(mesh.halfedge(face_of[i]), mesh)) {
+      if (reference) {
+        const Point_2& q = options.reference_uv[std::size_t(h)];
+        points[i][k++] = {q.x(), q.y(), 0.};
+        continue;
+      }
       const P& q = mesh.point(mesh.target(h));
       points[i][k++] = {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
     }

@@ -234,21 +234,26 @@ Vertex_sectors<P> classify_vertices(const Exact_charts<P>& charts, const std::ve
   return out;
 }
 
-// the four axis directions from an interior vertex (a seed)
+// the four axis directions from an interior vertex (a seed); from a vertex on walls (`wall` given),
+// the directions that do not run along a wall: across a band between walls that no trace crosses
 template <typename P>
-std::vector<Trace_start> seed_starts(const Exact_charts<P>& charts, typename CGAL::Surface_mesh<P>::Vertex_index v)
+std::vector<Trace_start> seed_starts(const Exact_charts<P>& charts, typename CGAL::Surface_mesh<P>::Vertex_index v,
+                                     const std::vector<char>* wall = nullptr)
 {
   using H = typename CGAL::Surface_mesh<P>::Halfedge_index;
   const auto& mesh = charts.mesh();
   std::vector<Trace_start> starts;
   for (H h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
+    if (mesh.is_border(h)) continue;
     const Exact_point& w = charts.uv(h);
     const Exact_point e1 = charts.uv(mesh.next(h)) - w, e2 = charts.uv(mesh.prev(h)) - w;
     for (int m = 0; m < 2; ++m)
       for (int s : {1, -1}) {
         const Exact_point d = axis_direction(m, s);
         const bool inside = cross_sign(e1, d) > 0 && cross_sign(d, e2) > 0;
-        const bool along = cross_sign(e1, d) == 0 && CGAL::sign(dot(e1, d)) > 0;
+        bool along = cross_sign(e1, d) == 0 && CGAL::sign(dot(e1, d)) > 0;
+        if (along && wall && (mesh.is_border(mesh.edge(mesh.next(h))) || (*wall)[std::size_t(mesh.edge(mesh.next(h)))]))
+          along = false;
         if (!inside && !along) continue;
         Trace_start t;
         t.vertex = std::size_t(v);
@@ -516,8 +521,8 @@ Tmesh_report compute_tmesh(const CGAL::Surface_mesh<P>& mesh, UVMap uv, Tmesh<P>
       // a seed inside each: an original vertex of the patch off every arc
       std::size_t added = 0;
       for (std::size_t b : bad_patches) {
+        bool done = false;
         for (std::size_t fi : tmesh.patches[b].faces) {
-          bool done = false;
           for (H h : CGAL::halfedges_around_face(m.halfedge(F(static_cast<typename Mesh::size_type>(fi))), m)) {
             const V v = m.target(h);
             const std::size_t o = r.vertex_origin[std::size_t(v)];
@@ -526,6 +531,26 @@ Tmesh_report compute_tmesh(const CGAL::Surface_mesh<P>& mesh, UVMap uv, Tmesh<P>
             for (H k : CGAL::halfedges_around_target(m.halfedge(v), m)) on_arc = on_arc || r.arc[std::size_t(m.edge(k))];
             if (on_arc) continue;
             const auto seeds = internal::seed_starts(*charts, V(static_cast<typename Mesh::size_type>(o)));
+            starts.insert(starts.end(), seeds.begin(), seeds.end());
+            sectors.stop[o] = 2;
+            ++report.seeds;
+            ++added;
+            done = true;
+            break;
+          }
+          if (done) break;
+        }
+        if (done) continue;
+        // no vertex off the arcs: a band between walls (a cylinder of the rotor between two feature
+        // circles, one triangle across) that no trace crosses; a trace from a wall vertex of it
+        // across the band cuts it into a disk
+        for (std::size_t fi : tmesh.patches[b].faces) {
+          for (H h : CGAL::halfedges_around_face(m.halfedge(F(static_cast<typename Mesh::size_type>(fi))), m)) {
+            const V v = m.target(h);
+            const std::size_t o = r.vertex_origin[std::size_t(v)];
+            if (o == none || sectors.stop[o] != 1) continue;
+            const auto seeds = internal::seed_starts(*charts, V(static_cast<typename Mesh::size_type>(o)), &wall);
+            if (seeds.empty()) continue;
             starts.insert(starts.end(), seeds.begin(), seeds.end());
             sectors.stop[o] = 2;
             ++report.seeds;

@@ -6,6 +6,7 @@
 
 #include <CGAL/Penner_parameterization/features/feature_property_maps.h>
 #include <CGAL/Penner_parameterization/layout/internal/uv_constraint_elimination.h>
+#include <CGAL/Penner_parameterization/quads/internal/exact_grid.h>
 #include <CGAL/Penner_parameterization/layout/optimize_parameterization.h>
 #include <CGAL/Penner_parameterization/validation/validate_parameterization.h>
 
@@ -246,14 +247,6 @@ Seam_sanitization_report make_seams_exact(const CGAL::Surface_mesh<P>& mesh, UVM
   for (const internal::Sparse_row& row : rows.kept)
     if (row.size() > 1) structure.push_back(row);
   const std::size_t n = 2 * values.count;
-  const internal::Constraint_elimination elimination = internal::eliminate_constraints(n, structure, true);
-  report.uv_values = values.count;
-  report.rows = structure.size();
-  report.rank = elimination.rank;
-  report.dependent_rows = elimination.dependent_rows;
-  report.feature_rows = rows.feature;
-  report.boundary_rows = rows.boundary;
-
   std::vector<double> x0(n, 0.);
   for (auto h : mesh.halfedges()) {
     if (mesh.is_border(h)) continue;
@@ -261,44 +254,18 @@ Seam_sanitization_report make_seams_exact(const CGAL::Surface_mesh<P>& mesh, UVM
     x0[2 * i] = corner_uv(h).x();
     x0[2 * i + 1] = corner_uv(h).y();
   }
-  // N w with integer N: the bound S_i = sum_j |N_ij| |w_j| of every evaluated value and partial sum
-  const Eigen::SparseMatrix<double, Eigen::RowMajor> basis = elimination.basis;
-  const Eigen::Index m = basis.cols();
-  std::vector<double> w(static_cast<std::size_t>(m), 0.);
-  for (std::size_t i = 0; i < n; ++i)
-    if (elimination.free_index[i] != internal::Constraint_elimination::none) w[elimination.free_index[i]] = x0[i];
-  double bound = 0.;
-  for (Eigen::Index i = 0; i < basis.rows(); ++i) {
-    double s = 0.;
-    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(basis, i); it; ++it) {
-      if (it.value() != std::round(it.value()))
-        return finish("the elimination of the seam rows has a non-integer entry (" + std::to_string(it.value()) + ")");
-      s += std::abs(it.value()) * std::abs(w[std::size_t(it.col())]);
-    }
-    bound = (std::max)(bound, s);
-  }
-  // m_exp: the largest exponent with bound * 2^m_exp <= 2^52, one bit kept for the sums of two values
-  // of a transition (R^k a + t)
-  int exponent = 0;
-  if (bound > 0.) {
-    int e = 0;
-    std::frexp(bound, &e); // bound < 2^e
-    exponent = 52 - e;
-  }
-  report.grid_exponent = exponent;
-  std::vector<std::int64_t> scaled(static_cast<std::size_t>(m));
-  for (std::size_t j = 0; j < w.size(); ++j) scaled[j] = static_cast<std::int64_t>(std::llround(std::ldexp(w[j], exponent)));
-  std::vector<double> x(n, 0.);
-  for (Eigen::Index i = 0; i < basis.rows(); ++i) {
-    __int128 sum = 0;
-    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(basis, i); it; ++it)
-      sum += static_cast<__int128>(static_cast<std::int64_t>(it.value())) * scaled[std::size_t(it.col())];
-    x[std::size_t(i)] = std::ldexp(static_cast<double>(static_cast<std::int64_t>(sum)), -exponent);
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const double move = std::abs(x[i] - x0[i]);
-    report.max_displacement = (std::max)(report.max_displacement, move);
-  }
+  const internal::Exact_grid_solution grid = internal::solve_on_exact_grid(structure, x0);
+  report.uv_values = values.count;
+  report.rows = structure.size();
+  report.rank = grid.rank;
+  report.dependent_rows = grid.dependent_rows;
+  report.feature_rows = rows.feature;
+  report.boundary_rows = rows.boundary;
+  if (!grid.ok) return finish(grid.message);
+  report.grid_exponent = grid.exponent;
+  report.max_displacement = grid.max_displacement;
+  std::vector<double> x = grid.x;
+  const int exponent = grid.exponent;
   for (std::size_t v = 0; v < values.count; ++v) report.moved_values += (x[2 * v] != x0[2 * v] || x[2 * v + 1] != x0[2 * v + 1]);
 
   auto point = [&](Halfedge_index h) {

@@ -116,6 +116,7 @@ struct Constraint_elimination
   std::size_t variables = 0;
   std::size_t rank = 0;           ///< rows that eliminated a variable
   std::size_t dependent_rows = 0; ///< rows implied by earlier ones
+  std::size_t inconsistent_rows = 0; ///< rows that reduced to a nonzero multiple of `never_pivot` alone
   std::vector<std::size_t> free_index; ///< per variable: its column in N, or `none` when eliminated
   Eigen::SparseMatrix<double> basis;   ///< N, variables x free variables
   static constexpr std::size_t none = std::size_t(-1);
@@ -125,8 +126,9 @@ struct Constraint_elimination
 /// common divisor and a coefficient of ±1 is taken as its pivot whenever there is one, so that N has
 /// integer entries when the rows do (the exact seams of `make_seams_exact()` need that); otherwise
 /// the largest coefficient is the pivot. Both give the same null space.
+/// `never_pivot`, when set, is a variable that stays free (the constant 1 of inhomogeneous rows).
 inline Constraint_elimination eliminate_constraints(std::size_t variables, const std::vector<Sparse_row>& rows,
-                                                    bool unit_pivots = false)
+                                                    bool unit_pivots = false, std::size_t never_pivot = std::size_t(-1))
 {
   Constraint_elimination result;
   result.variables = variables;
@@ -152,6 +154,7 @@ inline Constraint_elimination eliminate_constraints(std::size_t variables, const
     if (unit_pivots) divide_by_integer_gcd(reduced);
     // the pivot: the largest coefficient (or a unit one), then the variable used by the fewest expressions
     auto weight = [&](std::size_t i) {
+      if (reduced[i].first == never_pivot) return -1.;
       const double a = std::abs(reduced[i].second);
       return unit_pivots ? (a == 1. ? 2. : a > 1. ? 1. : 0.) : a;
     };
@@ -159,6 +162,11 @@ inline Constraint_elimination eliminate_constraints(std::size_t variables, const
     for (std::size_t i = 1; i < reduced.size(); ++i) {
       const double a = weight(i), b = weight(pivot);
       if (a > b || (a == b && users[reduced[i].first].size() < users[reduced[pivot].first].size())) pivot = i;
+    }
+    if (weight(pivot) < 0.) {
+      // the row reduced to the constant alone: c * 1 = 0, which no values satisfy
+      ++result.inconsistent_rows;
+      continue;
     }
     const std::size_t p = reduced[pivot].first;
     const double c = reduced[pivot].second;

@@ -198,6 +198,31 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
   std::vector<std::pair<std::array<V, 3>, std::array<Exact_point, 3>>> triangles_of_face;
 
   for (F f : mesh.faces()) {
+    // most faces meet no trace: they are faces of M' as they are
+    bool plain = true;
+    for (H h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) plain = plain && edge_vertex[std::size_t(mesh.edge(h))].empty();
+    for (const Trace_segment& s : traces.segments[std::size_t(f)]) plain = plain && !(s.along == std::size_t(-1) && s.lo != s.hi);
+    if (plain) {
+      std::array<V, 3> vs;
+      std::array<Exact_point, 3> ps;
+      int k = 0;
+      // from the source of halfedge(f), as the pieces of the other faces start
+      for (H h : CGAL::halfedges_around_face(mesh.prev(mesh.halfedge(f)), mesh)) {
+        vs[std::size_t(k)] = V(static_cast<typename Mesh::size_type>(std::size_t(mesh.target(h))));
+        ps[std::size_t(k)] = charts.uv(h);
+        ++k;
+        const E e = mesh.edge(h);
+        const auto pair = key(V(static_cast<typename Mesh::size_type>(std::size_t(mesh.source(h)))),
+                              V(static_cast<typename Mesh::size_type>(std::size_t(mesh.target(h)))));
+        sub_edge_origin[pair] = std::size_t(e);
+        bool arc = wall[std::size_t(e)] || mesh.is_border(e);
+        for (const auto& iv : covered[std::size_t(e)]) arc = arc || (iv.first <= 0 && 1 <= iv.second);
+        if (arc) arc_pairs.insert(pair);
+      }
+      triangles_of_face.push_back({vs, ps});
+      out.face_origin.push_back(std::size_t(f));
+      continue;
+    }
     // the nodes of the face's planar graph
     std::vector<Exact_point> at;
     std::vector<V> vertex_of; // the M' vertex, or null for a point inside the face (made below)

@@ -1,0 +1,587 @@
+// Copyright (c) 2026 The CGAL Penner_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PENNER_PARAMETERIZATION_QUADS_COMPUTE_INTEGER_GRID_MAP_H
+#define CGAL_PENNER_PARAMETERIZATION_QUADS_COMPUTE_INTEGER_GRID_MAP_H
+
+#include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
+#include <CGAL/Penner_parameterization/features/feature_property_maps.h>
+#include <CGAL/Penner_parameterization/layout/optimize_parameterization.h>
+#include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
+#include <CGAL/Penner_parameterization/quads/compute_tmesh.h>
+#include <CGAL/Penner_parameterization/quads/internal/exact_grid.h>
+#include <CGAL/Penner_parameterization/quads/internal/quantize_tmesh.h>
+#include <CGAL/Penner_parameterization/quads/make_seams_exact.h>
+#include <CGAL/Penner_parameterization/validation/measure_distortion.h>
+#include <CGAL/Penner_parameterization/validation/validate_integer_grid_map.h>
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <queue>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Penner_parameterization {
+
+/// \ingroup PkgPennerParameterizationQuads
+/// Options of `compute_integer_grid_map()`.
+template <typename P>
+struct Integer_grid_map_options
+{
+  /// the length of a quad edge, in the units of the mesh; 0: from `target_quads`
+  double quad_size = 0.;
+  /// the number of quads aimed at when `quad_size` is 0; 0: half the faces of the mesh given
+  double target_quads = 0.;
+  /// improve the integer-grid map with the post-optimization (symmetric Dirichlet against the
+  /// seamless map, the integer structure kept by elimination)
+  bool optimize = true;
+  Uv_optimization_options<P> optimization = internal::pipeline_optimization_options<P>();
+  Seam_sanitization_options<P> sanitization;
+  Tmesh_options<P> tmesh;
+  internal::Tmesh_quantization_options quantization;
+};
+
+/// \ingroup PkgPennerParameterizationQuads
+/// What `compute_integer_grid_map()` did, stage by stage.
+struct Integer_grid_map_result
+{
+  enum class Status { success, sanitization_failed, tmesh_failed, quantization_failed, map_failed };
+  Status status = Status::map_failed;
+  std::string message;
+  bool ok() const { return status == Status::success; }
+
+  Seam_sanitization_report sanitization;
+  Tmesh_report tmesh;
+  /// the quantization: scale (integer units per uv unit of the seamless map), the quad size it
+  /// stands for, its cost, the sum of |l - tau| over the arcs, and the solver's own report
+  double scale = 0., quad_size = 0., quantization_cost = 0., total_deviation = 0.;
+  std::size_t quads = 0, zero_arcs = 0, arcs_below_half = 0;
+  bool quantization_exact = false, quantization_orientable = false;
+  double seconds_quantization = 0.;
+  /// the start map, patch by patch: inverted triangles with mean-value weights, and whether Tutte's
+  /// uniform weights were needed
+  std::size_t start_inverted = 0;
+  bool uniform_weights = false;
+  Uv_optimization_report optimization;
+  bool optimized = false;
+  std::string optimization_rejected;
+  Integer_grid_validation validation;
+  Distortion_statistics quality; ///< of the integer-grid map against the 3D surface
+  double seconds_sanitization = 0., seconds_tmesh = 0., seconds_start = 0., seconds_optimization = 0., seconds = 0.;
+};
+
+inline const char* to_string(Integer_grid_map_result::Status s)
+{
+  switch (s) {
+  case Integer_grid_map_result::Status::success: return "success";
+  case Integer_grid_map_result::Status::sanitization_failed: return "sanitization_failed";
+  case Integer_grid_map_result::Status::tmesh_failed: return "tmesh_failed";
+  case Integer_grid_map_result::Status::quantization_failed: return "quantization_failed";
+  case Integer_grid_map_result::Status::map_failed: return "map_failed";
+  }
+  return "unknown";
+}
+
+namespace internal {
+
+// the rows that make a map an integer-grid map, read from the map `x` on the uv values: every seam
+// keeps its rotation and its (integer) translation at both ends, every cone value is an integer
+// point, every wall side keeps its integer constant coordinate; `one` is the constant's variable
+template <typename P>
+std::vector<Sparse_row> integer_grid_rows(const CGAL::Surface_mesh<P>& mesh, const Uv_values& values, const std::vector<double>& x,
+                                          const std::vector<char>& wall, const std::vector<char>& cone, std::size_t one,
+                                          std::string& problem)
+{
+  using H = typename CGAL::Surface_mesh<P>::Halfedge_index;
+  std::vector<Sparse_row> rows;
+  auto var = [&](H h, int c) { return 2 * values.of_corner[std::size_t(h)] + std::size_t(c); };
+  auto value = [&](H h, int c) { return x[var(h, c)]; };
+  auto pin = [&](std::size_t v, double target) {
+    const double k = std::round(target);
+    if (std::abs(k - target) > 1e-6 && problem.empty()) problem = "a value meant to be an integer is " + std::to_string(target);
+    Sparse_row row{{v, 1.}};
+    if (k != 0.) row.push_back({one, -k});
+    rows.push_back(row);
+  };
+  for (auto e : mesh.edges()) {
+    const H h = mesh.halfedge(e, 0), o = mesh.opposite(h);
+    if (mesh.is_border(e) || wall[std::size_t(e)])
+      for (H s : {h, o}) {
+        if (mesh.is_border(s)) continue;
+        const H a = mesh.prev(s), b = s;
+        const int c = value(a, 0) == value(b, 0) ? 0 : 1;
+        pin(var(a, c), value(a, c));
+        pin(var(b, c), value(b, c));
+      }
+    if (mesh.is_border(e)) continue;
+    const H a0 = mesh.prev(h), b0 = h, a1 = o, b1 = mesh.prev(o);
+    if (values.of_corner[std::size_t(a0)] == values.of_corner[std::size_t(a1)] &&
+        values.of_corner[std::size_t(b0)] == values.of_corner[std::size_t(b1)])
+      continue;
+    const double x0 = value(b0, 0) - value(a0, 0), y0 = value(b0, 1) - value(a0, 1);
+    const double x1 = value(b1, 0) - value(a1, 0), y1 = value(b1, 1) - value(a1, 1);
+    const int k = int(std::lround(std::atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1) / (CGAL_PI / 2))) & 3;
+    const double c = k == 0 ? 1. : k == 2 ? -1. : 0., s = k == 1 ? 1. : k == 3 ? -1. : 0.;
+    for (const auto& ends : {std::make_pair(b1, b0), std::make_pair(a1, a0)}) {
+      // first = R_k second + t, t an integer vector
+      const double tu = value(ends.first, 0) - (c * value(ends.second, 0) - s * value(ends.second, 1));
+      const double tv = value(ends.first, 1) - (s * value(ends.second, 0) + c * value(ends.second, 1));
+      Sparse_row pu{{var(ends.first, 0), 1.}}, pv{{var(ends.first, 1), 1.}};
+      if (c != 0.) {
+        pu.push_back({var(ends.second, 0), -c});
+        pv.push_back({var(ends.second, 1), -c});
+      }
+      if (s != 0.) {
+        pu.push_back({var(ends.second, 1), s});
+        pv.push_back({var(ends.second, 0), -s});
+      }
+      for (auto& pair : {std::make_pair(&pu, tu), std::make_pair(&pv, tv)}) {
+        const double t = std::round(pair.second);
+        if (std::abs(t - pair.second) > 1e-6 && problem.empty())
+          problem = "a seam translation is not an integer (" + std::to_string(pair.second) + ")";
+        if (t != 0.) pair.first->push_back({one, -t});
+        normalize_row(*pair.first);
+        rows.push_back(*pair.first);
+      }
+    }
+  }
+  for (auto h : mesh.halfedges()) {
+    if (mesh.is_border(h) || !cone[std::size_t(mesh.target(h))]) continue;
+    pin(var(h, 0), value(h, 0));
+    pin(var(h, 1), value(h, 1));
+  }
+  return rows;
+}
+
+// snaps the per-corner map `corner` to the nearest exact integer-grid map (the consistent truncation
+// of Ebke et al. 2013): returns the number of triangles not positive afterwards, or -1 on failure
+template <typename P>
+long snap_integer_grid_map(const CGAL::Surface_mesh<P>& mesh, std::vector<CGAL::Epick::Point_2>& corner, const std::vector<char>& wall,
+                           const std::vector<char>& cone, std::string& problem)
+{
+  using H = typename CGAL::Surface_mesh<P>::Halfedge_index;
+  using Point_2 = CGAL::Epick::Point_2;
+  auto corner_uv = [&](H h) -> const Point_2& { return corner[std::size_t(h)]; };
+  const Uv_values values = group_uv_values(mesh, corner_uv);
+  std::vector<double> x(2 * values.count + 1, 0.);
+  for (H h : mesh.halfedges()) {
+    if (mesh.is_border(h)) continue;
+    x[2 * values.of_corner[std::size_t(h)]] = corner_uv(h).x();
+    x[2 * values.of_corner[std::size_t(h)] + 1] = corner_uv(h).y();
+  }
+  const std::size_t one = 2 * values.count;
+  x[one] = 1.;
+  const std::vector<Sparse_row> rows = integer_grid_rows(mesh, values, x, wall, cone, one, problem);
+  if (!problem.empty()) return -1;
+  const Exact_grid_solution grid = solve_on_exact_grid(rows, x, one);
+  if (!grid.ok) {
+    problem = grid.message;
+    return -1;
+  }
+  for (H h : mesh.halfedges()) {
+    if (mesh.is_border(h)) continue;
+    const std::size_t i = values.of_corner[std::size_t(h)];
+    corner[std::size_t(h)] = Point_2(grid.x[2 * i], grid.x[2 * i + 1]);
+  }
+  long bad = 0;
+  for (auto f : mesh.faces()) {
+    const H h0 = mesh.halfedge(f), h1 = mesh.next(h0), h2 = mesh.next(h1);
+    bad += CGAL::orientation(corner_uv(h0), corner_uv(h1), corner_uv(h2)) != CGAL::POSITIVE;
+  }
+  return bad;
+}
+
+} // namespace internal
+
+/// \ingroup PkgPennerParameterizationQuads
+/// takes a seamless map on to an integer-grid map (paper section 8; Campen, Bommes and Kobbelt 2015):
+///
+/// 1. `make_seams_exact()` makes its seam transitions exact in double precision;
+/// 2. `compute_tmesh()` traces the iso-lines through its cones and wall corners in exact arithmetic
+///    and partitions the surface into rectangular patches;
+/// 3. the arcs get integer lengths, opposite sides of every patch equal, as near as possible to their
+///    scaled lengths (`internal::quantize_tmesh()`, a min-cost flow on LEMON);
+/// 4. every patch is mapped onto its integer rectangle: its boundary piecewise linearly along each arc,
+///    its inside by Floater's mean-value embedding (Tutte's uniform weights where that inverts a
+///    triangle); the patches are glued by integer motions, and the map is snapped exactly
+///    (`internal::snap_integer_grid_map()`): integer seam translations, cones at integer points,
+///    walls on integer iso-lines;
+/// 5. the map is improved by `optimize_parameterization()` with that structure kept
+///    (`keep_translations`, `pin_aligned_lines`, the cones pinned), against the seamless map's
+///    triangles, and snapped again; it is kept when it stays valid;
+/// 6. `validate_integer_grid_map()` checks the result exactly.
+///
+/// \param refined a triangle mesh with a seamless map in `halfedge_uv_map(refined)` (the pipeline's
+///        output), its feature flags in CGAL's `e:is_feature` property
+/// \param igm gets the mesh refined along the traces with the integer-grid map in
+///        `halfedge_uv_map(igm)`, its feature and hard flags, and `face_input_face_map(igm)`,
+///        `vertex_input_vertex_map(igm)` and `edge_input_edge_map(igm)` chained through those of `refined`
+template <typename P>
+Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& refined, CGAL::Surface_mesh<P>& igm,
+                                                 const Integer_grid_map_options<P>& options = Integer_grid_map_options<P>())
+{
+  using Mesh = CGAL::Surface_mesh<P>;
+  using H = typename Mesh::Halfedge_index;
+  using F = typename Mesh::Face_index;
+  using E = typename Mesh::Edge_index;
+  using V = typename Mesh::Vertex_index;
+  using Point_2 = CGAL::Epick::Point_2;
+  using internal::Chart_transition;
+  using internal::Exact;
+  using internal::Exact_point;
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  Integer_grid_map_result result;
+  auto finish = [&](Integer_grid_map_result::Status status, const std::string& message) {
+    result.status = status;
+    result.message = message;
+    result.seconds = seconds_since(start);
+    return result;
+  };
+  const std::size_t none = Tmesh_arc::none;
+
+  // 1. exact seams, on a copy
+  auto clock = Clock::now();
+  Mesh seamless = refined;
+  auto seamless_uv = halfedge_uv_map(seamless);
+  result.sanitization = make_seams_exact(seamless, seamless_uv, options.sanitization);
+  result.seconds_sanitization = seconds_since(clock);
+  if (!result.sanitization.ok) return finish(Integer_grid_map_result::Status::sanitization_failed, result.sanitization.message);
+
+  // 2. the T-mesh
+  clock = Clock::now();
+  Tmesh<P> tmesh;
+  result.tmesh = compute_tmesh(seamless, seamless_uv, tmesh, options.tmesh);
+  result.seconds_tmesh = seconds_since(clock);
+  if (!result.tmesh.ok) return finish(Integer_grid_map_result::Status::tmesh_failed, result.tmesh.message);
+  const internal::Trace_refined_mesh<P>& r = tmesh.refined;
+  const Mesh& m = r.mesh;
+
+  // 3. quantization: the scale from the uv and 3D areas
+  clock = Clock::now();
+  double area_uv = 0., area_3d = 0.;
+  for (F f : m.faces()) {
+    const H h0 = m.halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
+    const Exact_point d1 = r.uv[std::size_t(h1)] - r.uv[std::size_t(h0)], d2 = r.uv[std::size_t(h2)] - r.uv[std::size_t(h0)];
+    area_uv += CGAL::to_double(d1.x * d2.y - d1.y * d2.x) / 2;
+    area_3d += std::sqrt(CGAL::to_double(CGAL::squared_area(m.point(m.target(h0)), m.point(m.target(h1)), m.point(m.target(h2)))));
+  }
+  if (!(area_uv > 0.) || !(area_3d > 0.)) return finish(Integer_grid_map_result::Status::quantization_failed, "the map has no area");
+  const double uv_per_length = std::sqrt(area_uv / area_3d);
+  if (options.quad_size > 0.) {
+    result.scale = 1. / (options.quad_size * uv_per_length);
+  } else {
+    const double quads = options.target_quads > 0. ? options.target_quads : (std::max)(1., double(refined.number_of_faces()) / 2.);
+    result.scale = std::sqrt(quads / area_uv);
+  }
+  result.quad_size = 1. / (result.scale * uv_per_length);
+  internal::Tmesh_quantization_problem problem;
+  for (const Tmesh_arc& a : tmesh.arcs) problem.target.push_back(a.length_double * result.scale);
+  for (const Tmesh_patch& p : tmesh.patches) problem.patch_sides.push_back(p.sides);
+  const internal::Tmesh_quantization_result q = internal::quantize_tmesh(problem, options.quantization);
+  result.seconds_quantization = seconds_since(clock);
+  if (!q.ok) return finish(Integer_grid_map_result::Status::quantization_failed, "quantization: " + q.message);
+  result.quantization_cost = q.cost;
+  result.quantization_exact = q.exact;
+  result.quantization_orientable = q.orientable;
+  result.zero_arcs = q.zero_arcs;
+  result.arcs_below_half = q.arcs_below_half;
+  for (std::size_t a = 0; a < tmesh.arcs.size(); ++a) result.total_deviation += std::abs(double(q.length[a]) - problem.target[a]);
+  for (const auto& s : q.patch_size) result.quads += std::size_t(s[0]) * std::size_t(s[1]);
+
+  // 4. the start map, patch by patch, in exact rationals on the boundary
+  clock = Clock::now();
+  const std::size_t patches = tmesh.patches.size();
+  // per patch face corner: its rectangle coordinates (exact on the boundary, solved inside)
+  std::vector<Exact_point> rect(m.num_halfedges(), Exact_point{Exact(0), Exact(0)});
+  std::vector<std::array<double, 2>> rect_double(m.num_halfedges(), {0., 0.});
+  std::vector<char> on_boundary(m.num_halfedges(), 0);
+  std::vector<Chart_transition> chart_of_face(m.num_faces());
+  for (std::size_t pi = 0; pi < patches; ++pi) {
+    const Tmesh_patch& patch = tmesh.patches[pi];
+    for (std::size_t k = 0; k < patch.faces.size(); ++k) chart_of_face[patch.faces[k]] = patch.chart[k];
+  }
+  auto seamless_position = [&](H h) { return chart_of_face[std::size_t(m.face(h))].apply(r.uv[std::size_t(h)]); };
+  auto solve_patches = [&](bool uniform) -> bool {
+    for (std::size_t pi = 0; pi < patches; ++pi) {
+      const Tmesh_patch& patch = tmesh.patches[pi];
+      const Exact W(q.patch_size[pi][0]), Hh(q.patch_size[pi][1]);
+      // the break points of each side: (seamless offset, integer offset) at the start of each arc
+      std::array<std::vector<std::pair<Exact, Exact>>, 4> breaks;
+      std::array<std::vector<std::pair<Exact, Exact>>, 4> slope; // per arc: (seamless length, integer length)
+      for (int s = 0; s < 4; ++s) {
+        Exact so(0), io(0);
+        for (std::size_t a : patch.sides[std::size_t(s)]) {
+          breaks[std::size_t(s)].push_back({so, io});
+          slope[std::size_t(s)].push_back({tmesh.arcs[a].length, Exact(q.length[a])});
+          so += tmesh.arcs[a].length;
+          io += Exact(q.length[a]);
+        }
+      }
+      auto map_side = [&](int s, const Exact& offset) -> Exact {
+        const auto& b = breaks[std::size_t(s)];
+        std::size_t k = 0;
+        while (k + 1 < b.size() && b[k + 1].first <= offset) ++k;
+        const auto& sl = slope[std::size_t(s)][k];
+        return b[k].second + (offset - b[k].first) * sl.second / sl.first;
+      };
+      // the boundary corners
+      std::map<Exact_point, std::size_t> interior_index;
+      std::vector<Exact_point> interior_seamless;
+      for (std::size_t fi : patch.faces) {
+        const F f(static_cast<typename Mesh::size_type>(fi));
+        for (H h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
+          const Exact_point p = seamless_position(h);
+          Exact_point t;
+          bool boundary = true;
+          if (p.y == 0) t = {map_side(0, p.x), Exact(0)};
+          else if (p.x == patch.width) t = {W, map_side(1, p.y)};
+          else if (p.y == patch.height) t = {W - map_side(2, patch.width - p.x), Hh};
+          else if (p.x == 0) t = {Exact(0), Hh - map_side(3, patch.height - p.y)};
+          else boundary = false;
+          on_boundary[std::size_t(h)] = boundary;
+          if (boundary) {
+            rect[std::size_t(h)] = t;
+            rect_double[std::size_t(h)] = {CGAL::to_double(t.x), CGAL::to_double(t.y)};
+          } else if (!interior_index.count(p)) {
+            interior_index.emplace(p, interior_seamless.size());
+            interior_seamless.push_back(p);
+          }
+        }
+      }
+      if (interior_seamless.empty()) continue;
+      // Floater's mean-value weights in the seamless chart (or uniform ones): sum_j w_ij (x_i - x_j) = 0
+      const std::size_t n = interior_seamless.size();
+      std::vector<Eigen::Triplet<double>> triplets;
+      Eigen::VectorXd bu = Eigen::VectorXd::Zero(Eigen::Index(n)), bv = Eigen::VectorXd::Zero(Eigen::Index(n));
+      std::vector<double> diagonal(n, 0.);
+      for (std::size_t fi : patch.faces) {
+        const F f(static_cast<typename Mesh::size_type>(fi));
+        for (H h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
+          if (on_boundary[std::size_t(h)]) continue;
+          const std::size_t i = interior_index.at(seamless_position(h));
+          const Exact_point pi_ = seamless_position(h);
+          const H hj = m.next(h), hk = m.prev(h);
+          const Exact_point ej = seamless_position(hj) - pi_, ek = seamless_position(hk) - pi_;
+          const double jx = CGAL::to_double(ej.x), jy = CGAL::to_double(ej.y), kx = CGAL::to_double(ek.x), ky = CGAL::to_double(ek.y);
+          const double lj = std::hypot(jx, jy), lk = std::hypot(kx, ky);
+          const double angle = internal::unsigned_angle(jx, jy, kx, ky);
+          const double t = std::tan(angle / 2);
+          for (const auto& [hn, length] : {std::make_pair(hj, lj), std::make_pair(hk, lk)}) {
+            const double w = uniform ? 0.5 : t / length;
+            if (!(w > 0.) || !std::isfinite(w)) return false;
+            diagonal[i] += w;
+            if (on_boundary[std::size_t(hn)]) {
+              bu[Eigen::Index(i)] += w * rect_double[std::size_t(hn)][0];
+              bv[Eigen::Index(i)] += w * rect_double[std::size_t(hn)][1];
+            } else {
+              triplets.emplace_back(int(i), int(interior_index.at(seamless_position(hn))), -w);
+            }
+          }
+        }
+      }
+      for (std::size_t i = 0; i < n; ++i) triplets.emplace_back(int(i), int(i), diagonal[i]);
+      const Eigen::Index size = Eigen::Index(n);
+      Eigen::SparseMatrix<double> A(size, size);
+      A.setFromTriplets(triplets.begin(), triplets.end());
+      Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+      lu.compute(A);
+      if (lu.info() != Eigen::Success) return false;
+      const Eigen::VectorXd xu = lu.solve(bu), xv = lu.solve(bv);
+      if (!xu.allFinite() || !xv.allFinite()) return false;
+      for (std::size_t fi : patch.faces) {
+        const F f(static_cast<typename Mesh::size_type>(fi));
+        for (H h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
+          if (on_boundary[std::size_t(h)]) continue;
+          const std::size_t i = interior_index.at(seamless_position(h));
+          rect_double[std::size_t(h)] = {xu[Eigen::Index(i)], xv[Eigen::Index(i)]};
+          rect[std::size_t(h)] = {Exact(xu[Eigen::Index(i)]), Exact(xv[Eigen::Index(i)])};
+        }
+      }
+    }
+    return true;
+  };
+
+  // the motions that glue the patches: BFS across the arcs; rectangle x of patch Q -> R^r x + t of
+  // its parent's, both integer
+  std::vector<Chart_transition> motion(patches);
+  std::vector<char> placed(patches, 0);
+  std::string glue_problem;
+  for (std::size_t root = 0; root < patches && glue_problem.empty(); ++root) {
+    if (placed[root]) continue;
+    placed[root] = 1;
+    std::queue<std::size_t> queue;
+    queue.push(root);
+    while (!queue.empty() && glue_problem.empty()) {
+      const std::size_t pi = queue.front();
+      queue.pop();
+      for (int s = 0; s < 4; ++s)
+        for (std::size_t a : tmesh.patches[pi].sides[std::size_t(s)]) {
+          const Tmesh_arc& arc = tmesh.arcs[a];
+          if (arc.patch[1] == none) continue;
+          const std::size_t other = arc.patch[0] == pi ? arc.patch[1] : arc.patch[0];
+          if (placed[other]) continue;
+          // the arc's first halfedge, on patch[0]'s side, and its opposite on patch[1]'s
+          const H h(static_cast<typename Mesh::size_type>(arc.halfedges.front()));
+          const H o = m.opposite(h);
+          const H in_pi = arc.patch[0] == pi ? h : o, in_other = arc.patch[0] == pi ? o : h;
+          // the seamless rotation from other's chart to pi's
+          const Chart_transition to_pi =
+            chart_of_face[std::size_t(m.face(in_pi))].after(r.across[std::size_t(in_other)].after(chart_of_face[std::size_t(m.face(in_other))].inverse()));
+          // the two ends of the arc in both rectangles: source and target of in_pi are target and
+          // source of in_other
+          Chart_transition t;
+          t.r = to_pi.r;
+          const Exact_point a_pi = rect[std::size_t(m.prev(in_pi))], b_pi = rect[std::size_t(in_pi)];
+          const Exact_point a_other = rect[std::size_t(in_other)], b_other = rect[std::size_t(m.prev(in_other))];
+          t.t = a_pi - internal::rotate(t.r, a_other);
+          if (t.apply(b_other) != b_pi) {
+            glue_problem = "the integer lengths of arc " + std::to_string(a) + " disagree between its patches";
+            break;
+          }
+          motion[other] = motion[pi].after(t);
+          placed[other] = 1;
+          queue.push(other);
+        }
+    }
+  }
+  if (!glue_problem.empty()) return finish(Integer_grid_map_result::Status::map_failed, glue_problem);
+
+  // the walls and cones of the refined mesh
+  std::vector<char> wall(m.num_edges(), 0), cone(m.num_vertices(), 0);
+  for (E e : m.edges()) wall[std::size_t(e)] = r.wall[std::size_t(e)];
+  for (V v : m.vertices()) cone[std::size_t(v)] = tmesh.is_cone[std::size_t(v)];
+  std::vector<Point_2> corner(m.num_halfedges(), Point_2(0., 0.));
+  auto assemble = [&]() {
+    for (F f : m.faces()) {
+      const Chart_transition& mo = motion[tmesh.patch_of_face[std::size_t(f)]];
+      for (H h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
+        const Exact_point g = mo.apply(rect[std::size_t(h)]);
+        corner[std::size_t(h)] = Point_2(CGAL::to_double(g.x), CGAL::to_double(g.y));
+      }
+    }
+  };
+  std::string snap_problem;
+  long bad = -1;
+  for (bool uniform : {false, true}) {
+    if (!solve_patches(uniform)) continue;
+    assemble();
+    snap_problem.clear();
+    bad = internal::snap_integer_grid_map(m, corner, wall, cone, snap_problem);
+    if (!uniform) result.start_inverted = bad < 0 ? 0 : std::size_t(bad);
+    result.uniform_weights = uniform;
+    if (bad == 0) break;
+  }
+  result.seconds_start = seconds_since(clock);
+  if (bad != 0)
+    return finish(Integer_grid_map_result::Status::map_failed,
+                  bad < 0 ? "the start of the integer-grid map: " + snap_problem
+                          : "the start of the integer-grid map has " + std::to_string(bad) + " triangles not positive");
+
+  // the output mesh and its properties
+  igm = m;
+  auto uv = halfedge_uv_map(igm);
+  for (H h : igm.halfedges())
+    if (!igm.is_border(h)) put(uv, h, corner[std::size_t(h)]);
+  {
+    Mesh& source = const_cast<Mesh&>(refined); // the property maps are only read
+    bool found = false;
+    const auto refined_face = internal::find_refined_mesh_property<F, std::size_t>(source, Refined_mesh_property_names::input_face, found);
+    const bool has_face = found;
+    const auto refined_vertex = internal::find_refined_mesh_property<V, std::size_t>(source, Refined_mesh_property_names::input_vertex, found);
+    const bool has_vertex = found;
+    const auto refined_edge = internal::find_refined_mesh_property<E, std::size_t>(source, Refined_mesh_property_names::input_edge, found);
+    const bool has_edge = found;
+    const auto is_feature = feature_edge_predicate(refined);
+    bool found_hard = false;
+    const auto hard = internal::find_feature_property<E, bool>(refined, Feature_property_names::hard, found_hard);
+    auto face_map = face_input_face_map(igm);
+    auto vertex_map = vertex_input_vertex_map(igm);
+    auto edge_map = edge_input_edge_map(igm);
+    auto feature = get(CGAL::edge_is_feature, igm);
+    auto igm_hard = edge_is_hard_map(igm);
+    for (F f : igm.faces()) {
+      const F o(static_cast<typename Mesh::size_type>(r.face_origin[std::size_t(f)]));
+      put(face_map, f, has_face ? get(refined_face, o) : std::size_t(o));
+    }
+    for (V v : igm.vertices()) {
+      const std::size_t o = r.vertex_origin[std::size_t(v)];
+      put(vertex_map, v, o == none ? Refined_mesh_property_names::no_index
+                                   : has_vertex ? get(refined_vertex, V(static_cast<typename Mesh::size_type>(o))) : o);
+    }
+    for (E e : igm.edges()) {
+      const std::size_t o = r.edge_origin[std::size_t(e)];
+      const E oe(static_cast<typename Mesh::size_type>(o == none ? 0 : o));
+      put(edge_map, e, o == none ? Refined_mesh_property_names::no_index : has_edge ? get(refined_edge, oe) : o);
+      put(feature, e, o != none && is_feature && is_feature(oe) && wall[std::size_t(e)]);
+      put(igm_hard, e, o != none && found_hard && get(hard, oe) && wall[std::size_t(e)]);
+    }
+  }
+  auto is_wall = [&](E e) { return bool(wall[std::size_t(e)]); };
+
+  // 5. the optimization, with the integer structure kept
+  if (options.optimize) {
+    clock = Clock::now();
+    std::vector<Point_2> before(corner);
+    Uv_optimization_options<P> o = options.optimization;
+    o.keep_translations = true;
+    o.pin_aligned_lines = true;
+    o.alignment_tolerance = 0.; // the walls are exact: nothing else is aligned by accident
+    o.is_feature_edge = is_wall;
+    o.is_pinned_vertex = [&](V v) { return bool(cone[std::size_t(v)]); };
+    o.face_directions.clear();
+    o.reference_uv.assign(igm.num_halfedges(), Point_2(0., 0.));
+    for (H h : igm.halfedges())
+      if (!igm.is_border(h)) {
+        const Exact_point p = r.uv[std::size_t(h)];
+        o.reference_uv[std::size_t(h)] = Point_2(CGAL::to_double(p.x), CGAL::to_double(p.y));
+      }
+    try {
+      result.optimization = optimize_parameterization(igm, uv, o);
+    } catch (const std::exception& e) {
+      result.optimization_rejected = std::string("the optimization threw: ") + e.what();
+    }
+    if (result.optimization.changed) {
+      for (H h : igm.halfedges())
+        if (!igm.is_border(h)) corner[std::size_t(h)] = get(uv, h);
+      std::string problem;
+      const long after = internal::snap_integer_grid_map(igm, corner, wall, cone, problem);
+      if (after == 0) {
+        result.optimized = true;
+      } else {
+        result.optimization_rejected = after < 0 ? "the snap after the optimization: " + problem
+                                                 : std::to_string(after) + " triangles not positive after the snap";
+        corner = before;
+      }
+      for (H h : igm.halfedges())
+        if (!igm.is_border(h)) put(uv, h, corner[std::size_t(h)]);
+    }
+    result.seconds_optimization = seconds_since(clock);
+  }
+
+  // 6. validation
+  result.validation = validate_integer_grid_map(igm, uv, std::function<bool(E)>(is_wall));
+  result.quality = measure_distortion(igm, uv);
+  if (!result.validation.is_valid())
+    return finish(Integer_grid_map_result::Status::map_failed,
+                  "the integer-grid map fails its checks: " + std::to_string(result.validation.inverted) + " inverted, " +
+                    std::to_string(result.validation.degenerate) + " degenerate, " + std::to_string(result.validation.inexact_transitions) +
+                    " inexact and " + std::to_string(result.validation.non_integer_translations) + " non-integer transitions, " +
+                    std::to_string(result.validation.cones_off_grid) + " cone corners and " +
+                    std::to_string(result.validation.wall_sides_off_grid) + " wall sides off the grid");
+  return finish(Integer_grid_map_result::Status::success, "");
+}
+
+} // namespace Penner_parameterization
+} // namespace CGAL
+
+#endif // CGAL_PENNER_PARAMETERIZATION_QUADS_COMPUTE_INTEGER_GRID_MAP_H

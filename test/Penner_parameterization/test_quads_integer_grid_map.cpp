@@ -1,0 +1,333 @@
+// Copyright (c) 2026 The CGAL Penner_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+// compute_integer_grid_map(): from the pipeline's seamless map to an integer-grid map (manual:
+// section PennerIntegerGridMap). Every property is checked here again, independently of
+// validate_integer_grid_map(), in exact rational arithmetic on the output's double coordinates.
+
+#include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
+#include <CGAL/Penner_parameterization/quads/compute_integer_grid_map.h>
+#include <CGAL/Penner_parameterization/quads/compute_tmesh.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <utility>
+
+namespace {
+
+namespace PP = CGAL::Penner_parameterization;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+using Q = CGAL::Exact_rational;
+
+struct Igm_check
+{
+  std::size_t not_positive = 0, inexact_seams = 0, non_integer_translations = 0, cones_off_grid = 0, hard_off_grid = 0,
+              hard_sides = 0, feature_off_grid = 0, feature_sides = 0, cone_corners = 0, cones = 0;
+  Q area = 0; ///< the uv area, which is the number of quads of an integer-grid map without boundary
+};
+
+bool is_integer(double x) { return std::floor(x) == x; }
+
+// the map of `igm` as a user who knows only its property maps sees it
+Igm_check check_integer_grid_map(Mesh& igm)
+{
+  using H = Mesh::Halfedge_index;
+  Igm_check c;
+  auto uv = PP::halfedge_uv_map(igm);
+  auto hard = PP::edge_is_hard_map(igm);
+  auto feature = get(CGAL::edge_is_feature, igm);
+  for (auto f : igm.faces()) {
+    const H h0 = igm.halfedge(f), h1 = igm.next(h0), h2 = igm.next(h1);
+    const K::Point_2 a = get(uv, h0), b = get(uv, h1), d = get(uv, h2);
+    if (CGAL::orientation(a, b, d) != CGAL::POSITIVE) ++c.not_positive;
+    c.area += ((Q(b.x()) - Q(a.x())) * (Q(d.y()) - Q(a.y())) - (Q(b.y()) - Q(a.y())) * (Q(d.x()) - Q(a.x()))) / 2;
+  }
+  for (auto e : igm.edges()) {
+    if (igm.is_border(e)) continue;
+    const H h = igm.halfedge(e, 0), o = igm.opposite(h);
+    // h runs from a0 to b0 in its face, o from b1' to a1' in the other: the ends of the same vertices
+    const K::Point_2 a0 = get(uv, igm.prev(h)), b0 = get(uv, h), a1 = get(uv, o), b1 = get(uv, igm.prev(o));
+    bool found = false;
+    for (int k = 0; k < 4 && !found; ++k) {
+      auto rotate = [k](const K::Point_2& p) -> std::pair<Q, Q> {
+        const Q x(p.x()), y(p.y());
+        if (k == 0) return {x, y};
+        if (k == 1) return {-y, x};
+        if (k == 2) return {-x, -y};
+        return {y, -x};
+      };
+      const auto ra = rotate(a0), rb = rotate(b0);
+      const Q tu = Q(a1.x()) - ra.first, tv = Q(a1.y()) - ra.second;
+      if (Q(b1.x()) - rb.first != tu || Q(b1.y()) - rb.second != tv) continue;
+      found = true;
+      if (!is_integer(CGAL::to_double(tu)) || !is_integer(CGAL::to_double(tv)) || Q(CGAL::to_double(tu)) != tu ||
+          Q(CGAL::to_double(tv)) != tv)
+        ++c.non_integer_translations;
+    }
+    if (!found) ++c.inexact_seams;
+    for (H s : {h, o}) {
+      const K::Point_2 p = get(uv, igm.prev(s)), q = get(uv, s);
+      const bool on_grid = (p.x() == q.x() && is_integer(p.x())) || (p.y() == q.y() && is_integer(p.y()));
+      if (get(hard, e)) {
+        ++c.hard_sides;
+        c.hard_off_grid += !on_grid;
+      }
+      if (get(feature, e)) {
+        ++c.feature_sides;
+        c.feature_off_grid += !on_grid;
+      }
+    }
+  }
+  // the cones: interior vertices whose uv angle sum is not 2 pi
+  for (auto v : igm.vertices()) {
+    if (igm.is_border(v)) continue;
+    double angle = 0.;
+    for (H h : CGAL::halfedges_around_target(igm.halfedge(v), igm)) {
+      if (igm.is_border(h)) continue;
+      const K::Point_2 p = get(uv, h), n = get(uv, igm.next(h)), m = get(uv, igm.prev(h));
+      angle += std::abs(std::atan2((n.x() - p.x()) * (m.y() - p.y()) - (n.y() - p.y()) * (m.x() - p.x()),
+                                   (n.x() - p.x()) * (m.x() - p.x()) + (n.y() - p.y()) * (m.y() - p.y())));
+    }
+    if (std::abs(angle - 2 * CGAL_PI) < 1e-6) continue;
+    ++c.cones;
+    for (H h : CGAL::halfedges_around_target(igm.halfedge(v), igm)) {
+      if (igm.is_border(h)) continue;
+      ++c.cone_corners;
+      if (!is_integer(get(uv, h).x()) || !is_integer(get(uv, h).y())) ++c.cones_off_grid;
+    }
+  }
+  return c;
+}
+
+Mesh read_data_mesh(const std::string& name)
+{
+  Mesh mesh;
+  EXPECT_TRUE(CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/" + name), mesh)) << name;
+  return mesh;
+}
+
+// the cube (side 2): six patches, its twelve edges hard; a quad size of 2/n gives n x n quads per face
+TEST(IntegerGridMap, CubeHasNByNQuadsPerFace)
+{
+  const Mesh mesh = read_data_mesh("cube.off");
+  Mesh refined;
+  const auto seamless = PP::compute_feature_aligned_parameterization(mesh, refined);
+  ASSERT_TRUE(seamless.has_map()) << seamless.message;
+  for (int n : {1, 2, 3}) {
+    PP::Integer_grid_map_options<K::Point_3> options;
+    options.quad_size = 2. / n;
+    Mesh igm;
+    const PP::Integer_grid_map_result r = PP::compute_integer_grid_map(refined, igm, options);
+    std::cout << "cube n=" << n << ": " << PP::to_string(r.status) << " " << r.message << ", patches " << r.tmesh.patches
+              << ", arcs " << r.tmesh.arcs << ", quads " << r.quads << ", total deviation " << r.total_deviation
+              << ", optimized " << r.optimized << "\n";
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.tmesh.patches, 6u);
+    EXPECT_EQ(r.tmesh.arcs, 12u);
+    EXPECT_EQ(r.quads, std::size_t(6 * n * n));
+    EXPECT_LT(r.total_deviation, 1e-6 * 12);
+    const Igm_check c = check_integer_grid_map(igm);
+    EXPECT_EQ(c.not_positive, 0u);
+    EXPECT_EQ(c.inexact_seams, 0u);
+    EXPECT_EQ(c.non_integer_translations, 0u);
+    EXPECT_EQ(c.hard_off_grid, 0u);
+    EXPECT_EQ(c.cones_off_grid, 0u);
+    EXPECT_EQ(c.cones, 8u);
+    // the hard edges are a spanning tree of the cube's 8 corners (manual: section PennerPipeline), all 12
+    // edges aligned
+    EXPECT_GE(c.hard_sides, 2u * 7u);
+    EXPECT_GE(c.feature_sides, 2u * 12u);
+    EXPECT_EQ(c.feature_off_grid, 0u);
+    EXPECT_EQ(c.area, Q(6 * n * n));
+  }
+}
+
+// a CAD part with cones inside its feature regions and soft features: the map is an integer-grid map
+// by the independent checks, its area the quantization's quad count
+TEST(IntegerGridMap, JointIsAnIntegerGridMap)
+{
+  const Mesh mesh = read_data_mesh("joint.off");
+  Mesh refined;
+  const auto seamless = PP::compute_feature_aligned_parameterization(mesh, refined);
+  ASSERT_TRUE(seamless.has_map()) << seamless.message;
+  Mesh igm;
+  const PP::Integer_grid_map_result r = PP::compute_integer_grid_map(refined, igm);
+  std::cout << "joint: " << PP::to_string(r.status) << " " << r.message << ", patches " << r.tmesh.patches << ", arcs "
+            << r.tmesh.arcs << ", quads " << r.quads << ", zero arcs " << r.zero_arcs << ", start inverted "
+            << r.start_inverted << ", optimized " << r.optimized << " " << r.optimization_rejected << ", p99 "
+            << r.quality.symmetric_dirichlet_p99 << "\n";
+  ASSERT_TRUE(r.ok()) << r.message;
+  const Igm_check c = check_integer_grid_map(igm);
+  EXPECT_EQ(c.not_positive, 0u);
+  EXPECT_EQ(c.inexact_seams, 0u);
+  EXPECT_EQ(c.non_integer_translations, 0u);
+  EXPECT_EQ(c.hard_off_grid, 0u);
+  EXPECT_EQ(c.cones_off_grid, 0u);
+  EXPECT_GT(c.hard_sides, 0u);
+  EXPECT_EQ(c.feature_off_grid, 0u);
+  EXPECT_EQ(c.area, Q(double(r.quads)));
+}
+
+// a band of one triangle row around a cylinder, both boundary circles walls, no cone: every vertex is
+// on a wall, so no trace starts and no vertex off the walls can seed one (CGAL's rotor has such bands
+// between feature circles); a trace from a wall vertex across the band makes it one rectangle
+TEST(IntegerGridMap, BandWithEveryVertexOnAWallBecomesARectangle)
+{
+  const int n = 12;
+  Mesh band;
+  std::vector<Mesh::Vertex_index> bottom, top;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * CGAL_PI * i / n;
+    bottom.push_back(band.add_vertex(K::Point_3(std::cos(a), std::sin(a), 0.)));
+    top.push_back(band.add_vertex(K::Point_3(std::cos(a), std::sin(a), 0.5)));
+  }
+  auto uv = PP::halfedge_uv_map(band);
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    // u = i along the circle (the last column ends at u = n: a seam translated by n), v = 0 or 1
+    const std::array<std::array<Mesh::Vertex_index, 3>, 2> faces{{{bottom[i], bottom[j], top[j]}, {bottom[i], top[j], top[i]}}};
+    for (const auto& t : faces) {
+      const Mesh::Face_index f = band.add_face(t[0], t[1], t[2]);
+      ASSERT_NE(f, Mesh::null_face());
+      for (auto h : CGAL::halfedges_around_face(band.halfedge(f), band)) {
+        const auto v = band.target(h);
+        const bool is_top = std::find(top.begin(), top.end(), v) == top.end() ? false : true;
+        const int k = int(std::find(is_top ? top.begin() : bottom.begin(), is_top ? top.end() : bottom.end(), v) -
+                          (is_top ? top.begin() : bottom.begin()));
+        put(uv, h, K::Point_2(k == i ? i : i + 1, is_top ? 1. : 0.));
+      }
+    }
+  }
+  PP::Tmesh<K::Point_3> tmesh;
+  const PP::Tmesh_report r = PP::compute_tmesh(band, uv, tmesh);
+  std::cout << "band: " << (r.ok ? "ok" : r.message) << ", patches " << r.patches << ", arcs " << r.arcs << ", seeds " << r.seeds
+            << ", retraces " << r.retraces << "\n";
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(tmesh.patches.size(), 1u);
+  const PP::Tmesh_patch& patch = tmesh.patches.front();
+  EXPECT_EQ(patch.width * patch.height, CGAL::Exact_rational(n));
+  EXPECT_EQ(patch.faces.size(), tmesh.refined.mesh.number_of_faces());
+}
+
+// a torus of nu x nv grid cells with the flat seamless map [0, 3] x [0, 2] (seams translated by 3 and
+// 2), embedded in 3D as a ring torus; `shift` moves every other uv value on the seam u = 3 by that
+// much, so the translation read at the two ends of a seam edge differs
+Mesh make_flat_torus(int nu, int nv, double shift = 0.)
+{
+  Mesh torus;
+  std::vector<Mesh::Vertex_index> vertex(std::size_t(nu * nv));
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const double a = 2 * CGAL_PI * i / nu, b = 2 * CGAL_PI * j / nv;
+      vertex[std::size_t(j * nu + i)] =
+        torus.add_vertex(K::Point_3((2 + std::cos(b)) * std::cos(a), (2 + std::cos(b)) * std::sin(a), std::sin(b)));
+    }
+  auto uv = PP::halfedge_uv_map(torus);
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      // the cell's corners, unwrapped: (i + di, j + dj)
+      const std::array<std::array<int, 2>, 6> corners{{{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}}};
+      for (int t = 0; t < 2; ++t) {
+        std::array<Mesh::Vertex_index, 3> v;
+        std::array<K::Point_2, 3> q;
+        for (int c = 0; c < 3; ++c) {
+          const auto& d = corners[std::size_t(3 * t + c)];
+          const int ci = i + d[0], cj = j + d[1];
+          v[std::size_t(c)] = vertex[std::size_t((cj % nv) * nu + ci % nu)];
+          const double u = 3. * ci / nu;
+          q[std::size_t(c)] = K::Point_2(u + (ci == nu ? shift * (cj % 2) : 0.), 2. * cj / nv);
+        }
+        const Mesh::Face_index f = torus.add_face(v[0], v[1], v[2]);
+        for (auto h : CGAL::halfedges_around_face(torus.halfedge(f), torus))
+          for (int c = 0; c < 3; ++c)
+            if (torus.target(h) == v[std::size_t(c)]) put(uv, h, q[std::size_t(c)]);
+      }
+    }
+  return torus;
+}
+
+// a flat torus has no cone: one seed, one patch, and the integer-grid map is the seamless map scaled
+// to the quantized lengths and translated by an integer vector
+TEST(IntegerGridMap, FlatTorusIsOneScaledGrid)
+{
+  Mesh torus = make_flat_torus(6, 4);
+  for (bool optimize : {false, true}) {
+    PP::Integer_grid_map_options<K::Point_3> options;
+    options.target_quads = 24.; // uv area 6: scale 2, sides 6 and 4
+    options.optimize = optimize;
+    Mesh igm;
+    const PP::Integer_grid_map_result r = PP::compute_integer_grid_map(torus, igm, options);
+    std::cout << "flat torus, optimize " << optimize << ": " << PP::to_string(r.status) << " " << r.message << ", patches "
+              << r.tmesh.patches << ", arcs " << r.tmesh.arcs << ", quads " << r.quads << "\n";
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.tmesh.patches, 1u);
+    EXPECT_EQ(r.quads, 24u);
+    EXPECT_EQ(r.zero_arcs, 0u);
+    const Igm_check c = check_integer_grid_map(igm);
+    EXPECT_EQ(c.not_positive, 0u);
+    EXPECT_EQ(c.inexact_seams, 0u);
+    EXPECT_EQ(c.non_integer_translations, 0u);
+    EXPECT_EQ(c.cones, 0u);
+    EXPECT_EQ(c.area, Q(24));
+    // the torus's own vertices are at u = 3i/6 and v = 2j/4 (multiples of 1/2) in the seamless map:
+    // at integer points once scaled by 2 and translated by the seed's integer point
+    auto out = PP::halfedge_uv_map(igm);
+    auto input_vertex = PP::vertex_input_vertex_map(igm);
+    double worst = 0.;
+    std::size_t non_integer = 0;
+    for (auto h : igm.halfedges()) {
+      if (igm.is_border(h) || get(input_vertex, igm.target(h)) == PP::Refined_mesh_property_names::no_index) continue;
+      const K::Point_2 p = get(out, h);
+      worst = (std::max)(worst, (std::max)(std::abs(p.x() - std::round(p.x())), std::abs(p.y() - std::round(p.y()))));
+      non_integer += std::floor(p.x()) != p.x() || std::floor(p.y()) != p.y();
+    }
+    // (the inside of the patch comes from a linear solve in double precision: to its rounding)
+    EXPECT_LT(worst, 1e-9) << non_integer << " not exactly at integers";
+  }
+}
+
+// sanitization: the seam translation perturbed by 1e-12 on one side; afterwards every transition is
+// exact (checked here in rationals on the doubles) and every triangle positive
+TEST(IntegerGridMap, SanitizationMakesPerturbedSeamsExact)
+{
+  Mesh torus = make_flat_torus(6, 4, 1e-12);
+  auto uv = PP::halfedge_uv_map(torus);
+  auto seam_errors = [&]() {
+    std::size_t inexact = 0;
+    for (auto e : torus.edges()) {
+      const auto h = torus.halfedge(e, 0), o = torus.opposite(h);
+      const K::Point_2 a0 = get(uv, torus.prev(h)), b0 = get(uv, h), a1 = get(uv, o), b1 = get(uv, torus.prev(o));
+      // no rotation on this torus: the translation read at both ends
+      if (Q(a1.x()) - Q(a0.x()) != Q(b1.x()) - Q(b0.x()) || Q(a1.y()) - Q(a0.y()) != Q(b1.y()) - Q(b0.y())) ++inexact;
+    }
+    return inexact;
+  };
+  const std::size_t before = seam_errors();
+  EXPECT_GT(before, 0u); // the perturbation broke some transitions
+  const PP::Seam_sanitization_report r = PP::make_seams_exact(torus, uv);
+  std::cout << "sanitization: " << (r.ok ? "ok" : r.message) << ", inexact before " << before << ", r_l " << r.r_length
+            << ", r_alpha " << r.r_angle << ", moved " << r.moved_values << " by at most " << r.max_displacement << "\n";
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(seam_errors(), 0u);
+  EXPECT_LE(r.max_displacement, 1e-11);
+  std::size_t not_positive = 0;
+  for (auto f : torus.faces()) {
+    const auto h0 = torus.halfedge(f), h1 = torus.next(h0), h2 = torus.next(h1);
+    not_positive += CGAL::orientation(get(uv, h0), get(uv, h1), get(uv, h2)) != CGAL::POSITIVE;
+  }
+  EXPECT_EQ(not_positive, 0u);
+  EXPECT_GT(r.r_length, 10.);
+}
+
+} // namespace
