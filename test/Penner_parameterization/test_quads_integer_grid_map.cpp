@@ -10,6 +10,7 @@
 #include <CGAL/Penner_parameterization/quads/compute_tmesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -20,6 +21,8 @@
 #include <array>
 #include <cmath>
 #include <iostream>
+#include <map>
+#include <set>
 #include <string>
 #include <utility>
 
@@ -328,6 +331,125 @@ TEST(IntegerGridMap, SanitizationMakesPerturbedSeamsExact)
   }
   EXPECT_EQ(not_positive, 0u);
   EXPECT_GT(r.r_length, 10.);
+}
+
+// an L-shaped flat disk, [0,2]x[0,1] and [0,1]x[1,2] with uv = (x, y): its reflex boundary corner
+// (1,1) sends one trace along y = 1 to the left, over mesh edges and through the mesh vertex (0.5,1),
+// and one down x = 1 across triangles, through the mesh vertex (1,0.5), ending inside the boundary
+// edge from (0.7,0) to (1.4,0). The T-mesh is then three unit squares, and its nodes, arcs and
+// patches satisfy Euler's formula of the disk
+TEST(IntegerGridMap, TracesThroughAVertexAndAlongAnEdgePartitionTheLShape)
+{
+  using CDT = CGAL::Constrained_Delaunay_triangulation_2<K>;
+  using P2 = K::Point_2;
+  const std::vector<P2> boundary{{0, 0},   {0.7, 0}, {1.4, 0}, {2, 0},   {2, 0.5}, {2, 1},   {1.5, 1}, {1, 1},
+                                 {1, 1.5}, {1, 2},   {0.5, 2}, {0, 2},   {0, 1.5}, {0, 1},   {0, 0.5}};
+  const std::vector<P2> inside{{0.5, 1}, {1, 0.5}, {0.35, 0.45}, {1.6, 0.4}, {0.55, 1.45}, {0.3, 0.2}, {1.7, 0.75}};
+  CDT cdt;
+  for (std::size_t i = 0; i < boundary.size(); ++i) cdt.insert_constraint(boundary[i], boundary[(i + 1) % boundary.size()]);
+  cdt.insert_constraint(P2(0, 1), P2(0.5, 1)); // the trace along y = 1 then runs over edges
+  cdt.insert_constraint(P2(0.5, 1), P2(1, 1));
+  for (const P2& p : inside) cdt.insert(p);
+  Mesh disk;
+  std::map<CDT::Vertex_handle, Mesh::Vertex_index> vertex;
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+    vertex[v] = disk.add_vertex(K::Point_3(v->point().x(), v->point().y(), 0.));
+  auto uv = PP::halfedge_uv_map(disk);
+  bool through_vertex_on_line = false;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    const P2 c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+    if (!((c.x() < 2 && c.y() < 1) || (c.x() < 1 && c.y() < 2))) continue;
+    const Mesh::Face_index g = disk.add_face(vertex[f->vertex(0)], vertex[f->vertex(1)], vertex[f->vertex(2)]);
+    ASSERT_NE(g, Mesh::null_face());
+    for (auto h : CGAL::halfedges_around_face(disk.halfedge(g), disk)) {
+      const K::Point_3& p = disk.point(disk.target(h));
+      put(uv, h, P2(p.x(), p.y()));
+    }
+    // the line x = 1 crosses a triangle with (1,0.5) as a corner strictly between its other two
+    for (int i = 0; i < 3; ++i)
+      if (f->vertex(i)->point() == P2(1, 0.5)) {
+        const P2 a = f->vertex((i + 1) % 3)->point(), b = f->vertex((i + 2) % 3)->point();
+        through_vertex_on_line = through_vertex_on_line || (a.x() - 1) * (b.x() - 1) < 0;
+      }
+  }
+  ASSERT_TRUE(CGAL::is_valid_polygon_mesh(disk));
+  ASSERT_TRUE(through_vertex_on_line); // the mesh is the one the comment describes
+  PP::Tmesh<K::Point_3> tmesh;
+  const PP::Tmesh_report r = PP::compute_tmesh(disk, uv, tmesh);
+  std::cout << "L shape: " << (r.ok ? "ok" : r.message) << ", traces " << r.traces << ", nodes " << r.nodes << ", arcs " << r.arcs
+            << ", patches " << r.patches << ", seeds " << r.seeds << "\n";
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.seeds, 0u);
+  EXPECT_EQ(tmesh.patches.size(), 3u);
+  // nodes: the six corners of the L and the two ends of the traces on the boundary; arcs: eight on
+  // the boundary and the two traces
+  EXPECT_EQ(r.nodes, 8u);
+  EXPECT_EQ(tmesh.arcs.size(), 10u);
+  EXPECT_EQ(long(r.nodes) - long(tmesh.arcs.size()) + long(tmesh.patches.size()), 1L);
+  std::size_t faces = 0;
+  for (const PP::Tmesh_patch& patch : tmesh.patches) {
+    EXPECT_EQ(patch.width, Q(1));
+    EXPECT_EQ(patch.height, Q(1));
+    faces += patch.faces.size();
+  }
+  EXPECT_EQ(faces, tmesh.refined.mesh.number_of_faces());
+  // the trace down x = 1 is an arc of exact length 1 from the reflex corner (1,1) to (1,0)
+  const auto& m = tmesh.refined.mesh;
+  std::size_t unit_traces = 0;
+  for (const PP::Tmesh_arc& arc : tmesh.arcs)
+    if (!arc.wall) {
+      ++unit_traces;
+      EXPECT_EQ(arc.length, Q(1));
+      EXPECT_EQ(arc.patch[1] == PP::Tmesh_arc::none, false);
+    }
+  EXPECT_EQ(unit_traces, 2u);
+  std::set<std::pair<Q, Q>> node_points; // in the exact uv of the refined mesh (one chart: no seam)
+  for (auto h : m.halfedges())
+    if (!m.is_border(h) && tmesh.is_node[std::size_t(m.target(h))])
+      node_points.insert({tmesh.refined.uv[std::size_t(h)].x, tmesh.refined.uv[std::size_t(h)].y});
+  EXPECT_EQ(node_points.size(), 8u);
+  EXPECT_EQ(node_points.count({Q(1), Q(0)}), 1u);
+  EXPECT_EQ(node_points.count({Q(0), Q(1)}), 1u);
+}
+
+// the named-parameter form reads the map from the property map given and the quad size from
+// parameters::quad_size(): the same result as the options
+TEST(IntegerGridMap, NamedParametersGiveTheOptionsResult)
+{
+  Mesh torus = make_flat_torus(6, 4);
+  // the map in a property map of its own, not the pipeline's halfedge_uv_map
+  auto own = torus.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:my_uv").first;
+  auto uv = PP::halfedge_uv_map(torus);
+  for (auto h : torus.halfedges()) put(own, h, get(uv, h));
+  Mesh plain;
+  {
+    Mesh copy = torus;
+    auto copy_uv = PP::halfedge_uv_map(copy);
+    copy.remove_property_map(copy_uv);
+    Mesh igm;
+    const PP::Integer_grid_map_result missing = PP::compute_integer_grid_map(copy, igm);
+    EXPECT_FALSE(missing.ok()); // without a map, a message, not a map of zeros
+    EXPECT_NE(missing.message.find("no seamless map"), std::string::npos) << missing.message;
+  }
+  PP::Integer_grid_map_options<K::Point_3> options;
+  options.quad_size = 0.5 * 2 * CGAL_PI * 2 / 3; // about 2 quads per unit of u
+  options.optimize = false;
+  Mesh by_options, by_np;
+  const auto a = PP::compute_integer_grid_map(torus, by_options, options);
+  const auto b = PP::compute_integer_grid_map(torus, own, by_np, PP::parameters::quad_size(options.quad_size, PP::parameters::optimize(false)));
+  ASSERT_TRUE(a.ok()) << a.message;
+  ASSERT_TRUE(b.ok()) << b.message;
+  EXPECT_EQ(a.quads, b.quads);
+  EXPECT_EQ(a.scale, b.scale);
+  EXPECT_FALSE(b.optimized);
+  const Igm_check c = check_integer_grid_map(by_np);
+  EXPECT_EQ(c.not_positive, 0u);
+  EXPECT_EQ(c.area, Q(double(b.quads)));
+  // target_quads instead of a size
+  Mesh by_count;
+  const auto d = PP::compute_integer_grid_map(torus, own, by_count, PP::parameters::target_quads(96.));
+  ASSERT_TRUE(d.ok()) << d.message;
+  EXPECT_EQ(d.quads, 96u); // uv area 6, scale 4: sides 12 and 8
 }
 
 } // namespace

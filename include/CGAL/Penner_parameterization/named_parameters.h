@@ -33,6 +33,8 @@ enum soft_directions_t { soft_directions };
 enum lambda_correction_t { lambda_correction };
 enum optimize_t { optimize };
 enum face_directions_t { face_directions };
+enum quad_size_t { quad_size };
+enum target_quads_t { target_quads };
 } // namespace internal_np
 
 #define CGAL_PENNER_NAMED_PARAMETER(NAME)                                                                          \
@@ -74,6 +76,10 @@ CGAL_PENNER_NAMED_PARAMETER(optimize)
 /// `std::vector<Epick::Vector_3>`, one per face: cross-field directions for the orientation term of
 /// `optimize_parameterization()`
 CGAL_PENNER_NAMED_PARAMETER(face_directions)
+/// `double`: the length of a quad edge of `compute_integer_grid_map()`, in the units of the mesh
+CGAL_PENNER_NAMED_PARAMETER(quad_size)
+/// `double`: the number of quads `compute_integer_grid_map()` aims at when no quad size is given
+CGAL_PENNER_NAMED_PARAMETER(target_quads)
 #undef CGAL_PENNER_NAMED_PARAMETER
 } // namespace parameters
 

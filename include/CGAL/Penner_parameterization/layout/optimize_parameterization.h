@@ -262,7 +262,7 @@ Uv_constraint_rows uv_constraint_rows(const CGAL::Surface_mesh<P>& mesh, const C
       continue;
     const double x0 = uv(b0).x() - uv(a0).x(), y0 = uv(b0).y() - uv(a0).y();
     const double x1 = uv(b1).x() - uv(a1).x(), y1 = uv(b1).y() - uv(a1).y();
-    const int k = int(std::lround(std::atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1) / (CGAL_PI / 2))) & 3;
+    const int k = quarter_turns_between(x0, y0, x1, y1);
     const double c = k == 0 ? 1. : k == 2 ? -1. : 0., s = k == 1 ? 1. : k == 3 ? -1. : 0.;
     // (b1 - a1) - R_k (b0 - a0) = 0, R_k = [c -s; s c]
     Sparse_row u{{var(b1, 0), 1.}, {var(a1, 0), -1.}}, v{{var(b1, 1), 1.}, {var(a1, 1), -1.}};
@@ -276,21 +276,11 @@ Uv_constraint_rows uv_constraint_rows(const CGAL::Surface_mesh<P>& mesh, const C
     }
     if (kinds.keep_translations) {
       // b1 = R_k b0 + t and a1 = R_k a0 + t with t kept: the rows on both ends
-      for (const auto& ends : {std::make_pair(b1, b0), std::make_pair(a1, a0)}) {
-        Sparse_row pu{{var(ends.first, 0), 1.}}, pv{{var(ends.first, 1), 1.}};
-        if (c != 0.) {
-          pu.push_back({var(ends.second, 0), -c});
-          pv.push_back({var(ends.second, 1), -c});
+      for (const auto& ends : {std::make_pair(b1, b0), std::make_pair(a1, a0)})
+        for (Sparse_row& row : seam_end_rows(var(ends.first, 0), var(ends.second, 0), k)) {
+          normalize_row(row);
+          rows.kept.push_back(row);
         }
-        if (s != 0.) {
-          pu.push_back({var(ends.second, 1), s});
-          pv.push_back({var(ends.second, 0), -s});
-        }
-        normalize_row(pu);
-        normalize_row(pv);
-        rows.kept.push_back(pu);
-        rows.kept.push_back(pv);
-      }
     } else {
       normalize_row(u);
       normalize_row(v);

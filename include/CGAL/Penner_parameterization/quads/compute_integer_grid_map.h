@@ -8,6 +8,7 @@
 #include <CGAL/Penner_parameterization/features/feature_property_maps.h>
 #include <CGAL/Penner_parameterization/layout/optimize_parameterization.h>
 #include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
+#include <CGAL/Penner_parameterization/named_parameters.h>
 #include <CGAL/Penner_parameterization/quads/compute_tmesh.h>
 #include <CGAL/Penner_parameterization/quads/internal/exact_grid.h>
 #include <CGAL/Penner_parameterization/quads/internal/quantize_tmesh.h>
@@ -128,28 +129,19 @@ std::vector<Sparse_row> integer_grid_rows(const CGAL::Surface_mesh<P>& mesh, con
       continue;
     const double x0 = value(b0, 0) - value(a0, 0), y0 = value(b0, 1) - value(a0, 1);
     const double x1 = value(b1, 0) - value(a1, 0), y1 = value(b1, 1) - value(a1, 1);
-    const int k = int(std::lround(std::atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1) / (CGAL_PI / 2))) & 3;
-    const double c = k == 0 ? 1. : k == 2 ? -1. : 0., s = k == 1 ? 1. : k == 3 ? -1. : 0.;
+    const int k = quarter_turns_between(x0, y0, x1, y1);
     for (const auto& ends : {std::make_pair(b1, b0), std::make_pair(a1, a0)}) {
       // first = R_k second + t, t an integer vector
-      const double tu = value(ends.first, 0) - (c * value(ends.second, 0) - s * value(ends.second, 1));
-      const double tv = value(ends.first, 1) - (s * value(ends.second, 0) + c * value(ends.second, 1));
-      Sparse_row pu{{var(ends.first, 0), 1.}}, pv{{var(ends.first, 1), 1.}};
-      if (c != 0.) {
-        pu.push_back({var(ends.second, 0), -c});
-        pv.push_back({var(ends.second, 1), -c});
-      }
-      if (s != 0.) {
-        pu.push_back({var(ends.second, 1), s});
-        pv.push_back({var(ends.second, 0), -s});
-      }
-      for (auto& pair : {std::make_pair(&pu, tu), std::make_pair(&pv, tv)}) {
-        const double t = std::round(pair.second);
-        if (std::abs(t - pair.second) > 1e-6 && problem.empty())
-          problem = "a seam translation is not an integer (" + std::to_string(pair.second) + ")";
-        if (t != 0.) pair.first->push_back({one, -t});
-        normalize_row(*pair.first);
-        rows.push_back(*pair.first);
+      const auto [ru, rv] = rotate_quarter_turns(k, value(ends.second, 0), value(ends.second, 1));
+      const double t[2] = {value(ends.first, 0) - ru, value(ends.first, 1) - rv};
+      std::array<Sparse_row, 2> end_rows = seam_end_rows(var(ends.first, 0), var(ends.second, 0), k);
+      for (int d = 0; d < 2; ++d) {
+        const double integer = std::round(t[d]);
+        if (std::abs(integer - t[d]) > 1e-6 && problem.empty())
+          problem = "a seam translation is not an integer (" + std::to_string(t[d]) + ")";
+        if (integer != 0.) end_rows[std::size_t(d)].push_back({one, -integer});
+        normalize_row(end_rows[std::size_t(d)]);
+        rows.push_back(end_rows[std::size_t(d)]);
       }
     }
   }
@@ -219,14 +211,16 @@ long snap_integer_grid_map(const CGAL::Surface_mesh<P>& mesh, std::vector<CGAL::
 ///    triangles, and snapped again; it is kept when it stays valid;
 /// 6. `validate_integer_grid_map()` checks the result exactly.
 ///
-/// \param refined a triangle mesh with a seamless map in `halfedge_uv_map(refined)` (the pipeline's
-///        output), its feature flags in CGAL's `e:is_feature` property
+/// \param refined a triangle mesh with a seamless map (the pipeline's output), its feature flags in
+///        CGAL's `e:is_feature` property
+/// \param uv the seamless map: halfedge -> 2D point of `refined`, the uv of `target(h)` in `face(h)`
+///        (the pipeline's `halfedge_uv_map(refined)`)
 /// \param igm gets the mesh refined along the traces with the integer-grid map in
 ///        `halfedge_uv_map(igm)`, its feature and hard flags, and `face_input_face_map(igm)`,
 ///        `vertex_input_vertex_map(igm)` and `edge_input_edge_map(igm)` chained through those of `refined`
-template <typename P>
-Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& refined, CGAL::Surface_mesh<P>& igm,
-                                                 const Integer_grid_map_options<P>& options = Integer_grid_map_options<P>())
+template <typename P, typename UvMap>
+Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& refined, UvMap uv_of_refined, CGAL::Surface_mesh<P>& igm,
+                                                 const Integer_grid_map_options<P>& options)
 {
   using Mesh = CGAL::Surface_mesh<P>;
   using H = typename Mesh::Halfedge_index;
@@ -253,6 +247,11 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
   auto clock = Clock::now();
   Mesh seamless = refined;
   auto seamless_uv = halfedge_uv_map(seamless);
+  for (H h : refined.halfedges()) {
+    if (refined.is_border(h)) continue;
+    const auto& p = get(uv_of_refined, h);
+    put(seamless_uv, h, Point_2(CGAL::to_double(p.x()), CGAL::to_double(p.y())));
+  }
   result.sanitization = make_seams_exact(seamless, seamless_uv, options.sanitization);
   result.seconds_sanitization = seconds_since(clock);
   if (!result.sanitization.ok) return finish(Integer_grid_map_result::Status::sanitization_failed, result.sanitization.message);
@@ -493,7 +492,7 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
   for (H h : igm.halfedges())
     if (!igm.is_border(h)) put(uv, h, corner[std::size_t(h)]);
   {
-    Mesh& source = const_cast<Mesh&>(refined); // the property maps are only read
+    const Mesh& source = refined;
     bool found = false;
     const auto refined_face = internal::find_refined_mesh_property<F, std::size_t>(source, Refined_mesh_property_names::input_face, found);
     const bool has_face = found;
@@ -579,6 +578,49 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
                     std::to_string(result.validation.cones_off_grid) + " cone corners and " +
                     std::to_string(result.validation.wall_sides_off_grid) + " wall sides off the grid");
   return finish(Integer_grid_map_result::Status::success, "");
+}
+
+/// \ingroup PkgPennerParameterizationQuads
+/// `compute_integer_grid_map()` on the map in `halfedge_uv_map(refined)`, the pipeline's output.
+template <typename P>
+Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& refined, CGAL::Surface_mesh<P>& igm,
+                                                 const Integer_grid_map_options<P>& options = Integer_grid_map_options<P>())
+{
+  bool found = false;
+  const auto uv = internal::find_refined_mesh_property<typename CGAL::Surface_mesh<P>::Halfedge_index, CGAL::Epick::Point_2>(
+    refined, Refined_mesh_property_names::uv, found);
+  if (!found) {
+    Integer_grid_map_result result;
+    result.status = Integer_grid_map_result::Status::sanitization_failed;
+    result.message = "the mesh has no seamless map (no halfedge_uv_map)";
+    return result;
+  }
+  return compute_integer_grid_map(refined, uv, igm, options);
+}
+
+/// \ingroup PkgPennerParameterizationQuads
+/// `compute_integer_grid_map()` with CGAL named parameters, all optional:
+/// - `Penner_parameterization::parameters::quad_size(L)`: the length of a quad edge, in the units of
+///   the mesh (`Integer_grid_map_options::quad_size`; default 0: from `target_quads`);
+/// - `Penner_parameterization::parameters::target_quads(n)`: the number of quads aimed at when no
+///   quad size is given (default 0: half the faces of `refined`);
+/// - `Penner_parameterization::parameters::optimize(bool)`: the post-optimization of the integer-grid
+///   map (`true`);
+/// - `Penner_parameterization::parameters::options(o)`: every other option, an `Integer_grid_map_options`.
+/// Example: `compute_integer_grid_map(refined, halfedge_uv_map(refined), igm, parameters::quad_size(0.05))`.
+template <typename P, typename UvMap, typename NamedParameters = CGAL::parameters::Default_named_parameters,
+          internal::enable_if_named_parameters<NamedParameters> = 0>
+Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& refined, UvMap uv, CGAL::Surface_mesh<P>& igm,
+                                                 const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  namespace own = Penner_parameterization::parameters::internal_np;
+  Integer_grid_map_options<P> options = choose_parameter(get_parameter(np, own::options), Integer_grid_map_options<P>());
+  options.quad_size = choose_parameter(get_parameter(np, own::quad_size), options.quad_size);
+  options.target_quads = choose_parameter(get_parameter(np, own::target_quads), options.target_quads);
+  options.optimize = choose_parameter(get_parameter(np, own::optimize), options.optimize);
+  return compute_integer_grid_map(refined, uv, igm, options);
 }
 
 } // namespace Penner_parameterization

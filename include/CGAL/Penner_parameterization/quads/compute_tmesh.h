@@ -518,49 +518,36 @@ Tmesh_report compute_tmesh(const CGAL::Surface_mesh<P>& mesh, UVMap uv, Tmesh<P>
       for (H c : corners) tmesh.is_node[std::size_t(m.source(c))] = 1;
     }
     if (!bad_patches.empty()) {
-      // a seed inside each: an original vertex of the patch off every arc
+      // a seed inside each: an original vertex of the patch off every arc; where there is none, a
+      // band between walls (a cylinder of the rotor between two feature circles, one triangle
+      // across) that no trace crosses, a trace from a wall vertex of it across the band cuts it
+      // into a disk
       std::size_t added = 0;
-      for (std::size_t b : bad_patches) {
-        bool done = false;
-        for (std::size_t fi : tmesh.patches[b].faces) {
+      auto seed_patch = [&](std::size_t b, auto&& eligible, const std::vector<char>* walls) {
+        for (std::size_t fi : tmesh.patches[b].faces)
           for (H h : CGAL::halfedges_around_face(m.halfedge(F(static_cast<typename Mesh::size_type>(fi))), m)) {
             const V v = m.target(h);
             const std::size_t o = r.vertex_origin[std::size_t(v)];
-            if (o == none || sectors.stop[o] || m.is_border(v)) continue;
-            bool on_arc = false;
-            for (H k : CGAL::halfedges_around_target(m.halfedge(v), m)) on_arc = on_arc || r.arc[std::size_t(m.edge(k))];
-            if (on_arc) continue;
-            const auto seeds = internal::seed_starts(*charts, V(static_cast<typename Mesh::size_type>(o)));
-            starts.insert(starts.end(), seeds.begin(), seeds.end());
-            sectors.stop[o] = 2;
-            ++report.seeds;
-            ++added;
-            done = true;
-            break;
-          }
-          if (done) break;
-        }
-        if (done) continue;
-        // no vertex off the arcs: a band between walls (a cylinder of the rotor between two feature
-        // circles, one triangle across) that no trace crosses; a trace from a wall vertex of it
-        // across the band cuts it into a disk
-        for (std::size_t fi : tmesh.patches[b].faces) {
-          for (H h : CGAL::halfedges_around_face(m.halfedge(F(static_cast<typename Mesh::size_type>(fi))), m)) {
-            const V v = m.target(h);
-            const std::size_t o = r.vertex_origin[std::size_t(v)];
-            if (o == none || sectors.stop[o] != 1) continue;
-            const auto seeds = internal::seed_starts(*charts, V(static_cast<typename Mesh::size_type>(o)), &wall);
+            if (o == none || !eligible(v, o)) continue;
+            const auto seeds = internal::seed_starts(*charts, V(static_cast<typename Mesh::size_type>(o)), walls);
             if (seeds.empty()) continue;
             starts.insert(starts.end(), seeds.begin(), seeds.end());
             sectors.stop[o] = 2;
             ++report.seeds;
             ++added;
-            done = true;
-            break;
+            return true;
           }
-          if (done) break;
-        }
-      }
+        return false;
+      };
+      auto off_the_arcs = [&](V v, std::size_t o) {
+        if (sectors.stop[o] || m.is_border(v)) return false;
+        for (H k : CGAL::halfedges_around_target(m.halfedge(v), m))
+          if (r.arc[std::size_t(m.edge(k))]) return false;
+        return true;
+      };
+      auto on_a_wall = [&](V, std::size_t o) { return sectors.stop[o] == 1; };
+      for (std::size_t b : bad_patches)
+        if (!seed_patch(b, off_the_arcs, nullptr)) seed_patch(b, on_a_wall, &wall);
       if (added == 0 || round >= options.max_retraces)
         return fail("patch " + std::to_string(bad_patches.front()) + " of the T-mesh is not a rectangle: " + bad_reason.front() +
                     (added == 0 ? " and has no vertex for a seed" : " after " + std::to_string(round) + " rounds of seeds"));

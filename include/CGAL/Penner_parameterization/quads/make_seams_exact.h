@@ -81,28 +81,6 @@ struct Exact_seam_check
   std::size_t not_positive = 0;        ///< triangles not positive by the exact predicate
 };
 
-namespace internal {
-
-/// the rotation k (of k pi/2) that takes the edge vector (x0, y0) to (x1, y1), as in `uv_constraint_rows()`
-inline int quarter_turns_between(double x0, double y0, double x1, double y1)
-{
-  return int(std::lround(std::atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1) / (CGAL_PI / 2))) & 3;
-}
-
-/// R^k (x, y), k quarter turns counter-clockwise
-template <typename FT>
-std::pair<FT, FT> rotate_quarter_turns(int k, const FT& x, const FT& y)
-{
-  switch (k & 3) {
-  case 1: return {-y, x};
-  case 2: return {-x, -y};
-  case 3: return {y, -x};
-  default: return {x, y};
-  }
-}
-
-} // namespace internal
-
 /// \ingroup PkgPennerParameterizationQuads
 /// checks, in exact rational arithmetic on the double values of `uv`, that every seam transition of
 /// the map is exact (the translation read at the two ends of each seam edge is the same), that every

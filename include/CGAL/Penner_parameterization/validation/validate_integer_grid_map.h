@@ -4,6 +4,7 @@
 #ifndef CGAL_PENNER_PARAMETERIZATION_VALIDATION_VALIDATE_INTEGER_GRID_MAP_H
 #define CGAL_PENNER_PARAMETERIZATION_VALIDATION_VALIDATE_INTEGER_GRID_MAP_H
 
+#include <CGAL/Penner_parameterization/layout/internal/uv_constraint_elimination.h>
 #include <CGAL/Penner_parameterization/validation/validate_parameterization.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -90,16 +91,8 @@ Integer_grid_validation validate_integer_grid_map(const CGAL::Surface_mesh<P>& m
     if (a0 == a1 && b0 == b1) continue;
     ++v.seam_edges;
     const double x0 = b0.x() - a0.x(), y0 = b0.y() - a0.y(), x1 = b1.x() - a1.x(), y1 = b1.y() - a1.y();
-    const int k = int(std::lround(std::atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1) / (CGAL_PI / 2))) & 3;
-    auto rotated = [&](const Point_2& p) {
-      const Q x(p.x()), y(p.y());
-      switch (k) {
-      case 1: return std::make_pair(Q(-y), x);
-      case 2: return std::make_pair(Q(-x), Q(-y));
-      case 3: return std::make_pair(y, Q(-x));
-      default: return std::make_pair(x, y);
-      }
-    };
+    const int k = internal::quarter_turns_between(x0, y0, x1, y1);
+    auto rotated = [&](const Point_2& p) { return internal::rotate_quarter_turns(k, Q(p.x()), Q(p.y())); };
     const auto ra = rotated(a0), rb = rotated(b0);
     const Q tax = Q(a1.x()) - ra.first, tay = Q(a1.y()) - ra.second;
     const Q tbx = Q(b1.x()) - rb.first, tby = Q(b1.y()) - rb.second;

@@ -5,11 +5,13 @@
 #define CGAL_PENNER_PARAMETERIZATION_LAYOUT_INTERNAL_UV_CONSTRAINT_ELIMINATION_H
 
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/number_type_config.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <Eigen/Sparse>
 
 #include <algorithm>
+#include <array>
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstddef>
@@ -85,6 +87,44 @@ inline void normalize_row(Sparse_row& row)
                               [&](const std::pair<std::size_t, double>& x) { return !(std::abs(x.second) > 1e-12 * largest); }),
                merged.end());
   row.swap(merged);
+}
+
+/// the rotation k (of k pi/2) that takes the edge vector (x0, y0) to (x1, y1): the seam rotation
+/// read from a map whose sides agree up to rounding
+inline int quarter_turns_between(double x0, double y0, double x1, double y1)
+{
+  return int(std::lround(std::atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1) / (CGAL_PI / 2))) & 3;
+}
+
+/// R^k (x, y), k quarter turns counter-clockwise
+template <typename FT>
+std::pair<FT, FT> rotate_quarter_turns(int k, const FT& x, const FT& y)
+{
+  switch (k & 3) {
+  case 1: return {-y, x};
+  case 2: return {-x, -y};
+  case 3: return {y, -x};
+  default: return {x, y};
+  }
+}
+
+/// the rows `first - R^k second = 0` (u, then v) between two uv values of a seam end, R^k the
+/// rotation by k quarter turns; variable `first_var + c` is coordinate c of `first`. The seam's
+/// translation is what the caller adds (the integer-grid rows) or leaves out (kept as it is).
+inline std::array<Sparse_row, 2> seam_end_rows(std::size_t first_var, std::size_t second_var, int k)
+{
+  k &= 3;
+  const double c = k == 0 ? 1. : k == 2 ? -1. : 0., s = k == 1 ? 1. : k == 3 ? -1. : 0.;
+  std::array<Sparse_row, 2> rows{Sparse_row{{first_var, 1.}}, Sparse_row{{first_var + 1, 1.}}};
+  if (c != 0.) {
+    rows[0].push_back({second_var, -c});
+    rows[1].push_back({second_var + 1, -c});
+  }
+  if (s != 0.) {
+    rows[0].push_back({second_var + 1, s});
+    rows[1].push_back({second_var, -s});
+  }
+  return rows;
 }
 
 /// divides a row whose coefficients are all integers by their greatest common divisor
