@@ -636,6 +636,9 @@ void add_integer_grid_map_to_json(Json& report, const PP::Integer_grid_map_resul
   quantization["zero_arcs"] = r.zero_arcs;
   quantization["arcs_below_half"] = r.arcs_below_half;
   quantization["exact"] = r.quantization_exact;
+  quantization["orientable"] = r.quantization_orientable;
+  quantization["lower_bound"] = r.quantization_lower_bound;
+  quantization["branch_nodes"] = r.quantization_branch_nodes;
   quantization["seconds"] = r.seconds_quantization;
   Json& map = report["integer_grid_map"];
   map["status"] = PP::to_string(r.status);
@@ -659,6 +662,9 @@ void add_integer_grid_map_to_json(Json& report, const PP::Integer_grid_map_resul
   map["symmetric_dirichlet_max"] = r.quality.symmetric_dirichlet_max;
   map["seconds_start"] = r.seconds_start;
   map["seconds_optimization"] = r.seconds_optimization;
+  map["optimization_stop"] = PP::to_string(r.optimization.stop);
+  map["optimization_iterations"] = r.optimization.iterations_first_norm + r.optimization.iterations_fallback_norm;
+  map["optimization_factorizations"] = r.optimization.factorizations;
   map["seconds"] = r.seconds;
 }
 

@@ -32,6 +32,32 @@
 namespace CGAL {
 namespace Penner_parameterization {
 
+namespace internal {
+
+// The pipeline's post-optimization budget, with every other Newton step on the last factorization:
+// the integer-grid map's mesh is the seamless one refined along the traces (2 to 4 times its faces),
+// and the factorizations are most of the step (CGAL's bunny00: 4.8 s -> 3.2 s, fandisk_large 2.4 s ->
+// 2.1 s, p99 unchanged to 0.01 on both; manual, section PennerIntegerGridMap)
+template <typename P>
+Uv_optimization_options<P> integer_grid_optimization_options()
+{
+  Uv_optimization_options<P> options = pipeline_optimization_options<P>();
+  options.reuse_factorization = 1;
+  return options;
+}
+
+// At most 20 relaxations for the branch and bound of a non-orientable T-mesh: it proves the local
+// search's optimum, or nearly (CGAL's elephant: 55 nodes and 0.27 s to close at cost 723.6; with 20,
+// 0.13 s at cost 728.2, 0.6% above; the other meshes of the manual's table close within 10)
+inline Tmesh_quantization_options integer_grid_quantization_options()
+{
+  Tmesh_quantization_options options;
+  options.max_branch_nodes = 20;
+  return options;
+}
+
+} // namespace internal
+
 /// \ingroup PkgPennerParameterizationQuads
 /// Options of `compute_integer_grid_map()`.
 template <typename P>
@@ -44,10 +70,10 @@ struct Integer_grid_map_options
   /// improve the integer-grid map with the post-optimization (symmetric Dirichlet against the
   /// seamless map, the integer structure kept by elimination)
   bool optimize = true;
-  Uv_optimization_options<P> optimization = internal::pipeline_optimization_options<P>();
+  Uv_optimization_options<P> optimization = internal::integer_grid_optimization_options<P>();
   Seam_sanitization_options<P> sanitization;
   Tmesh_options<P> tmesh;
-  internal::Tmesh_quantization_options quantization;
+  internal::Tmesh_quantization_options quantization = internal::integer_grid_quantization_options();
 };
 
 /// \ingroup PkgPennerParameterizationQuads
@@ -66,6 +92,10 @@ struct Integer_grid_map_result
   double scale = 0., quad_size = 0., quantization_cost = 0., total_deviation = 0.;
   std::size_t quads = 0, zero_arcs = 0, arcs_below_half = 0;
   bool quantization_exact = false, quantization_orientable = false;
+  /// a proven lower bound on the quantization cost (the cost itself when exact), and the
+  /// relaxations its branch and bound solved (non-orientable T-meshes only)
+  double quantization_lower_bound = 0.;
+  std::size_t quantization_branch_nodes = 0;
   double seconds_quantization = 0.;
   /// the start map, patch by patch: inverted triangles with mean-value weights, and whether Tutte's
   /// uniform weights were needed
@@ -292,6 +322,8 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
   result.quantization_cost = q.cost;
   result.quantization_exact = q.exact;
   result.quantization_orientable = q.orientable;
+  result.quantization_lower_bound = q.lower_bound;
+  result.quantization_branch_nodes = q.branch_nodes;
   result.zero_arcs = q.zero_arcs;
   result.arcs_below_half = q.arcs_below_half;
   for (std::size_t a = 0; a < tmesh.arcs.size(); ++a) result.total_deviation += std::abs(double(q.length[a]) - problem.target[a]);
@@ -304,6 +336,9 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
   std::vector<Exact_point> rect(m.num_halfedges(), Exact_point{Exact(0), Exact(0)});
   std::vector<std::array<double, 2>> rect_double(m.num_halfedges(), {0., 0.});
   std::vector<char> on_boundary(m.num_halfedges(), 0);
+  // per corner: its seamless position in its patch's chart, rounded, and its interior unknown
+  std::vector<std::array<double, 2>> seamless_double(m.num_halfedges(), {0., 0.});
+  std::vector<std::size_t> interior_of(m.num_halfedges(), none);
   std::vector<Chart_transition> chart_of_face(m.num_faces());
   for (std::size_t pi = 0; pi < patches; ++pi) {
     const Tmesh_patch& patch = tmesh.patches[pi];
@@ -335,7 +370,6 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
       };
       // the boundary corners
       std::map<Exact_point, std::size_t> interior_index;
-      std::vector<Exact_point> interior_seamless;
       for (std::size_t fi : patch.faces) {
         const F f(static_cast<typename Mesh::size_type>(fi));
         for (H h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
@@ -351,15 +385,16 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
           if (boundary) {
             rect[std::size_t(h)] = t;
             rect_double[std::size_t(h)] = {CGAL::to_double(t.x), CGAL::to_double(t.y)};
-          } else if (!interior_index.count(p)) {
-            interior_index.emplace(p, interior_seamless.size());
-            interior_seamless.push_back(p);
+          } else {
+            const auto it = interior_index.emplace(p, interior_index.size()).first;
+            interior_of[std::size_t(h)] = it->second;
           }
+          seamless_double[std::size_t(h)] = {CGAL::to_double(p.x), CGAL::to_double(p.y)};
         }
       }
-      if (interior_seamless.empty()) continue;
+      if (interior_index.empty()) continue;
       // Floater's mean-value weights in the seamless chart (or uniform ones): sum_j w_ij (x_i - x_j) = 0
-      const std::size_t n = interior_seamless.size();
+      const std::size_t n = interior_index.size();
       std::vector<Eigen::Triplet<double>> triplets;
       Eigen::VectorXd bu = Eigen::VectorXd::Zero(Eigen::Index(n)), bv = Eigen::VectorXd::Zero(Eigen::Index(n));
       std::vector<double> diagonal(n, 0.);
@@ -367,11 +402,15 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
         const F f(static_cast<typename Mesh::size_type>(fi));
         for (H h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
           if (on_boundary[std::size_t(h)]) continue;
-          const std::size_t i = interior_index.at(seamless_position(h));
-          const Exact_point pi_ = seamless_position(h);
+          const std::size_t i = interior_of[std::size_t(h)];
           const H hj = m.next(h), hk = m.prev(h);
-          const Exact_point ej = seamless_position(hj) - pi_, ek = seamless_position(hk) - pi_;
-          const double jx = CGAL::to_double(ej.x), jy = CGAL::to_double(ej.y), kx = CGAL::to_double(ek.x), ky = CGAL::to_double(ek.y);
+          const auto &pi_ = seamless_double[std::size_t(h)], &pj = seamless_double[std::size_t(hj)], &pk = seamless_double[std::size_t(hk)];
+          // edge vectors from doubles: the weights need no exactness, only positivity (checked)
+          double jx = pj[0] - pi_[0], jy = pj[1] - pi_[1], kx = pk[0] - pi_[0], ky = pk[1] - pi_[1];
+          if ((jx == 0. && jy == 0.) || (kx == 0. && ky == 0.)) { // closer than rounding: exactly
+            const Exact_point p0 = seamless_position(h), ej = seamless_position(hj) - p0, ek = seamless_position(hk) - p0;
+            jx = CGAL::to_double(ej.x), jy = CGAL::to_double(ej.y), kx = CGAL::to_double(ek.x), ky = CGAL::to_double(ek.y);
+          }
           const double lj = std::hypot(jx, jy), lk = std::hypot(kx, ky);
           const double angle = internal::unsigned_angle(jx, jy, kx, ky);
           const double t = std::tan(angle / 2);
@@ -383,7 +422,7 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
               bu[Eigen::Index(i)] += w * rect_double[std::size_t(hn)][0];
               bv[Eigen::Index(i)] += w * rect_double[std::size_t(hn)][1];
             } else {
-              triplets.emplace_back(int(i), int(interior_index.at(seamless_position(hn))), -w);
+              triplets.emplace_back(int(i), int(interior_of[std::size_t(hn)]), -w);
             }
           }
         }
@@ -401,7 +440,7 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
         const F f(static_cast<typename Mesh::size_type>(fi));
         for (H h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
           if (on_boundary[std::size_t(h)]) continue;
-          const std::size_t i = interior_index.at(seamless_position(h));
+          const std::size_t i = interior_of[std::size_t(h)];
           rect_double[std::size_t(h)] = {xu[Eigen::Index(i)], xv[Eigen::Index(i)]};
           rect[std::size_t(h)] = {Exact(xu[Eigen::Index(i)]), Exact(xv[Eigen::Index(i)])};
         }

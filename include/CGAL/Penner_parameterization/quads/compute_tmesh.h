@@ -169,24 +169,23 @@ Vertex_sectors<P> classify_vertices(const Exact_charts<P>& charts, const std::ve
       for (std::size_t i = 0; i < sector.size(); ++i) {
         const H h = sector[i];
         angle += corner_angle(h);
-        const Exact_point& w = charts.uv(h);
-        const Exact_point e1 = charts.uv(mesh.next(h)) - w, e2 = charts.uv(mesh.prev(h)) - w;
+        const Exact_point &w = charts.uv(h), &a1 = charts.uv(mesh.next(h)), &a2 = charts.uv(mesh.prev(h));
+        // the sign of (a - w) x (s e_m), by comparisons: no rational is made (a vertex has many corners)
+        auto cross_with_axis = [&w](const Exact_point& a, int m, int s) {
+          return m == 0 ? -s * CGAL::compare(a.y, w.y) : s * CGAL::compare(a.x, w.x);
+        };
         std::vector<Exact_point> inside;
         for (int m = 0; m < 2; ++m)
-          for (int s : {1, -1}) {
-            const Exact_point d = axis_direction(m, s);
-            if (cross_sign(e1, d) > 0 && cross_sign(d, e2) > 0) inside.push_back(d);
-          }
+          for (int s : {1, -1})
+            if (cross_with_axis(a1, m, s) > 0 && cross_with_axis(a2, m, s) < 0) inside.push_back(axis_direction(m, s));
         std::sort(inside.begin(), inside.end(), [](const Exact_point& a, const Exact_point& b) { return cross_sign(a, b) < 0; });
         for (const Exact_point& d : inside) directions.push_back({h, d, false});
         // along e1: the edge shared with the next corner, when it is not a wall (the last one of a
         // sector bounded by walls is one)
         if (!is_wall(mesh.next(h)))
           for (int m = 0; m < 2; ++m)
-            for (int s : {1, -1}) {
-              const Exact_point d = axis_direction(m, s);
-              if (cross_sign(e1, d) == 0 && CGAL::sign(dot(e1, d)) > 0) directions.push_back({h, d, true});
-            }
+            for (int s : {1, -1})
+              if (cross_with_axis(a1, m, s) == 0 && s * CGAL::compare(a1[m], w[m]) > 0) directions.push_back({h, axis_direction(m, s), true});
       }
       const int k = int(std::lround(angle / (CGAL_PI / 2)));
       std::vector<Direction> chosen;

@@ -16,6 +16,8 @@
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -192,10 +194,21 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
   }
 
   // M' edges of interest, found after the faces are added: pairs of M' vertices
-  std::map<std::pair<std::size_t, std::size_t>, std::size_t> sub_edge_origin; // -> original edge
-  std::set<std::pair<std::size_t, std::size_t>> arc_pairs;
+  // (hash maps: a CAD mesh has 10^5 of them, and the order is never read)
+  struct Pair_hash
+  {
+    std::size_t operator()(const std::pair<std::size_t, std::size_t>& k) const { return k.first * 0x9E3779B97F4A7C15ull ^ k.second; }
+  };
+  std::unordered_map<std::pair<std::size_t, std::size_t>, std::size_t, Pair_hash> sub_edge_origin; // -> original edge
+  std::unordered_set<std::pair<std::size_t, std::size_t>, Pair_hash> arc_pairs;
+  sub_edge_origin.reserve(2 * mesh.num_edges());
   auto key = [](V a, V b) { return std::make_pair((std::min)(std::size_t(a), std::size_t(b)), (std::max)(std::size_t(a), std::size_t(b))); };
+  // the corners of every piece; reserved, since GMP's rationals are copied, not moved, when a
+  // vector grows (their move constructor is not noexcept)
   std::vector<std::pair<std::array<V, 3>, std::array<Exact_point, 3>>> triangles_of_face;
+  triangles_of_face.reserve(2 * mesh.num_faces());
+  // per original face: cut by no trace (its M' face keeps the original corners and transitions)
+  std::vector<char> face_is_plain(mesh.num_faces(), 0);
 
   for (F f : mesh.faces()) {
     // most faces meet no trace: they are faces of M' as they are
@@ -203,6 +216,7 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
     for (H h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) plain = plain && edge_vertex[std::size_t(mesh.edge(h))].empty();
     for (const Trace_segment& s : traces.segments[std::size_t(f)]) plain = plain && !(s.along == std::size_t(-1) && s.lo != s.hi);
     if (plain) {
+      face_is_plain[std::size_t(f)] = 1;
       std::array<V, 3> vs;
       std::array<Exact_point, 3> ps;
       int k = 0;
@@ -219,7 +233,7 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
         for (const auto& iv : covered[std::size_t(e)]) arc = arc || (iv.first <= 0 && 1 <= iv.second);
         if (arc) arc_pairs.insert(pair);
       }
-      triangles_of_face.push_back({vs, ps});
+      triangles_of_face.emplace_back(vs, std::move(ps));
       out.face_origin.push_back(std::size_t(f));
       continue;
     }
@@ -353,10 +367,14 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
     std::vector<std::vector<std::size_t>> out_of(nodes); // halfedge ids: 2 i (first -> second), 2 i + 1 back
     auto from = [&](std::size_t g) { return (g & 1) ? edges[g / 2].second : edges[g / 2].first; };
     auto to = [&](std::size_t g) { return (g & 1) ? edges[g / 2].first : edges[g / 2].second; };
-    for (std::size_t g = 0; g < 2 * edges.size(); ++g) out_of[from(g)].push_back(g);
+    std::vector<Exact_point> direction(2 * edges.size());
+    for (std::size_t g = 0; g < 2 * edges.size(); ++g) {
+      out_of[from(g)].push_back(g);
+      direction[g] = at[to(g)] - at[from(g)];
+    }
     for (std::size_t n = 0; n < nodes; ++n)
       std::sort(out_of[n].begin(), out_of[n].end(),
-                [&](std::size_t x, std::size_t y) { return refinement_detail::angle_less(at[to(x)] - at[n], at[to(y)] - at[n]); });
+                [&](std::size_t x, std::size_t y) { return refinement_detail::angle_less(direction[x], direction[y]); });
     std::vector<std::size_t> position(2 * edges.size());
     for (std::size_t n = 0; n < nodes; ++n)
       for (std::size_t k = 0; k < out_of[n].size(); ++k) position[out_of[n][k]] = k;
@@ -402,7 +420,7 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
           vs[k] = vertex_of[t[k]];
           ps[k] = at[t[k]];
         }
-        triangles_of_face.push_back({vs, ps});
+        triangles_of_face.emplace_back(vs, std::move(ps));
         out.face_origin.push_back(std::size_t(f));
       }
     }
@@ -417,7 +435,6 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
   }
 
   // the faces of M', with the exact uv of their corners
-  std::vector<std::array<Exact_point, 3>> face_uv;
   std::vector<std::size_t> origin = out.face_origin;
   out.face_origin.clear();
   for (std::size_t i = 0; i < triangles_of_face.size(); ++i) {
@@ -427,15 +444,17 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
       throw std::logic_error("refinement along the traces: a piece of original face " + std::to_string(origin[i]) +
                              " cannot be added (non-manifold)");
     out.face_origin.push_back(origin[i]);
-    face_uv.push_back(t.second);
   }
-  out.uv.assign(out.mesh.num_halfedges(), Exact_point{Exact(0), Exact(0)});
+  out.uv.clear();
+  out.uv.resize(out.mesh.num_halfedges()); // zeros (GMP allocates no limb for them)
   for (F g : out.mesh.faces()) {
-    const auto& t = triangles_of_face[std::size_t(g)];
+    auto& t = triangles_of_face[std::size_t(g)];
     for (H h : CGAL::halfedges_around_face(out.mesh.halfedge(g), out.mesh))
       for (int k = 0; k < 3; ++k)
-        if (out.mesh.target(h) == t.first[k]) out.uv[std::size_t(h)] = t.second[k];
+        if (out.mesh.target(h) == t.first[std::size_t(k)]) out.uv[std::size_t(h)] = std::move(t.second[std::size_t(k)]);
   }
+  triangles_of_face.clear();
+  triangles_of_face.shrink_to_fit();
   out.edge_origin.assign(out.mesh.num_edges(), none);
   out.arc.assign(out.mesh.num_edges(), 0);
   out.wall.assign(out.mesh.num_edges(), 0);
@@ -451,7 +470,8 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
     out.arc[std::size_t(e)] = out.wall[std::size_t(e)] || arc_pairs.count(k) > 0;
   }
   // transitions: the original one across a piece of an original edge, the identity inside a face
-  out.across.assign(out.mesh.num_halfedges(), Chart_transition());
+  out.across.clear();
+  out.across.resize(out.mesh.num_halfedges());
   for (H h : out.mesh.halfedges()) {
     const H o = out.mesh.opposite(h);
     if (out.mesh.is_border(h) || out.mesh.is_border(o)) continue;
@@ -462,6 +482,8 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
     const E e(static_cast<typename Mesh::size_type>(oe));
     const H g = mesh.face(mesh.halfedge(e)) == f ? mesh.halfedge(e) : mesh.opposite(mesh.halfedge(e));
     out.across[std::size_t(h)] = charts.across(g);
+    // between two uncut faces the transition is the original one, checked by Exact_charts
+    if (face_is_plain[std::size_t(f)] && face_is_plain[std::size_t(mesh.face(mesh.opposite(g)))]) continue;
     if (out.across[std::size_t(h)].apply(out.uv[std::size_t(h)]) != out.uv[std::size_t(out.mesh.prev(o))])
       throw std::logic_error("refinement along the traces: the transition across a piece of edge " + std::to_string(oe) +
                              " is not exact");
