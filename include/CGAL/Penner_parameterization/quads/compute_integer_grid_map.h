@@ -22,6 +22,7 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -48,7 +49,8 @@ Uv_optimization_options<P> integer_grid_optimization_options()
 
 // At most 20 relaxations for the branch and bound of a non-orientable T-mesh: it proves the local
 // search's optimum, or nearly (CGAL's elephant: 55 nodes and 0.27 s to close at cost 723.6; with 20,
-// 0.13 s at cost 728.2, 0.6% above; the other meshes of the manual's table close within 10)
+// 0.13 s at cost 728.2, 0.6% above; the other meshes of the manual's table close within 10); fewer
+// on a large T-mesh (`Integer_grid_map_options::branch_and_bound_arcs`)
 inline Tmesh_quantization_options integer_grid_quantization_options()
 {
   Tmesh_quantization_options options;
@@ -74,6 +76,11 @@ struct Integer_grid_map_options
   Seam_sanitization_options<P> sanitization;
   Tmesh_options<P> tmesh;
   internal::Tmesh_quantization_options quantization = internal::integer_grid_quantization_options();
+  /// the branch and bound of the quantization solves at most this many arcs' relaxations in all:
+  /// `quantization.max_branch_nodes` is lowered to this over the number of arcs (each relaxation is
+  /// a network over every arc: CGAL's femur, 5805 arcs, took 1.5 s for 20 of them, 0.07 s each,
+  /// without closing the gap); 0: no such cap
+  double branch_and_bound_arcs = 2e4;
 };
 
 /// \ingroup PkgPennerParameterizationQuads
@@ -316,7 +323,11 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
   internal::Tmesh_quantization_problem problem;
   for (const Tmesh_arc& a : tmesh.arcs) problem.target.push_back(a.length_double * result.scale);
   for (const Tmesh_patch& p : tmesh.patches) problem.patch_sides.push_back(p.sides);
-  const internal::Tmesh_quantization_result q = internal::quantize_tmesh(problem, options.quantization);
+  internal::Tmesh_quantization_options quantization = options.quantization;
+  if (options.branch_and_bound_arcs > 0. && !tmesh.arcs.empty())
+    quantization.max_branch_nodes =
+      (std::min)(quantization.max_branch_nodes, int((std::min)(1e6, options.branch_and_bound_arcs / double(tmesh.arcs.size()))));
+  const internal::Tmesh_quantization_result q = internal::quantize_tmesh(problem, quantization);
   result.seconds_quantization = seconds_since(clock);
   if (!q.ok) return finish(Integer_grid_map_result::Status::quantization_failed, "quantization: " + q.message);
   result.quantization_cost = q.cost;

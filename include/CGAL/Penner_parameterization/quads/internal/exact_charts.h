@@ -5,6 +5,7 @@
 #define CGAL_PENNER_PARAMETERIZATION_QUADS_INTERNAL_EXACT_CHARTS_H
 
 #include <CGAL/Exact_rational.h>
+#include <CGAL/Interval_nt.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -41,6 +42,33 @@ inline Exact_point operator+(const Exact_point& a, const Exact_point& b) { retur
 inline int cross_sign(const Exact_point& a, const Exact_point& b) { return CGAL::sign(a.x * b.y - a.y * b.x); }
 inline Exact dot(const Exact_point& a, const Exact_point& b) { return a.x * b.x + a.y * b.y; }
 inline int orientation_sign(const Exact_point& a, const Exact_point& b, const Exact_point& c) { return cross_sign(b - a, c - a); }
+
+/// An exact point's interval hull (CGAL's `Interval_nt`): the orientation of three points is decided
+/// on the intervals when their sign is certain, on the rationals only when it is not (the points
+/// of the refinement along the traces are rationals with large terms, and a product of two
+/// allocates; manual, section PennerTmesh)
+struct Interval_point
+{
+  CGAL::Interval_nt<> x, y;
+  Interval_point() = default;
+  Interval_point(double u, double v) : x(u), y(v) {}
+  explicit Interval_point(const Exact_point& p) : x(CGAL::to_interval(p.x)), y(CGAL::to_interval(p.y)) {}
+};
+
+/// the sign of (b - a) x (c - a) on the intervals: 1, -1, or 0 when it is not certain
+inline int certain_orientation_sign(const Interval_point& a, const Interval_point& b, const Interval_point& c)
+{
+  const CGAL::Interval_nt<> d = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  return d.inf() > 0 ? 1 : d.sup() < 0 ? -1 : 0;
+}
+
+/// `orientation_sign(a, b, c)`, filtered by the intervals ia, ib, ic of the points
+inline int orientation_sign(const Exact_point& a, const Exact_point& b, const Exact_point& c, const Interval_point& ia,
+                            const Interval_point& ib, const Interval_point& ic)
+{
+  const int certain = certain_orientation_sign(ia, ib, ic);
+  return certain != 0 ? certain : orientation_sign(a, b, c);
+}
 
 /// R^k p, k quarter turns counter-clockwise
 inline Exact_point rotate(int k, const Exact_point& p)

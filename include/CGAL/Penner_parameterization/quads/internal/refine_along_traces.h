@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <deque>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -47,46 +48,47 @@ struct Trace_refined_mesh
 
 namespace refinement_detail {
 
-// the angle order of direction vectors: the upper half-plane (y > 0, or y == 0 and x > 0) first,
-// then by the cross product
-inline bool angle_less(const Exact_point& a, const Exact_point& b)
-{
-  const bool ua = a.y > 0 || (a.y == 0 && a.x > 0), ub = b.y > 0 || (b.y == 0 && b.x > 0);
-  if (ua != ub) return ua;
-  return cross_sign(a, b) > 0;
-}
-
 // ear clipping of a convex polygon whose corners may include flat (collinear) points: an ear is
 // clipped at a strictly convex corner only when the rest keeps a positive area, so no triangle is
 // degenerate (exact arithmetic)
 inline std::vector<std::array<std::size_t, 3>> triangulate_convex(std::vector<std::size_t> polygon,
-                                                                  const std::vector<Exact_point>& at)
+                                                                  const std::vector<Exact_point>& at,
+                                                                  const std::vector<Interval_point>& near)
 {
   std::vector<std::array<std::size_t, 3>> triangles;
-  auto area2 = [&](const std::vector<std::size_t>& p) {
-    Exact a(0);
+  // the rest of the polygon without the ear b (between a and c) has a positive area; on the
+  // intervals first
+  auto rest_is_positive = [&](const std::vector<std::size_t>& p, std::size_t a, std::size_t b, std::size_t c) {
+    CGAL::Interval_nt<> near_rest(0.);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Interval_point &u = near[p[i]], &v = near[p[(i + 1) % p.size()]];
+      near_rest += u.x * v.y - u.y * v.x;
+    }
+    near_rest -= (near[b].x - near[a].x) * (near[c].y - near[a].y) - (near[b].y - near[a].y) * (near[c].x - near[a].x);
+    if (near_rest.inf() > 0) return true;
+    if (near_rest.sup() < 0) return false;
+    Exact rest(0);
     for (std::size_t i = 0; i < p.size(); ++i) {
       const Exact_point &u = at[p[i]], &v = at[p[(i + 1) % p.size()]];
-      a += u.x * v.y - u.y * v.x;
+      rest += u.x * v.y - u.y * v.x;
     }
-    return a;
+    rest -= (at[b] - at[a]).x * (at[c] - at[a]).y - (at[b] - at[a]).y * (at[c] - at[a]).x;
+    return rest > 0;
   };
   while (polygon.size() > 3) {
     const std::size_t n = polygon.size();
-    const Exact total = area2(polygon);
     bool clipped = false;
     for (std::size_t i = 0; i < n && !clipped; ++i) {
       const std::size_t a = polygon[(i + n - 1) % n], b = polygon[i], c = polygon[(i + 1) % n];
-      if (orientation_sign(at[a], at[b], at[c]) <= 0) continue;
-      const Exact ear = (at[b] - at[a]).x * (at[c] - at[a]).y - (at[b] - at[a]).y * (at[c] - at[a]).x;
-      if (!(total - ear > 0)) continue;
+      if (orientation_sign(at[a], at[b], at[c], near[a], near[b], near[c]) <= 0) continue;
+      if (!rest_is_positive(polygon, a, b, c)) continue;
       triangles.push_back({a, b, c});
       polygon.erase(polygon.begin() + std::ptrdiff_t(i));
       clipped = true;
     }
     if (!clipped) throw std::logic_error("refinement along the traces: a piece of a face cannot be triangulated");
   }
-  if (orientation_sign(at[polygon[0]], at[polygon[1]], at[polygon[2]]) <= 0)
+  if (orientation_sign(at[polygon[0]], at[polygon[1]], at[polygon[2]], near[polygon[0]], near[polygon[1]], near[polygon[2]]) <= 0)
     throw std::logic_error("refinement along the traces: a degenerate piece of a face");
   triangles.push_back({polygon[0], polygon[1], polygon[2]});
   return triangles;
@@ -135,9 +137,12 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
         return result;
       }
     }
+    const Interval_point near(p);
     for (H h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
       const Exact_point& a = charts.uv(mesh.prev(h));
       const Exact_point& b = charts.uv(h);
+      const auto &da = charts.uv_double(mesh.prev(h)), &db = charts.uv_double(h); // the uv are doubles
+      if (certain_orientation_sign(Interval_point(da[0], da[1]), Interval_point(db[0], db[1]), near) != 0) continue;
       if (orientation_sign(a, b, p) == 0) {
         result.kind = 1;
         result.h = h;
@@ -203,10 +208,9 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
   std::unordered_set<std::pair<std::size_t, std::size_t>, Pair_hash> arc_pairs;
   sub_edge_origin.reserve(2 * mesh.num_edges());
   auto key = [](V a, V b) { return std::make_pair((std::min)(std::size_t(a), std::size_t(b)), (std::max)(std::size_t(a), std::size_t(b))); };
-  // the corners of every piece; reserved, since GMP's rationals are copied, not moved, when a
-  // vector grows (their move constructor is not noexcept)
-  std::vector<std::pair<std::array<V, 3>, std::array<Exact_point, 3>>> triangles_of_face;
-  triangles_of_face.reserve(2 * mesh.num_faces());
+  // the corners of every piece; a deque, since GMP's rationals are copied, not moved, when a vector
+  // grows (their move constructor is not noexcept)
+  std::deque<std::pair<std::array<V, 3>, std::array<Exact_point, 3>>> triangles_of_face;
   // per original face: cut by no trace (its M' face keeps the original corners and transitions)
   std::vector<char> face_is_plain(mesh.num_faces(), 0);
 
@@ -239,6 +243,7 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
     }
     // the nodes of the face's planar graph
     std::vector<Exact_point> at;
+    std::vector<Interval_point> near; // their intervals, for the filtered predicates
     std::vector<V> vertex_of; // the M' vertex, or null for a point inside the face (made below)
     std::map<Exact_point, std::size_t> node_of;
     auto node = [&](const Exact_point& p, V v) {
@@ -246,6 +251,7 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
       if (it != node_of.end()) return it->second;
       node_of.emplace(p, at.size());
       at.push_back(p);
+      near.emplace_back(p);
       vertex_of.push_back(v);
       return at.size() - 1;
     };
@@ -367,14 +373,20 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
     std::vector<std::vector<std::size_t>> out_of(nodes); // halfedge ids: 2 i (first -> second), 2 i + 1 back
     auto from = [&](std::size_t g) { return (g & 1) ? edges[g / 2].second : edges[g / 2].first; };
     auto to = [&](std::size_t g) { return (g & 1) ? edges[g / 2].first : edges[g / 2].second; };
-    std::vector<Exact_point> direction(2 * edges.size());
-    for (std::size_t g = 0; g < 2 * edges.size(); ++g) {
-      out_of[from(g)].push_back(g);
-      direction[g] = at[to(g)] - at[from(g)];
+    for (std::size_t g = 0; g < 2 * edges.size(); ++g) out_of[from(g)].push_back(g);
+    for (std::size_t n = 0; n < nodes; ++n) {
+      // the angle order of the directions from n: the upper half-plane (y > 0, or y = 0 and x > 0)
+      // first, then counter-clockwise; by comparisons and the filtered orientation
+      auto upper = [&](std::size_t g) {
+        const Exact_point& p = at[to(g)];
+        return p.y > at[n].y || (p.y == at[n].y && p.x > at[n].x);
+      };
+      std::sort(out_of[n].begin(), out_of[n].end(), [&](std::size_t x, std::size_t y) {
+        const bool ux = upper(x), uy = upper(y);
+        if (ux != uy) return ux;
+        return orientation_sign(at[n], at[to(x)], at[to(y)], near[n], near[to(x)], near[to(y)]) > 0;
+      });
     }
-    for (std::size_t n = 0; n < nodes; ++n)
-      std::sort(out_of[n].begin(), out_of[n].end(),
-                [&](std::size_t x, std::size_t y) { return refinement_detail::angle_less(direction[x], direction[y]); });
     std::vector<std::size_t> position(2 * edges.size());
     for (std::size_t n = 0; n < nodes; ++n)
       for (std::size_t k = 0; k < out_of[n].size(); ++k) position[out_of[n][k]] = k;
@@ -391,16 +403,28 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
         g = around[(position[back] + around.size() - 1) % around.size()];
       }
       if (g != g0) throw std::logic_error("refinement along the traces: the pieces of face " + std::to_string(std::size_t(f)) + " do not close");
-      Exact area(0);
+      // the outer cycle has no positive area; on the intervals first
+      CGAL::Interval_nt<> near_area(0.);
       for (std::size_t i = 0; i < cycle.size(); ++i) {
-        const Exact_point &u = at[cycle[i]], &w = at[cycle[(i + 1) % cycle.size()]];
-        area += u.x * w.y - u.y * w.x;
+        const Interval_point &u = near[cycle[i]], &w = near[cycle[(i + 1) % cycle.size()]];
+        near_area += u.x * w.y - u.y * w.x;
       }
-      if (!(area > 0)) continue; // the outer cycle
-      for (std::size_t i = 0; i < cycle.size(); ++i)
-        if (orientation_sign(at[cycle[(i + cycle.size() - 1) % cycle.size()]], at[cycle[i]], at[cycle[(i + 1) % cycle.size()]]) < 0)
+      bool positive = near_area.inf() > 0;
+      if (!positive && near_area.sup() > 0) {
+        Exact area(0);
+        for (std::size_t i = 0; i < cycle.size(); ++i) {
+          const Exact_point &u = at[cycle[i]], &w = at[cycle[(i + 1) % cycle.size()]];
+          area += u.x * w.y - u.y * w.x;
+        }
+        positive = area > 0;
+      }
+      if (!positive) continue; // the outer cycle
+      for (std::size_t i = 0; i < cycle.size(); ++i) {
+        const std::size_t a = cycle[(i + cycle.size() - 1) % cycle.size()], b = cycle[i], c = cycle[(i + 1) % cycle.size()];
+        if (orientation_sign(at[a], at[b], at[c], near[a], near[b], near[c]) < 0)
           throw std::logic_error("refinement along the traces: a piece of face " + std::to_string(std::size_t(f)) + " is not convex");
-      for (const auto& t : refinement_detail::triangulate_convex(cycle, at)) {
+      }
+      for (const auto& t : refinement_detail::triangulate_convex(cycle, at, near)) {
         std::array<V, 3> vs;
         std::array<Exact_point, 3> ps;
         for (int k = 0; k < 3; ++k) {
@@ -454,7 +478,6 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
         if (out.mesh.target(h) == t.first[std::size_t(k)]) out.uv[std::size_t(h)] = std::move(t.second[std::size_t(k)]);
   }
   triangles_of_face.clear();
-  triangles_of_face.shrink_to_fit();
   out.edge_origin.assign(out.mesh.num_edges(), none);
   out.arc.assign(out.mesh.num_edges(), 0);
   out.wall.assign(out.mesh.num_edges(), 0);
