@@ -4,6 +4,8 @@
 #ifndef CGAL_PENNER_PARAMETERIZATION_QUADS_INTERNAL_EXACT_CHARTS_H
 #define CGAL_PENNER_PARAMETERIZATION_QUADS_INTERNAL_EXACT_CHARTS_H
 
+#include <CGAL/Penner_parameterization/layout/internal/uv_constraint_elimination.h>
+
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Surface_mesh.h>
@@ -155,7 +157,7 @@ public:
       const auto& b1 = m_double[std::size_t(mesh.prev(o))];
       const double x0 = b0[0] - a0[0], y0 = b0[1] - a0[1], x1 = b1[0] - a1[0], y1 = b1[1] - a1[1];
       Chart_transition& t = m_transition[std::size_t(h)];
-      t.r = int(std::lround(std::atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1) / (CGAL_PI / 2))) & 3;
+      t.r = quarter_turns_between(x0, y0, x1, y1);
       t.t = m_uv[std::size_t(o)] - rotate(t.r, m_uv[std::size_t(mesh.prev(h))]);
       if (t.apply(m_uv[std::size_t(h)]) != m_uv[std::size_t(mesh.prev(o))])
         throw std::invalid_argument("the transition across edge " + std::to_string(std::size_t(mesh.edge(h))) +
