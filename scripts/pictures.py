@@ -6,6 +6,9 @@ aligned features, hard ones after '# hard feature edges', met soft ones after '#
       the uv layout: every triangle, the seams, hard features in red, met soft features in green,
       misaligned soft features (the tool's --misaligned file) in orange, cones marked by their angle.
       SVG needs only Python; PNG needs matplotlib.
+  scripts/pictures.py quads QUADS.obj OUT.png [--azimuth DEG] [--elevation DEG] [--size PX]
+      a quad mesh (penner_parameterize --quads): the shaded surface with its quad edges, the feature
+      edges in red and the irregular vertices as dots (valence 3 blue, 5 orange, other purple).
   scripts/pictures.py checker MAP.obj OUT.png [--squares N] [--azimuth DEG] [--elevation DEG] [--size PX]
       the surface from a fixed view, textured with a checkerboard through the uv map and shaded,
       with the aligned features drawn on it (numpy and matplotlib, for the PNG only; headless).
@@ -319,6 +322,116 @@ def render_checker(path, obj, squares, azimuth, elevation, size):
     plt.imsave(path, np.clip(colour, 0, 1))
 
 
+def read_polygon_obj(path):
+    """(vertices, faces [(v0, ..., vk)], feature edges [(a, b)]), 0-based: a polygon mesh's OBJ."""
+    vertices, faces, features = [], [], []
+    with open(path) as f:
+        for line in f:
+            words = line.split()
+            if not words:
+                continue
+            if words[0] == "v":
+                vertices.append(tuple(float(x) for x in words[1:4]))
+            elif words[0] == "f":
+                faces.append(tuple(int(w.split("/")[0]) - 1 for w in words[1:]))
+            elif words[0] == "l":
+                ids = [int(w.split("/")[0]) - 1 for w in words[1:]]
+                features += list(zip(ids, ids[1:]))
+    return vertices, faces, features
+
+
+def render_quads(path, mesh, azimuth, elevation, size):
+    """A z-buffered orthographic rendering of a quad mesh: shaded faces, the quad edges in grey, the
+    feature edges in red, and the irregular vertices as dots (valence 3 blue, 5 orange, other purple)."""
+    import numpy as np
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    vertices, faces, features = mesh
+    V = np.asarray(vertices, dtype=float)
+    a, e = math.radians(azimuth), math.radians(elevation)
+    Rz = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])
+    Rx = np.array([[1, 0, 0], [0, math.cos(e), -math.sin(e)], [0, math.sin(e), math.cos(e)]])
+    P = (V - V.mean(axis=0)) @ (Rx @ np.array([[1, 0, 0], [0, 0, 1], [0, -1, 0]]) @ Rz).T
+    span = max(np.ptp(P[:, 0]), np.ptp(P[:, 1])) or 1.
+    pixel = (size - 20) / span
+    X = (P[:, 0] - P[:, 0].min()) * pixel + 10
+    Y = (P[:, 1].max() - P[:, 1]) * pixel + 10
+    Z = P[:, 2]
+    height = int(math.ceil(Y.max() + 10))
+    depth = np.full((height, size), -np.inf)
+    colour = np.ones((height, size, 3))
+    triangles = [(f[0], f[k], f[k + 1]) for f in faces for k in range(1, len(f) - 1)]
+    for i in triangles:
+        i = list(i)
+        xs, ys = X[i], Y[i]
+        n = np.cross(P[i[1]] - P[i[0]], P[i[2]] - P[i[0]])
+        length = np.linalg.norm(n)
+        shade = 0.35 + 0.65 * (abs(n[2]) / length if length > 0 else 1.)
+        xmin, xmax = int(max(0, math.floor(xs.min()))), int(min(size - 1, math.ceil(xs.max())))
+        ymin, ymax = int(max(0, math.floor(ys.min()))), int(min(height - 1, math.ceil(ys.max())))
+        if xmax < xmin or ymax < ymin:
+            continue
+        gx, gy = np.meshgrid(np.arange(xmin, xmax + 1) + 0.5, np.arange(ymin, ymax + 1) + 0.5)
+        d = (ys[1] - ys[2]) * (xs[0] - xs[2]) + (xs[2] - xs[1]) * (ys[0] - ys[2])
+        if abs(d) < 1e-12:
+            continue
+        w0 = ((ys[1] - ys[2]) * (gx - xs[2]) + (xs[2] - xs[1]) * (gy - ys[2])) / d
+        w1 = ((ys[2] - ys[0]) * (gx - xs[2]) + (xs[0] - xs[2]) * (gy - ys[2])) / d
+        w2 = 1 - w0 - w1
+        inside = (w0 >= 0) & (w1 >= 0) & (w2 >= 0)
+        if not inside.any():
+            continue
+        z = (w0 * Z[i[0]] + w1 * Z[i[1]] + w2 * Z[i[2]])[inside]
+        rows, cols = gy[inside].astype(int), gx[inside].astype(int)
+        closer = z > depth[rows, cols]
+        depth[rows[closer], cols[closer]] = z[closer]
+        colour[rows[closer], cols[closer]] = np.array([0.78, 0.82, 0.9]) * shade
+
+    def draw(a_, b_, rgb):
+        n = int(max(2, 2 * math.hypot(X[b_] - X[a_], Y[b_] - Y[a_])))
+        t = np.linspace(0, 1, n)
+        xs, ys = X[a_] + t * (X[b_] - X[a_]), Y[a_] + t * (Y[b_] - Y[a_])
+        zs = Z[a_] + t * (Z[b_] - Z[a_])
+        c, r = xs.astype(int), ys.astype(int)
+        ok = (c >= 0) & (c < size) & (r >= 0) & (r < height)
+        c, r, zs = c[ok], r[ok], zs[ok]
+        visible = zs >= depth[r, c] - 0.005 * span
+        colour[r[visible], c[visible]] = rgb
+    edges = {}
+    for f in faces:
+        for k in range(len(f)):
+            key = tuple(sorted((f[k], f[(k + 1) % len(f)])))
+            edges[key] = edges.get(key, 0) + 1
+    for a_, b_ in edges:
+        draw(a_, b_, (0.25, 0.25, 0.3))
+    for a_, b_ in features:
+        draw(a_, b_, (0.84, 0.15, 0.16))
+    valence = [0] * len(V)
+    border = [False] * len(V)
+    for (a_, b_), count in edges.items():
+        valence[a_] += 1
+        valence[b_] += 1
+        if count == 1:
+            border[a_] = border[b_] = True
+    irregular = 0
+    for v in range(len(V)):
+        regular = 3 if border[v] else 4
+        if valence[v] == regular or valence[v] == 0:
+            continue
+        irregular += 1
+        rgb = (0.12, 0.47, 0.71) if valence[v] == regular - 1 else (1.0, 0.5, 0.05) if valence[v] == regular + 1 else (0.58, 0.4, 0.74)
+        r0, c0 = int(Y[v]), int(X[v])
+        if not (0 <= r0 < height and 0 <= c0 < size) or Z[v] < depth[r0, c0] - 0.005 * span:
+            continue
+        rr, cc = np.meshgrid(np.arange(-3, 4), np.arange(-3, 4))
+        disk = rr ** 2 + cc ** 2 <= 9
+        rows, cols = (r0 + rr[disk]).clip(0, height - 1), (c0 + cc[disk]).clip(0, size - 1)
+        colour[rows, cols] = rgb
+    plt.imsave(path, np.clip(colour, 0, 1))
+    return len(faces), irregular, len(features)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -334,7 +447,25 @@ def main(argv=None):
     checker.add_argument("--azimuth", type=float, default=35)
     checker.add_argument("--elevation", type=float, default=25)
     checker.add_argument("--size", type=int, default=800)
+    quads = sub.add_parser("quads", help="a rendering of a quad mesh (penner_parameterize --quads) as PNG")
+    quads.add_argument("obj")
+    quads.add_argument("out")
+    quads.add_argument("--azimuth", type=float, default=35)
+    quads.add_argument("--elevation", type=float, default=25)
+    quads.add_argument("--size", type=int, default=800)
     args = parser.parse_args(argv)
+    if args.command == "quads":
+        try:
+            mesh = read_polygon_obj(args.obj)
+        except (OSError, ValueError) as e:
+            print("pictures: error: %s" % e, file=sys.stderr)
+            return 2
+        if not mesh[1]:
+            print("pictures: error: %s has no faces" % args.obj, file=sys.stderr)
+            return 2
+        faces, irregular, features = render_quads(args.out, mesh, args.azimuth, args.elevation, args.size)
+        print("pictures: %d faces, %d irregular vertices, %d feature edges written to %s" % (faces, irregular, features, args.out))
+        return 0
     try:
         obj = read_obj(args.obj)
     except (OSError, ValueError) as e:
@@ -360,8 +491,8 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    wants_png = len(sys.argv) > 3 and (sys.argv[1] == "checker" or not sys.argv[3].lower().endswith(".svg"))
+    wants_png = len(sys.argv) > 3 and (sys.argv[1] in ("checker", "quads") or not sys.argv[3].lower().endswith(".svg"))
     if wants_png:
         from system_python import rerun_with_system_python
-        rerun_with_system_python(["numpy", "matplotlib"] if sys.argv[1] == "checker" else ["matplotlib"])
+        rerun_with_system_python(["numpy", "matplotlib"] if sys.argv[1] in ("checker", "quads") else ["matplotlib"])
     sys.exit(main())

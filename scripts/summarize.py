@@ -165,6 +165,24 @@ def section(records, title, plot_dir, plot_prefix):
             fmt(get(r, "layout", "soft_max_error"), 2), fmt(get(r, "quality", "symmetric_dirichlet_p99")),
             fmt(get(r, "quality", "min_uv_angle_degrees"), 2)))
     lines.append("")
+    with_quads = [r for r in records if isinstance(get(r, "quads"), dict)]
+    if with_quads:
+        # the runs with --quads: the quad mesh's checks and shape (manual: section PennerQuadMesh)
+        valid = sum(1 for r in with_quads if get(r, "quads", "valid"))
+        lines += ["Quad meshes (`--quads`): %d of %d valid." % (valid, len(with_quads)), "",
+                  "| mesh | faces | quads | valid | irregular (valence × count) | feature edges (hard) | Hausdorff / diagonal | "
+                  "min corner angle (°) | aspect ratio p99 | integer-grid p99 | quads s |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for r in sorted(with_quads, key=lambda r: r.get("name", "")):
+            by_valence = get(r, "quads", "irregular_by_valence") or {}
+            lines.append("| %s | %s | %s | %s | %s | %s (%s) | %s | %s | %s | %s | %s |" % (
+                r.get("name"), fmt(r.get("faces")), fmt(get(r, "quads", "quads")), "yes" if get(r, "quads", "valid") else "NO",
+                ", ".join("%s × %s" % (k, n) for k, n in sorted(by_valence.items(), key=lambda x: int(x[0]))) or "–",
+                fmt(get(r, "quads", "feature_edges")), fmt(get(r, "quads", "hard_edges")),
+                fmt(get(r, "quads", "hausdorff_over_diagonal"), 2), fmt(get(r, "quads", "min_angle_degrees"), 2),
+                fmt(get(r, "quads", "aspect_ratio_p99")), fmt(get(r, "integer_grid_map", "symmetric_dirichlet_p99")),
+                seconds(get(r, "quads", "seconds"))))
+        lines.append("")
     images = plots(records, plot_dir, plot_prefix)
     for name, caption in images:
         lines += ["![%s](%s)" % (caption, name), ""]

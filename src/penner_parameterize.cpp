@@ -16,6 +16,7 @@
 #include <CGAL/Penner_parameterization/input/remesh_input.h>
 #ifdef CGAL_PENNER_HAS_LEMON
 #include <CGAL/Penner_parameterization/quads/compute_integer_grid_map.h>
+#include <CGAL/Penner_parameterization/quads/compute_quad_mesh.h>
 #endif
 #include <CGAL/Penner_parameterization/validation/measure_distortion.h>
 
@@ -88,6 +89,7 @@ struct Options
   PP::Input_repair_options repair;
   bool output_by_default = false; // no -o: <input stem>_uv.obj in the current folder
   bool integer_grid = false;      // write the integer-grid map instead of the seamless map
+  bool quads = false;             // go on to the quad mesh and write that
   double quad_size = 0.;          // its quad edge length; 0: about half as many quads as input faces
 };
 
@@ -215,8 +217,11 @@ Options parse_arguments(int argc, char** argv, bool& help)
                wrap("take the seamless map on to an integer-grid map (exact seams, T-mesh, quantization; manual, "
                     "section PennerIntegerGridMap) and write that instead: integer seam translations, cones at "
                     "integer points, hard features on integer iso-lines"));
+  app.add_flag("--quads", options.quads,
+               wrap("go on from the integer-grid map to its quad mesh (manual, section PennerQuadMesh) and write that: "
+                    "quads as 'f' lines with their integer-grid 'vt', the feature edges as 'l' lines"));
   app.add_option("--quad-size", options.quad_size,
-                 wrap("with --integer-grid: the length of a quad edge in the mesh's units (default: about half as many "
+                 wrap("with --integer-grid or --quads: the length of a quad edge in the mesh's units (default: about half as many "
                       "quads as input faces)"))
     ->type_name("L")
     ->check([](const std::string& v) {
@@ -236,6 +241,7 @@ Options parse_arguments(int argc, char** argv, bool& help)
   } catch (const CLI::ParseError& e) {
     throw Usage_error(e.what());
   }
+  if (options.quads) options.integer_grid = true;
   options.simplify = !no_simplify;
   options.input_refinement = !no_input_refinement;
   options.optimize = !no_optimize;
@@ -668,6 +674,72 @@ void add_integer_grid_map_to_json(Json& report, const PP::Integer_grid_map_resul
   map["seconds"] = r.seconds;
 }
 
+// the report's section of --quads (manual, section PennerQuadMesh)
+void add_quad_mesh_to_json(Json& report, const PP::Quad_mesh_report& q)
+{
+  Json& quads = report["quads"];
+  quads["ok"] = q.ok;
+  quads["valid"] = q.is_valid();
+  if (!q.message.empty()) quads["error"] = q.message;
+  quads["quads"] = q.quads;
+  quads["vertices"] = q.vertices;
+  quads["edges"] = q.edges;
+  quads["feature_edges"] = q.feature_edges;
+  quads["hard_edges"] = q.hard_edges;
+  quads["irregular"] = q.irregular;
+  Json& by_valence = quads["irregular_by_valence"];
+  by_valence = Json::object();
+  for (std::size_t k = 0; k < q.irregular_by_valence.size(); ++k)
+    if (q.irregular_by_valence[k] > 0) by_valence[std::to_string(k)] = q.irregular_by_valence[k];
+  quads["irregular_off_singularities"] = q.irregular_off_singularities;
+  quads["wrong_valence"] = q.wrong_valence;
+  quads["not_quads"] = q.not_quads;
+  quads["integer_area"] = q.integer_area;
+  quads["valid_polygon_mesh"] = q.valid_polygon_mesh;
+  quads["euler_input"] = q.euler_input;
+  quads["euler_quads"] = q.euler_quads;
+  quads["components_input"] = q.components_input;
+  quads["components_quads"] = q.components_quads;
+  quads["boundary_loops_input"] = q.boundary_loops_input;
+  quads["boundary_loops_quads"] = q.boundary_loops_quads;
+  quads["hard_edges_uncovered"] = q.hard_edges_uncovered;
+  quads["max_location_error"] = q.max_location_error;
+  quads["located_in_map"] = q.located_in_map;
+  quads["located_in_start_map"] = q.located_in_start_map;
+  quads["min_angle_degrees"] = q.min_angle_degrees;
+  quads["max_angle_degrees"] = q.max_angle_degrees;
+  quads["angles_below_1"] = q.angles_below_1;
+  quads["angles_above_179"] = q.angles_above_179;
+  quads["aspect_ratio_p99"] = q.aspect_ratio_p99;
+  quads["hausdorff_over_diagonal"] = q.hausdorff_over_diagonal;
+  quads["quad_size"] = q.quad_size;
+  quads["halvings"] = q.halvings;
+  quads["seconds"] = q.seconds;
+}
+
+void print_quad_mesh(std::ostream& out, const PP::Quad_mesh_report& q)
+{
+  out << "quad mesh: " << (q.is_valid() ? "valid" : "INVALID") << (q.message.empty() ? "" : " (" + q.message + ")") << ", " << q.quads
+      << " quads, " << q.irregular << " irregular vertices (";
+  bool first = true;
+  for (std::size_t k = 0; k < q.irregular_by_valence.size(); ++k)
+    if (q.irregular_by_valence[k] > 0) {
+      out << (first ? "" : ", ") << q.irregular_by_valence[k] << " of valence " << k;
+      first = false;
+    }
+  out << "), " << q.feature_edges << " feature edges (" << q.hard_edges << " hard), corner angles " << q.min_angle_degrees << " to "
+      << q.max_angle_degrees << " degrees, aspect ratio p99 " << q.aspect_ratio_p99 << ", Hausdorff " << q.hausdorff_over_diagonal
+      << " of the diagonal, " << q.seconds << " s"
+      << (q.halvings > 0 ? " (quad size halved " + std::to_string(q.halvings) + " time(s), to " + std::to_string(q.quad_size) + ")" : "")
+      << "\n";
+  if (!q.is_valid() && q.ok)
+    out << "  checks: " << q.not_quads << " not quads, integer area " << q.integer_area << ", valid polygon mesh " << q.valid_polygon_mesh << ", Euler " << q.euler_quads << " / "
+        << q.euler_input << ", components " << q.components_quads << " / " << q.components_input << ", boundary loops "
+        << q.boundary_loops_quads << " / " << q.boundary_loops_input << ", " << q.irregular_off_singularities
+        << " irregular off the singularities, " << q.wrong_valence << " singularities of the wrong valence, " << q.hard_edges_uncovered
+        << " hard edges uncovered, location error " << q.max_location_error << "\n";
+}
+
 void print_integer_grid_map(std::ostream& out, const PP::Integer_grid_map_result& r)
 {
   out << "sanitization: r_l " << r.sanitization.r_length << ", r_alpha " << r.sanitization.r_angle << ", "
@@ -925,18 +997,36 @@ int main(int argc, char** argv)
       PP::Integer_grid_map_options<Kernel::Point_3> igm_options;
       igm_options.quad_size = options.quad_size;
       igm_options.target_quads = double(mesh.number_of_faces()) / 2.;
-      Mesh igm;
-      const PP::Integer_grid_map_result igm_result = PP::compute_integer_grid_map(refined, igm, igm_options);
+      Mesh igm, quads;
+      PP::Integer_grid_map_result igm_result;
+      PP::Quad_mesh_report quad_report;
+      if (options.quads)
+        PP::internal::integer_grid_quad_mesh(refined, PP::halfedge_uv_map(refined), &mesh, igm_options, igm, quads, igm_result, quad_report);
+      else
+        igm_result = PP::compute_integer_grid_map(refined, PP::halfedge_uv_map(refined), igm, igm_options);
       timings["integer_grid_map"] = igm_result.seconds;
       add_integer_grid_map_to_json(report, igm_result);
       if (!options.quiet) print_integer_grid_map(std::cout, igm_result);
       if (!igm_result.ok()) throw std::runtime_error("the integer-grid map: " + igm_result.message);
-      PP::IO::write_file_atomically(options.output, [&](std::ostream& out) {
-        PP::IO::write_parameterized_obj(out, igm, PP::halfedge_uv_map(igm));
-      });
-      if (!options.quiet)
-        std::cout << "output: integer-grid map written to " << options.output
-                  << (options.output_by_default ? " (the default name; -o FILE chooses another)" : "") << "\n";
+      if (options.quads) {
+        timings["quads"] = quad_report.seconds;
+        add_quad_mesh_to_json(report, quad_report);
+        if (!options.quiet) print_quad_mesh(std::cout, quad_report);
+        if (!quad_report.is_valid())
+          throw std::runtime_error(quad_report.ok ? "the quad mesh fails its checks" : "the quad mesh: " + quad_report.message);
+        const auto quad_uv = quads.property_map<Mesh::Halfedge_index, CGAL::Epick::Point_2>(PP::Quad_mesh_property_names::uv).first;
+        PP::IO::write_file_atomically(options.output, [&](std::ostream& out) { PP::IO::write_parameterized_obj(out, quads, quad_uv); });
+        if (!options.quiet)
+          std::cout << "output: quad mesh written to " << options.output
+                    << (options.output_by_default ? " (the default name; -o FILE chooses another)" : "") << "\n";
+      } else {
+        PP::IO::write_file_atomically(options.output, [&](std::ostream& out) {
+          PP::IO::write_parameterized_obj(out, igm, PP::halfedge_uv_map(igm));
+        });
+        if (!options.quiet)
+          std::cout << "output: integer-grid map written to " << options.output
+                    << (options.output_by_default ? " (the default name; -o FILE chooses another)" : "") << "\n";
+      }
     } else
 #endif
     {

@@ -648,4 +648,59 @@ TEST(Tool, IntegerGridWritesTheIntegerGridMap)
   EXPECT_NEAR(area, 24., 1e-9);
   EXPECT_GE(integer_points, 8u); // at least one uv point per cube corner
 }
+
+// --quads writes the quad mesh: on the cube (side 2) with quads of size 1, 24 unit squares whose
+// corners have integer-grid vt, 24 feature segments (the 12 edges, 2 quad edges each), the report's
+// `quads` section valid (manual: PennerQuadMesh)
+TEST(Tool, QuadsWritesTheQuadMesh)
+{
+  const std::string report = temp_path("cube_quads.json"), output = temp_path("cube_quads.obj");
+  const Tool_run run = run_tool("'" + CGAL::data_file_path("meshes/cube.off") + "' --quads --quad-size 1 -o '" + output +
+                                "' --report '" + report + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("quad mesh: valid"), std::string::npos) << run.out;
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_all(report));
+  ASSERT_TRUE(j.contains("quads"));
+  EXPECT_TRUE(j["quads"]["valid"].get<bool>());
+  EXPECT_EQ(j["quads"]["quads"].get<int>(), 24);
+  EXPECT_EQ(j["quads"]["irregular_by_valence"]["3"].get<int>(), 8);
+  std::istringstream obj(read_all(output));
+  std::vector<std::array<double, 3>> v;
+  std::vector<std::array<double, 2>> vt;
+  std::string line;
+  std::size_t faces = 0, lines = 0, off_grid = 0, not_unit = 0;
+  while (std::getline(obj, line)) {
+    std::istringstream in(line);
+    std::string tag;
+    in >> tag;
+    if (tag == "v") {
+      std::array<double, 3> p{};
+      in >> p[0] >> p[1] >> p[2];
+      v.push_back(p);
+    } else if (tag == "vt") {
+      std::array<double, 2> p{};
+      in >> p[0] >> p[1];
+      vt.push_back(p);
+      off_grid += std::floor(p[0]) != p[0] || std::floor(p[1]) != p[1];
+    } else if (tag == "f") {
+      std::vector<std::size_t> corners;
+      std::string corner;
+      while (in >> corner) corners.push_back(std::stoul(corner.substr(0, corner.find('/'))) - 1);
+      ASSERT_EQ(corners.size(), 4u) << line;
+      for (std::size_t k = 0; k < 4; ++k) {
+        const auto &a = v.at(corners[k]), &b = v.at(corners[(k + 1) % 4]);
+        const double length = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+        not_unit += std::abs(length - 1.) > 1e-9;
+      }
+      ++faces;
+    } else if (tag == "l") {
+      ++lines;
+    }
+  }
+  EXPECT_EQ(faces, 24u);
+  EXPECT_EQ(v.size(), 26u); // V - E + F = 2 with E = 48
+  EXPECT_EQ(lines, 24u);
+  EXPECT_EQ(off_grid, 0u);
+  EXPECT_EQ(not_unit, 0u);
+}
 #endif

@@ -58,6 +58,19 @@ inline Tmesh_quantization_options integer_grid_quantization_options()
   return options;
 }
 
+// What the quad extraction reads of an integer-grid map besides the map itself: the T-mesh, its
+// integer lengths, and the start map, in which every patch is exactly its integer rectangle
+// (manual, section PennerQuadMesh)
+template <typename P>
+struct Integer_grid_layout
+{
+  Tmesh<P> tmesh;
+  std::vector<int> arc_length;                 // per arc
+  std::vector<std::array<int, 2>> patch_size;  // per patch: (width, height)
+  std::vector<std::array<double, 2>> rect;     // per halfedge of tmesh.refined.mesh: uv of its target in its patch's rectangle
+  std::vector<Chart_transition> motion;        // per patch: its rectangle -> the chart of the integer-grid map
+};
+
 } // namespace internal
 
 /// \ingroup PkgPennerParameterizationQuads
@@ -257,7 +270,8 @@ long snap_integer_grid_map(const CGAL::Surface_mesh<P>& mesh, std::vector<CGAL::
 ///        `vertex_input_vertex_map(igm)` and `edge_input_edge_map(igm)` chained through those of `refined`
 template <typename P, typename UvMap>
 Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& refined, UvMap uv_of_refined, CGAL::Surface_mesh<P>& igm,
-                                                 const Integer_grid_map_options<P>& options)
+                                                 const Integer_grid_map_options<P>& options,
+                                                 internal::Integer_grid_layout<P>* layout = nullptr)
 {
   using Mesh = CGAL::Surface_mesh<P>;
   using H = typename Mesh::Halfedge_index;
@@ -627,6 +641,13 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
                     " inexact and " + std::to_string(result.validation.non_integer_translations) + " non-integer transitions, " +
                     std::to_string(result.validation.cones_off_grid) + " cone corners and " +
                     std::to_string(result.validation.wall_sides_off_grid) + " wall sides off the grid");
+  if (layout) {
+    layout->arc_length = q.length;
+    layout->patch_size = q.patch_size;
+    layout->rect = std::move(rect_double);
+    layout->motion = std::move(motion);
+    layout->tmesh = std::move(tmesh);
+  }
   return finish(Integer_grid_map_result::Status::success, "");
 }
 
