@@ -1,18 +1,19 @@
 #!/usr/bin/env python3
-"""Sweep of a mesh folder (CGAL's data set by default): scripts/batch.py once per feature mode, then
+"""Sweep of a mesh folder (CGAL's data set by default): scripts/batch.py once per mode (a feature mode
+of the tool's --features, or `quads`: --features auto --quads, the quad mesh), then
 scripts/summarize.py, whose summary gives per mode the counts by exit status, the maps with
 symmetric Dirichlet p99 at most 10, and every run that ended with anything but 0 (a map) or 2
 (invalid input), with its reason. A rerun resumes the results file --out (the meshes already in it
 are not run again) unless --fresh starts a new one.
 
-Usage: scripts/sweep.py [--tool PATH] [--data DIR] [--modes auto,none] [--max-faces N]
+Usage: scripts/sweep.py [--tool PATH] [--data DIR] [--modes auto,none,quads] [--max-faces N]
                         [--timeout S] [--jobs N] [--memory MB] [--out FILE.jsonl] [--fresh] [--summary DIR]
                         [--check [--min-good-maps MODE=N,...] [--invalid NAME,...]]
 
 With --check the sweep is a regression test (CTest's label `sweep` runs it): it exits with status 1,
 after listing what failed, unless every run of every mode ended either with exit 0 and a valid map
 (report status `parameterized`, an output file, no inverted or degenerate triangle, seam, cone and
-hard-feature errors within 1e-10) or with exit 2 and a message (invalid input, report status
+hard-feature errors within 1e-10; in mode `quads` a valid quad mesh too) or with exit 2 and a message (invalid input, report status
 `failed`, no output). A signal, exit 3 or 4, a timeout or a missing report fails it. --min-good-maps
 auto=100 also fails it when fewer than 100 maps of mode auto have p99 <= 10, and --invalid lists the
 only meshes allowed to end with exit 2 (any other is a map lost).
@@ -28,8 +29,15 @@ import summarize  # noqa: E402
 TOLERANCE = 1e-10  # the tool's: a map with a larger seam, cone or hard-feature error exits with 4
 
 
-def run_problem(record, invalid_allowed):
-    """Why `record` (one batch run) is not a valid map nor a reported invalid input; None when it is."""
+def mode_options(mode):
+    """The tool's options of a sweep mode: a feature mode (auto, none, or a file), or `quads`, the
+    default features taken on to the quad mesh (--quads)."""
+    return ["--features", "auto", "--quads"] if mode == "quads" else ["--features", mode]
+
+
+def run_problem(record, invalid_allowed, quads=False):
+    """Why `record` (one batch run) is not a valid map nor a reported invalid input; None when it is.
+    With `quads`, a map must come with a valid quad mesh too."""
     code = record.get("exit")
     report = record.get("report")
     if isinstance(code, int) and code < 0:
@@ -49,6 +57,8 @@ def run_problem(record, invalid_allowed):
             value = layout.get(key)
             if not isinstance(value, (int, float)) or not value <= TOLERANCE:
                 return "%s %s above %g" % (key, value, TOLERANCE)
+        if quads and not (isinstance(report.get("quads"), dict) and report["quads"].get("valid")):
+            return "exit 0 without a valid quad mesh"
         return None
     if code == 2:
         if invalid_allowed is not None and record.get("name") not in invalid_allowed:
@@ -67,24 +77,24 @@ def check(records, modes, min_good_maps, invalid_allowed):
     """Prints every run that failed the check and every floor missed; returns the count of both."""
     failures = 0
     for mode in modes:
-        mine = [r for r in records if r.get("options") == ["--features", mode]]
+        mine = [r for r in records if r.get("options") == mode_options(mode)]
         good = sum(1 for r in mine if r.get("exit") == 0 and summarize.meets_quality_target(r))
-        print("sweep: --features %s: %d runs, %d maps (%d with p99 <= %g), %d invalid inputs" % (
-            mode, len(mine), sum(1 for r in mine if r.get("exit") == 0), good, summarize.QUALITY_TARGET,
+        print("sweep: %s: %d runs, %d maps (%d with p99 <= %g), %d invalid inputs" % (
+            " ".join(mode_options(mode)), len(mine), sum(1 for r in mine if r.get("exit") == 0), good, summarize.QUALITY_TARGET,
             sum(1 for r in mine if r.get("exit") == 2)))
         for r in sorted(mine, key=lambda r: r.get("name", "")):
-            problem = run_problem(r, invalid_allowed)
+            problem = run_problem(r, invalid_allowed, quads=mode == "quads")
             if problem:
-                print("sweep: FAILED --features %s %s: %s" % (mode, r.get("name"), problem))
+                print("sweep: FAILED %s %s: %s" % (" ".join(mode_options(mode)), r.get("name"), problem))
                 failures += 1
         floor = min_good_maps.get(mode)
         if floor is not None and good < floor:
-            print("sweep: FAILED --features %s: %d maps with p99 <= %g, below the floor of %d" % (
-                mode, good, summarize.QUALITY_TARGET, floor))
+            print("sweep: FAILED %s: %d maps with p99 <= %g, below the floor of %d" % (
+                " ".join(mode_options(mode)), good, summarize.QUALITY_TARGET, floor))
             failures += 1
         elif floor is not None and good > floor:
-            print("sweep: --features %s: %d maps with p99 <= %g, above the floor of %d (raise it)" % (
-                mode, good, summarize.QUALITY_TARGET, floor))
+            print("sweep: %s: %d maps with p99 <= %g, above the floor of %d (raise it)" % (
+                " ".join(mode_options(mode)), good, summarize.QUALITY_TARGET, floor))
     return failures
 
 
@@ -93,7 +103,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--tool", default=os.path.join(root, "build", "src", "penner_parameterize"))
     parser.add_argument("--data", default=os.path.join(root, "data", "meshes"))
-    parser.add_argument("--modes", default="auto,none")
+    parser.add_argument("--modes", default="auto,none,quads")
     parser.add_argument("--max-faces", type=int, default=100000)
     parser.add_argument("--timeout", type=float, default=900.)
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
@@ -116,7 +126,7 @@ def main(argv=None):
     for mode in modes:
         status = batch.main([args.data, "--max-faces", str(args.max_faces), "--timeout", str(args.timeout),
                              "--jobs", str(args.jobs), "--memory", str(args.memory), "--out", args.out,
-                             "--tool", args.tool, "--", "--features", mode])
+                             "--tool", args.tool, "--"] + mode_options(mode))
         if status != 0:
             return status
     summary = ["--out", args.summary] if args.summary else []
