@@ -136,6 +136,345 @@ std::vector<int> quarter_turns_at_vertices(const Mesh& mesh, UvMap uv)
   return turns;
 }
 
+// The vertices of the quad mesh of a quantized T-mesh (manual, section PennerQuadMesh): one per node,
+// the integer points inside each arc (numbered from its first node), the integer points inside each
+// patch; the grid point (i, j) of a patch's rectangle reads its vertex from the arc of its side there.
+template <typename P>
+class Quad_vertex_numbering
+{
+public:
+  static constexpr std::size_t none = Tmesh_arc::none;
+  /// a quad edge, told apart from every other one: (0, patch, 2 x + vertical, y) inside a patch,
+  /// (1, arc, piece, 0) along an arc
+  using Edge_identity = std::array<std::size_t, 4>;
+
+  explicit Quad_vertex_numbering(const Integer_grid_layout<P>& layout)
+    : m_layout(layout), m_tmesh(layout.tmesh), m_node(layout.tmesh.refined.mesh.num_vertices(), none)
+  {
+    for (const Tmesh_arc& a : m_tmesh.arcs)
+      for (std::size_t v : {a.from, a.to})
+        if (m_node[v] == none) m_node[v] = m_count++;
+    m_nodes = m_count;
+    m_arc_first.resize(m_tmesh.arcs.size());
+    for (std::size_t a = 0; a < m_tmesh.arcs.size(); ++a) {
+      m_arc_first[a] = m_count;
+      m_count += std::size_t((std::max)(0, layout.arc_length[a] - 1));
+    }
+    m_patch_first.resize(m_tmesh.patches.size());
+    for (std::size_t p = 0; p < m_tmesh.patches.size(); ++p) {
+      m_patch_first[p] = m_count;
+      m_count += std::size_t((std::max)(0, layout.patch_size[p][0] - 1)) * std::size_t((std::max)(0, layout.patch_size[p][1] - 1));
+    }
+  }
+  std::size_t size() const { return m_count; }
+  bool is_node(std::size_t vertex) const { return vertex < m_nodes; }
+  /// the vertex of a node (a vertex of the refined mesh), or none
+  std::size_t node(std::size_t refined_vertex) const { return m_node[refined_vertex]; }
+  /// the k-th point inside arc a (1 <= k < length), counted from arc.from
+  std::size_t arc_point(std::size_t a, int k) const { return m_arc_first[a] + std::size_t(k - 1); }
+  std::size_t patch_point(std::size_t p, int i, int j) const
+  {
+    return m_patch_first[p] + std::size_t(j - 1) * std::size_t(m_layout.patch_size[p][0] - 1) + std::size_t(i - 1);
+  }
+  /// the vertex of grid point (i, j) of patch p; none when the patch's sides are too short
+  std::size_t grid_point(std::size_t p, int i, int j) const
+  {
+    const int W = m_layout.patch_size[p][0], Hh = m_layout.patch_size[p][1];
+    if (j == 0) return on_side(p, 0, i);
+    if (i == W) return on_side(p, 1, j);
+    if (j == Hh) return on_side(p, 2, W - i);
+    if (i == 0) return on_side(p, 3, Hh - j);
+    return patch_point(p, i, j);
+  }
+  /// the quad edge of patch p between its grid points a and b (one unit apart)
+  Edge_identity edge_identity(std::size_t p, const std::array<int, 2>& a, const std::array<int, 2>& b) const
+  {
+    const int W = m_layout.patch_size[p][0], Hh = m_layout.patch_size[p][1];
+    int side = -1, lo = 0; // the side, and the edge's first unit along it
+    if (a[1] == 0 && b[1] == 0) side = 0, lo = (std::min)(a[0], b[0]);
+    else if (a[0] == W && b[0] == W) side = 1, lo = (std::min)(a[1], b[1]);
+    else if (a[1] == Hh && b[1] == Hh) side = 2, lo = W - (std::max)(a[0], b[0]);
+    else if (a[0] == 0 && b[0] == 0) side = 3, lo = Hh - (std::max)(a[1], b[1]);
+    if (side < 0)
+      return {{0, p, std::size_t((std::min)(a[0], b[0])) * 2 + (a[1] == b[1] ? 0 : 1), std::size_t((std::min)(a[1], b[1]))}};
+    int before = 0;
+    for (std::size_t arc : m_tmesh.patches[p].sides[std::size_t(side)]) {
+      const int length = m_layout.arc_length[arc];
+      if (lo < before + length) {
+        const Tmesh_arc& t = m_tmesh.arcs[arc];
+        const bool forward = t.patch[0] == p && t.side[0] == side;
+        return {{1, arc, std::size_t(forward ? lo - before : before + length - lo - 1), 0}};
+      }
+      before += length;
+    }
+    return {{2, p, std::size_t(side), std::size_t(lo)}}; // past the side's end: grid_point() says so
+  }
+
+private:
+  std::size_t on_side(std::size_t p, int s, int offset) const
+  {
+    int before = 0;
+    for (std::size_t a : m_tmesh.patches[p].sides[std::size_t(s)]) {
+      const int length = m_layout.arc_length[a];
+      if (offset <= before + length) {
+        const Tmesh_arc& arc = m_tmesh.arcs[a];
+        const bool forward = arc.patch[0] == p && arc.side[0] == s;
+        const int k = forward ? offset - before : before + length - offset; // from arc.from
+        return k == 0 ? m_node[arc.from] : k == length ? m_node[arc.to] : arc_point(a, k);
+      }
+      before += length;
+    }
+    return none;
+  }
+
+  const Integer_grid_layout<P>& m_layout;
+  const Tmesh<P>& m_tmesh;
+  std::vector<std::size_t> m_node, m_arc_first, m_patch_first;
+  std::size_t m_count = 0, m_nodes = 0;
+};
+
+// where a quad vertex is: a face of the refined mesh and barycentric coordinates there (of the
+// targets of halfedge(face), next, prev), and its integer point in that face's chart
+struct Quad_vertex_location
+{
+  std::size_t face = std::size_t(-1);
+  std::array<double, 3> weight{{0., 0., 0.}};
+  double score = -1e300; // the smallest barycentric coordinate: the best face has the largest
+  std::array<double, 2> target{{0., 0.}};
+};
+
+// every quad vertex in the start map, where each patch is exactly its integer rectangle: a node at a
+// corner of a face around it, an arc's point on the arc's edges (in patch[0]'s rectangle), a patch's
+// point in the face of the patch that holds it best (each face offers the integer points of its box)
+template <typename P>
+std::vector<Quad_vertex_location> locate_in_start_map(const Integer_grid_layout<P>& layout, const Quad_vertex_numbering<P>& numbering)
+{
+  using Mesh = CGAL::Surface_mesh<P>;
+  using H = typename Mesh::Halfedge_index;
+  using F = typename Mesh::Face_index;
+  using V = typename Mesh::Vertex_index;
+  const Tmesh<P>& tmesh = layout.tmesh;
+  const Mesh& m = tmesh.refined.mesh;
+  std::vector<Quad_vertex_location> location(numbering.size());
+  auto offer = [&](std::size_t vertex, F f, const std::array<double, 2>& q) {
+    const H h0 = m.halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
+    const auto &a = layout.rect[std::size_t(h0)], &b = layout.rect[std::size_t(h1)], &c = layout.rect[std::size_t(h2)];
+    const double det = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    std::array<double, 3> w;
+    w[1] = ((q[0] - a[0]) * (c[1] - a[1]) - (q[1] - a[1]) * (c[0] - a[0])) / det;
+    w[2] = ((b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0])) / det;
+    w[0] = 1. - w[1] - w[2];
+    const double score = (std::min)({w[0], w[1], w[2]});
+    Quad_vertex_location& l = location[vertex];
+    if (!(score > l.score)) return;
+    l.face = std::size_t(f);
+    l.weight = w;
+    l.score = score;
+    l.target = q;
+  };
+  for (V v : m.vertices()) {
+    if (numbering.node(std::size_t(v)) == Quad_vertex_numbering<P>::none) continue;
+    for (H h : CGAL::halfedges_around_target(m.halfedge(v), m)) {
+      if (m.is_border(h)) continue;
+      offer(numbering.node(std::size_t(v)), m.face(h), layout.rect[std::size_t(h)]);
+      break;
+    }
+  }
+  for (std::size_t a = 0; a < tmesh.arcs.size(); ++a) {
+    const Tmesh_arc& arc = tmesh.arcs[a];
+    const int s = arc.side[0];
+    const std::array<double, 2> d = s == 0 ? std::array<double, 2>{{1., 0.}}
+                                  : s == 1 ? std::array<double, 2>{{0., 1.}}
+                                  : s == 2 ? std::array<double, 2>{{-1., 0.}}
+                                           : std::array<double, 2>{{0., -1.}};
+    const H first(static_cast<typename Mesh::size_type>(arc.halfedges.front()));
+    const auto& origin = layout.rect[std::size_t(m.prev(first))]; // arc.from, an integer point
+    for (int k = 1; k < layout.arc_length[a]; ++k) {
+      const std::array<double, 2> q{{std::round(origin[0] + k * d[0]), std::round(origin[1] + k * d[1])}};
+      const double along = q[0] * d[0] + q[1] * d[1];
+      for (std::size_t hi : arc.halfedges) {
+        const H h(static_cast<typename Mesh::size_type>(hi));
+        const auto &r0 = layout.rect[std::size_t(m.prev(h))], &r1 = layout.rect[std::size_t(h)];
+        if (along < r0[0] * d[0] + r0[1] * d[1] - 1e-9 || along > r1[0] * d[0] + r1[1] * d[1] + 1e-9) continue;
+        offer(numbering.arc_point(a, k), m.face(h), q);
+        break;
+      }
+    }
+  }
+  for (F f : m.faces()) {
+    const std::size_t p = tmesh.patch_of_face[std::size_t(f)];
+    const int W = layout.patch_size[p][0], Hh = layout.patch_size[p][1];
+    if (W < 2 || Hh < 2) continue;
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    for (H h : CGAL::halfedges_around_face(m.halfedge(f), m))
+      for (int c = 0; c < 2; ++c) {
+        lo[c] = (std::min)(lo[c], layout.rect[std::size_t(h)][std::size_t(c)]);
+        hi[c] = (std::max)(hi[c], layout.rect[std::size_t(h)][std::size_t(c)]);
+      }
+    const int i0 = (std::max)(1, int(std::ceil(lo[0] - 1e-9))), i1 = (std::min)(W - 1, int(std::floor(hi[0] + 1e-9)));
+    const int j0 = (std::max)(1, int(std::ceil(lo[1] - 1e-9))), j1 = (std::min)(Hh - 1, int(std::floor(hi[1] + 1e-9)));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) offer(numbering.patch_point(p, i, j), f, {{double(i), double(j)}});
+  }
+  return location;
+}
+
+// a visibility walk in the integer-grid map `uv` of `mesh` from face f towards the point g of f's
+// chart: at each step it crosses an edge whose outer side holds g (one at random of at most two,
+// from `state`, so that it cannot cycle), g mapped by the edge's exact integer transition; the
+// orientations are exact (Epick on the map's doubles). True, with f, g and the barycentric
+// coordinates of g in f, when a face holds g within the step cap.
+template <typename Mesh, typename UvMap>
+bool walk_to_point(const Mesh& mesh, UvMap uv, typename Mesh::Face_index& f, CGAL::Epick::Point_2& g, std::uint64_t& state,
+                   std::array<double, 3>& weight)
+{
+  using H = typename Mesh::Halfedge_index;
+  using Point_2 = CGAL::Epick::Point_2;
+  for (int step = 0; step < 100000; ++step) {
+    const H h0 = mesh.halfedge(f), h1 = mesh.next(h0), h2 = mesh.next(h1);
+    const std::array<H, 3> hs{{h0, h1, h2}};
+    std::array<int, 3> out{};
+    int outs = 0;
+    for (int k = 0; k < 3; ++k) // edge k runs from prev(hs[k]) to hs[k]
+      if (CGAL::orientation(get(uv, mesh.prev(hs[std::size_t(k)])), get(uv, hs[std::size_t(k)]), g) == CGAL::RIGHT_TURN)
+        out[std::size_t(outs++)] = k;
+    if (outs == 0) {
+      const Point_2 &a = get(uv, h0), &b = get(uv, h1), &c = get(uv, h2);
+      const double det = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+      weight[1] = ((g.x() - a.x()) * (c.y() - a.y()) - (g.y() - a.y()) * (c.x() - a.x())) / det;
+      weight[2] = ((b.x() - a.x()) * (g.y() - a.y()) - (b.y() - a.y()) * (g.x() - a.x())) / det;
+      weight[0] = 1. - weight[1] - weight[2];
+      return true;
+    }
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    const H h = hs[std::size_t(out[std::size_t((state >> 33) % std::uint64_t(outs))])];
+    const H o = mesh.opposite(h);
+    if (mesh.is_border(o)) return false;
+    // the transition from face(h)'s chart to face(o)'s, read from the edge's ends a = source(h), b = target(h)
+    const Point_2 &a = get(uv, mesh.prev(h)), &b = get(uv, h), &a2 = get(uv, o), &b2 = get(uv, mesh.prev(o));
+    const int r = quarter_turns_between(b.x() - a.x(), b.y() - a.y(), b2.x() - a2.x(), b2.y() - a2.y());
+    const auto ra = rotate_quarter_turns(r, a.x(), a.y());
+    const auto rg = rotate_quarter_turns(r, g.x(), g.y());
+    g = Point_2(rg.first + (a2.x() - ra.first), rg.second + (a2.y() - ra.second));
+    f = mesh.face(o);
+  }
+  return false;
+}
+
+// the checks and measures of a quad mesh against the integer-grid map's mesh it came from
+// (`Quad_mesh_report`): counts, topology, valences at the nodes, features, 3D shape, Hausdorff
+template <typename P>
+void check_quad_mesh(CGAL::Surface_mesh<P>& igm, const Integer_grid_layout<P>& layout, const Quad_vertex_numbering<P>& numbering,
+                     const std::vector<typename CGAL::Surface_mesh<P>::Vertex_index>& quad_vertex, CGAL::Surface_mesh<P>& quads,
+                     const CGAL::Surface_mesh<P>* input, Quad_mesh_report& report)
+{
+  using Mesh = CGAL::Surface_mesh<P>;
+  using H = typename Mesh::Halfedge_index;
+  using F = typename Mesh::Face_index;
+  using E = typename Mesh::Edge_index;
+  using V = typename Mesh::Vertex_index;
+  const Mesh& m = layout.tmesh.refined.mesh;
+  report.quads = quads.number_of_faces();
+  report.vertices = quads.number_of_vertices();
+  report.edges = quads.number_of_edges();
+  for (F q : quads.faces()) report.not_quads += CGAL::halfedges_around_face(quads.halfedge(q), quads).size() != 4;
+  report.valid_polygon_mesh = CGAL::is_valid_polygon_mesh(quads);
+  report.euler_input = euler_characteristic(igm);
+  report.euler_quads = euler_characteristic(quads);
+  {
+    auto igm_component = igm.template add_property_map<F, std::size_t>("f:penner_quad_check_component", 0).first;
+    report.components_input = CGAL::Polygon_mesh_processing::connected_components(igm, igm_component);
+    igm.remove_property_map(igm_component);
+    auto quad_component = quads.template add_property_map<F, std::size_t>("f:penner_quad_check_component", 0).first;
+    report.components_quads = CGAL::Polygon_mesh_processing::connected_components(quads, quad_component);
+    quads.remove_property_map(quad_component);
+  }
+  report.boundary_loops_input = count_boundary_loops(igm);
+  report.boundary_loops_quads = count_boundary_loops(quads);
+  const auto feature = get(CGAL::edge_is_feature, quads);
+  const auto hard = edge_is_hard_map(quads);
+  for (E e : quads.edges()) {
+    report.feature_edges += get(feature, e);
+    report.hard_edges += get(hard, e);
+  }
+  bool igm_has_hard = false;
+  const auto igm_hard = find_feature_property<E, bool>(igm, Feature_property_names::hard, igm_has_hard);
+  if (igm_has_hard)
+    for (E e : m.edges())
+      if (get(igm_hard, e) && layout.tmesh.arc_of_edge[std::size_t(e)] == Tmesh_arc::none) ++report.hard_edges_uncovered;
+  // a node's valence is its quarter turns in the map (one more on the boundary): T-junctions and the
+  // nodes on straight walls are regular that way, cones and corners are not; every other vertex is
+  // regular
+  const std::vector<int> turns = quarter_turns_at_vertices(igm, halfedge_uv_map(igm));
+  std::vector<int> expected(numbering.size(), -1);
+  for (V v : m.vertices())
+    if (numbering.node(std::size_t(v)) != Quad_vertex_numbering<P>::none)
+      expected[numbering.node(std::size_t(v))] = turns[std::size_t(v)] + (m.is_border(v) ? 1 : 0);
+  auto irregular = quads.template add_property_map<V, bool>(Quad_mesh_property_names::irregular, false).first;
+  for (std::size_t v = 0; v < numbering.size(); ++v) {
+    const V q = quad_vertex[v];
+    const int valence = int(CGAL::halfedges_around_target(quads.halfedge(q), quads).size());
+    const int regular = quads.is_border(q) ? 3 : 4;
+    if (valence != regular) {
+      put(irregular, q, true);
+      ++report.irregular;
+      if (report.irregular_by_valence.size() <= std::size_t(valence)) report.irregular_by_valence.resize(std::size_t(valence) + 1, 0);
+      ++report.irregular_by_valence[std::size_t(valence)];
+    }
+    if (expected[v] >= 0) report.wrong_valence += valence != expected[v];
+    else report.irregular_off_singularities += valence != regular;
+  }
+  // corner angles and aspect ratios (longer over shorter midline) in 3D
+  report.min_angle_degrees = 180.;
+  std::vector<std::pair<double, double>> aspect; // (ratio, area)
+  double total_area = 0.;
+  for (F q : quads.faces()) {
+    std::array<P, 4> c;
+    int k = 0;
+    for (H h : CGAL::halfedges_around_face(quads.halfedge(q), quads)) {
+      if (k < 4) c[std::size_t(k)] = quads.point(quads.target(h));
+      ++k;
+    }
+    if (k != 4) continue;
+    for (int i = 0; i < 4; ++i) {
+      const auto a = c[std::size_t((i + 3) % 4)] - c[std::size_t(i)], b = c[std::size_t((i + 1) % 4)] - c[std::size_t(i)];
+      const double angle = std::atan2(std::sqrt(CGAL::cross_product(a, b).squared_length()), a * b) * 180. / CGAL_PI;
+      report.min_angle_degrees = (std::min)(report.min_angle_degrees, angle);
+      report.max_angle_degrees = (std::max)(report.max_angle_degrees, angle);
+      report.angles_below_1 += angle < 1.;
+      report.angles_above_179 += angle > 179.;
+    }
+    const auto mid_u = (c[1] - CGAL::ORIGIN) + (c[2] - CGAL::ORIGIN) - (c[0] - CGAL::ORIGIN) - (c[3] - CGAL::ORIGIN);
+    const auto mid_v = (c[2] - CGAL::ORIGIN) + (c[3] - CGAL::ORIGIN) - (c[0] - CGAL::ORIGIN) - (c[1] - CGAL::ORIGIN);
+    const double lu = std::sqrt(mid_u.squared_length()), lv = std::sqrt(mid_v.squared_length());
+    const double area = 0.5 * std::sqrt(CGAL::cross_product(c[2] - c[0], c[3] - c[1]).squared_length());
+    aspect.push_back({(std::max)(lu, lv) / (std::max)((std::min)(lu, lv), 1e-300), area});
+    total_area += area;
+  }
+  std::sort(aspect.begin(), aspect.end());
+  double accumulated = 0.;
+  for (const auto& [ratio, area] : aspect) {
+    accumulated += area;
+    report.aspect_ratio_p99 = ratio;
+    if (accumulated >= 0.99 * total_area) break;
+  }
+  // the Hausdorff distance from the quads (triangulated) to the surface, from 4000 points drawn with
+  // a fixed seed (the report is the same from run to run)
+  if (!quads.is_empty()) {
+    Mesh triangles = quads;
+    CGAL::Polygon_mesh_processing::triangulate_faces(triangles);
+    const Mesh& surface = input ? *input : igm;
+    const auto box = CGAL::Polygon_mesh_processing::bbox(surface);
+    const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                      CGAL::square(box.zmax() - box.zmin()));
+    const double distance = CGAL::Polygon_mesh_processing::approximate_Hausdorff_distance<CGAL::Sequential_tag>(
+      triangles, surface,
+      CGAL::parameters::number_of_points_on_faces(std::size_t(4000)).do_sample_edges(false).random_seed(1),
+      CGAL::parameters::default_values());
+    report.hausdorff_over_diagonal = diagonal > 0. ? distance / diagonal : 0.;
+  }
+}
+
 } // namespace internal
 
 /// \ingroup PkgPennerParameterizationQuads
@@ -168,6 +507,7 @@ Quad_mesh_report extract_quad_mesh(CGAL::Surface_mesh<P>& igm, const internal::I
   using E = typename Mesh::Edge_index;
   using V = typename Mesh::Vertex_index;
   using Point_2 = CGAL::Epick::Point_2;
+  using Numbering = internal::Quad_vertex_numbering<P>;
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   Quad_mesh_report report;
@@ -202,222 +542,51 @@ Quad_mesh_report extract_quad_mesh(CGAL::Surface_mesh<P>& igm, const internal::I
     if (layout.arc_length[a] < 1)
       return fail("arc " + std::to_string(a) + " of the T-mesh has integer length " + std::to_string(layout.arc_length[a]) +
                   " (collapsed arcs are not extracted)");
+  for (std::size_t p = 0; p < tmesh.patches.size(); ++p)
+    if (layout.patch_size[p][0] < 1 || layout.patch_size[p][1] < 1) return fail("patch " + std::to_string(p) + " of the T-mesh is collapsed");
+  const Numbering numbering(layout);
 
-  // the vertices: one per node, the points inside each arc, the points inside each patch
-  std::vector<std::size_t> node_vertex(m.num_vertices(), none);
-  std::size_t count = 0;
-  for (const Tmesh_arc& a : tmesh.arcs)
-    for (std::size_t v : {a.from, a.to})
-      if (node_vertex[v] == none) node_vertex[v] = count++;
-  std::vector<std::size_t> arc_first(tmesh.arcs.size());
-  for (std::size_t a = 0; a < tmesh.arcs.size(); ++a) {
-    arc_first[a] = count;
-    count += std::size_t(layout.arc_length[a] - 1);
-  }
-  const std::size_t nodes_and_arcs = count;
-  std::vector<std::size_t> patch_first(tmesh.patches.size());
-  for (std::size_t p = 0; p < tmesh.patches.size(); ++p) {
-    const auto& size = layout.patch_size[p];
-    if (size[0] < 1 || size[1] < 1) return fail("patch " + std::to_string(p) + " of the T-mesh is collapsed");
-    patch_first[p] = count;
-    count += std::size_t(size[0] - 1) * std::size_t(size[1] - 1);
-  }
-
-  // the point (i, j) of patch p's rectangle: its vertex, and the arc it is inside of (or none)
-  struct Grid_point
-  {
-    std::size_t vertex = std::size_t(-1), arc = std::size_t(-1);
-  };
-  auto on_side = [&](std::size_t p, int s, int offset, Grid_point& out) -> bool {
-    const Tmesh_patch& patch = tmesh.patches[p];
-    int before = 0;
-    for (std::size_t a : patch.sides[std::size_t(s)]) {
-      const int length = layout.arc_length[a];
-      if (offset <= before + length) {
-        const Tmesh_arc& arc = tmesh.arcs[a];
-        const bool forward = arc.patch[0] == p && arc.side[0] == s;
-        const int k = forward ? offset - before : before + length - offset; // from arc.from
-        if (k == 0) out.vertex = node_vertex[arc.from];
-        else if (k == length) out.vertex = node_vertex[arc.to];
-        else {
-          out.vertex = arc_first[a] + std::size_t(k - 1);
-          out.arc = a;
-        }
-        return true;
-      }
-      before += length;
-    }
-    return false;
-  };
-  auto grid_point = [&](std::size_t p, int i, int j, Grid_point& out) -> bool {
-    const int W = layout.patch_size[p][0], Hh = layout.patch_size[p][1];
-    if (j == 0) return on_side(p, 0, i, out);
-    if (i == W) return on_side(p, 1, j, out);
-    if (j == Hh) return on_side(p, 2, W - i, out);
-    if (i == 0) return on_side(p, 3, Hh - j, out);
-    out.vertex = patch_first[p] + std::size_t(j - 1) * std::size_t(W - 1) + std::size_t(i - 1);
-    return true;
-  };
-
-  // the locations: per vertex a face of the refined mesh and barycentric coordinates there (of the
-  // targets of halfedge(face), next, prev), and the integer point it stands for in that face's patch
-  struct Location
-  {
-    std::size_t face = std::size_t(-1);
-    std::array<double, 3> weight{{0., 0., 0.}};
-    double score = -1e300; // the smallest barycentric coordinate
-    std::array<double, 2> target{{0., 0.}};
-  };
-  std::vector<Location> location(count);
-  auto barycentric = [&](F f, const std::array<double, 2>& q, std::array<double, 3>& w) {
-    const H h0 = m.halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
-    const auto &a = layout.rect[std::size_t(h0)], &b = layout.rect[std::size_t(h1)], &c = layout.rect[std::size_t(h2)];
-    const double det = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-    w[1] = ((q[0] - a[0]) * (c[1] - a[1]) - (q[1] - a[1]) * (c[0] - a[0])) / det;
-    w[2] = ((b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0])) / det;
-    w[0] = 1. - w[1] - w[2];
-    return (std::min)({w[0], w[1], w[2]});
-  };
-  auto offer = [&](std::size_t vertex, F f, const std::array<double, 2>& q) {
-    std::array<double, 3> w;
-    const double score = barycentric(f, q, w);
-    Location& l = location[vertex];
-    if (!(score > l.score)) return;
-    l.face = std::size_t(f);
-    l.weight = w;
-    l.score = score;
-    l.target = q;
-  };
-  // nodes: at the corner of any face around them
-  for (V v : m.vertices()) {
-    if (node_vertex[std::size_t(v)] == none) continue;
-    for (H h : CGAL::halfedges_around_target(m.halfedge(v), m)) {
-      if (m.is_border(h)) continue;
-      offer(node_vertex[std::size_t(v)], m.face(h), layout.rect[std::size_t(h)]);
-      break;
-    }
-  }
-  // points inside arcs: on the arc's edges, in patch[0]'s rectangle
-  for (std::size_t a = 0; a < tmesh.arcs.size(); ++a) {
-    const Tmesh_arc& arc = tmesh.arcs[a];
-    if (layout.arc_length[a] < 2) continue;
-    const int s = arc.side[0];
-    const std::array<double, 2> d = s == 0 ? std::array<double, 2>{1., 0.}
-                                  : s == 1 ? std::array<double, 2>{0., 1.}
-                                  : s == 2 ? std::array<double, 2>{-1., 0.}
-                                           : std::array<double, 2>{0., -1.};
-    const H first(static_cast<typename Mesh::size_type>(arc.halfedges.front()));
-    const auto& origin = layout.rect[std::size_t(m.prev(first))];
-    for (int k = 1; k < layout.arc_length[a]; ++k) {
-      const std::array<double, 2> q{{std::round(origin[0] + k * d[0]), std::round(origin[1] + k * d[1])}};
-      const double along = q[0] * d[0] + q[1] * d[1];
-      for (std::size_t hi : arc.halfedges) {
-        const H h(static_cast<typename Mesh::size_type>(hi));
-        const auto &r0 = layout.rect[std::size_t(m.prev(h))], &r1 = layout.rect[std::size_t(h)];
-        const double a0 = r0[0] * d[0] + r0[1] * d[1], a1 = r1[0] * d[0] + r1[1] * d[1];
-        if (along < a0 - 1e-9 || along > a1 + 1e-9) continue;
-        offer(arc_first[a] + std::size_t(k - 1), m.face(h), q);
-        break;
-      }
-    }
-  }
-  // points inside patches: every face offers the integer points of its bounding box
-  for (F f : m.faces()) {
-    const std::size_t p = tmesh.patch_of_face[std::size_t(f)];
-    const int W = layout.patch_size[p][0], Hh = layout.patch_size[p][1];
-    if (W < 2 || Hh < 2) continue;
-    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-    for (H h : CGAL::halfedges_around_face(m.halfedge(f), m))
-      for (int c = 0; c < 2; ++c) {
-        lo[c] = (std::min)(lo[c], layout.rect[std::size_t(h)][std::size_t(c)]);
-        hi[c] = (std::max)(hi[c], layout.rect[std::size_t(h)][std::size_t(c)]);
-      }
-    const int i0 = (std::max)(1, int(std::ceil(lo[0] - 1e-9))), i1 = (std::min)(W - 1, int(std::floor(hi[0] + 1e-9)));
-    const int j0 = (std::max)(1, int(std::ceil(lo[1] - 1e-9))), j1 = (std::min)(Hh - 1, int(std::floor(hi[1] + 1e-9)));
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) offer(patch_first[p] + std::size_t(j - 1) * std::size_t(W - 1) + std::size_t(i - 1), f, {{double(i), double(j)}});
-  }
-  for (std::size_t v = 0; v < count; ++v) {
-    const Location& l = location[v];
+  // every vertex in the start map, then at its integer point in the integer-grid map itself: the
+  // map moves the start map's inside points (only the cones, walls and integer transitions stay), so
+  // the walk starts from the start map's face
+  std::vector<internal::Quad_vertex_location> location = internal::locate_in_start_map(layout, numbering);
+  for (std::size_t v = 0; v < location.size(); ++v) {
+    const internal::Quad_vertex_location& l = location[v];
     if (l.face == none || l.score < -1e-6)
-      return fail(std::string("quad vertex ") + std::to_string(v) + (v < nodes_and_arcs ? " (on an arc)" : " (inside a patch)") +
+      return fail("quad vertex " + std::to_string(v) + (numbering.is_node(v) ? " (a node)" : "") +
                   " is in no triangle of its patch (best barycentric coordinate " + std::to_string(l.score) + ")");
-    // the location's own check: the map image of its barycentric point
-    const F f(static_cast<typename Mesh::size_type>(l.face));
-    const H h0 = m.halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
-    double x = 0., y = 0.;
-    int k = 0;
-    for (H h : {h0, h1, h2}) {
-      x += l.weight[std::size_t(k)] * layout.rect[std::size_t(h)][0];
-      y += l.weight[std::size_t(k)] * layout.rect[std::size_t(h)][1];
-      ++k;
-    }
-    report.max_location_error = (std::max)(report.max_location_error, std::hypot(x - l.target[0], y - l.target[1]));
   }
-
-  // the integer points in the integer-grid map itself: the map moves the start map's inside
-  // points (only the cones, walls and integer transitions stay), so each vertex is found by a
-  // visibility walk from its face in the start map towards its integer point, across edges with
-  // their exact integer transitions; the orientations are exact (Epick on doubles)
   {
     const auto uv = halfedge_uv_map(igm);
-    using K = CGAL::Epick;
-    auto uv_point = [&](H h) { return get(uv, h); };
     std::uint64_t state = 0x9E3779B97F4A7C15ull; // a fixed sequence: the walk is reproducible
-    for (std::size_t v = 0; v < count; ++v) {
-      Location& l = location[v];
+    for (internal::Quad_vertex_location& l : location) {
       F f(static_cast<typename Mesh::size_type>(l.face));
       const internal::Chart_transition& motion = layout.motion[tmesh.patch_of_face[l.face]];
       const internal::Exact_point image = motion.apply(internal::Exact_point{internal::Exact(l.target[0]), internal::Exact(l.target[1])});
-      K::Point_2 g(CGAL::to_double(image.x), CGAL::to_double(image.y));
-      bool found = false;
-      for (int step = 0; step < 100000; ++step) {
-        const H h0 = igm.halfedge(f), h1 = igm.next(h0), h2 = igm.next(h1);
-        const std::array<H, 3> hs{{h0, h1, h2}};
-        // the edges whose outer side holds g: edge k runs from prev(hs[k]) to hs[k]
-        std::array<int, 3> out{};
-        int outs = 0;
-        for (int k = 0; k < 3; ++k)
-          if (CGAL::orientation(uv_point(igm.prev(hs[std::size_t(k)])), uv_point(hs[std::size_t(k)]), g) == CGAL::RIGHT_TURN)
-            out[std::size_t(outs++)] = k;
-        if (outs == 0) {
-          found = true;
-          break;
-        }
-        state = state * 6364136223846793005ull + 1442695040888963407ull;
-        const H h = hs[std::size_t(out[std::size_t((state >> 33) % std::uint64_t(outs))])];
-        const H o = igm.opposite(h);
-        if (igm.is_border(o)) break;
-        // the transition from face(h)'s chart to face(o)'s: a = source(h), b = target(h)
-        const auto &a = uv_point(igm.prev(h)), &b = uv_point(h), &a2 = uv_point(o), &b2 = uv_point(igm.prev(o));
-        const int r = internal::quarter_turns_between(b.x() - a.x(), b.y() - a.y(), b2.x() - a2.x(), b2.y() - a2.y());
-        const auto ra = internal::rotate_quarter_turns(r, a.x(), a.y());
-        const auto rg = internal::rotate_quarter_turns(r, g.x(), g.y());
-        g = K::Point_2(rg.first + (a2.x() - ra.first), rg.second + (a2.y() - ra.second));
-        f = igm.face(o);
-      }
-      if (!found) {
+      Point_2 g(CGAL::to_double(image.x), CGAL::to_double(image.y));
+      std::array<double, 3> weight;
+      if (!internal::walk_to_point(igm, uv, f, g, state, weight)) {
         ++report.located_in_start_map;
         continue;
       }
-      const H h0 = igm.halfedge(f), h1 = igm.next(h0), h2 = igm.next(h1);
-      const auto &a = uv_point(h0), &b = uv_point(h1), &c = uv_point(h2);
-      const double det = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-      const double wb = ((g.x() - a.x()) * (c.y() - a.y()) - (g.y() - a.y()) * (c.x() - a.x())) / det;
-      const double wc = ((b.x() - a.x()) * (g.y() - a.y()) - (b.y() - a.y()) * (g.x() - a.x())) / det;
-      l.face = std::size_t(f);
-      l.weight = {{1. - wb - wc, wb, wc}};
       ++report.located_in_map;
-      const double x = l.weight[0] * a.x() + wb * b.x() + wc * c.x(), y = l.weight[0] * a.y() + wb * b.y() + wc * c.y();
+      l.face = std::size_t(f);
+      l.weight = weight;
+      // the location's own check: the map image of its barycentric point
+      const H h0 = igm.halfedge(f), h1 = igm.next(h0), h2 = igm.next(h1);
+      const double x = weight[0] * get(uv, h0).x() + weight[1] * get(uv, h1).x() + weight[2] * get(uv, h2).x();
+      const double y = weight[0] * get(uv, h0).y() + weight[1] * get(uv, h1).y() + weight[2] * get(uv, h2).y();
       report.max_location_error = (std::max)(report.max_location_error, std::hypot(x - g.x(), y - g.y()));
     }
   }
 
-  // the quad mesh
+  // the quad mesh: its vertices at their 3D points, its faces patch by patch; two different quad
+  // edges between the same two vertices (two arcs of length 1 between the same nodes, a hole whose
+  // boundary is two such arcs) would be one edge of the mesh, so they are refused
   quads.clear();
-  std::vector<V> quad_vertex(count);
-  for (std::size_t v = 0; v < count; ++v) {
-    const Location& l = location[v];
+  std::vector<V> quad_vertex(numbering.size());
+  for (std::size_t v = 0; v < numbering.size(); ++v) {
+    const internal::Quad_vertex_location& l = location[v];
     const F f(static_cast<typename Mesh::size_type>(l.face));
     const H h0 = m.halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
     const P &a = m.point(m.target(h0)), &b = m.point(m.target(h1)), &c = m.point(m.target(h2));
@@ -425,134 +594,76 @@ Quad_mesh_report extract_quad_mesh(CGAL::Surface_mesh<P>& igm, const internal::I
     quad_vertex[v] = quads.add_vertex(P(w[0] * a.x() + w[1] * b.x() + w[2] * c.x(), w[0] * a.y() + w[1] * b.y() + w[2] * c.y(),
                                         w[0] * a.z() + w[1] * b.z() + w[2] * c.z()));
   }
-  // per quad face: its patch and its lower-left integer point, for the uv and the features
-  struct Quad_origin
+  std::vector<char> arc_is_feature(tmesh.arcs.size(), 0), arc_is_hard(tmesh.arcs.size(), 0);
   {
-    std::size_t patch;
-    int i, j;
-  };
-  std::vector<Quad_origin> origin_of_face;
-  // which quad edge joins two vertices: a piece of an arc (its arc and place along it) or an edge
-  // inside a patch; two different ones between the same two vertices (two arcs of length 1 between
-  // the same nodes, a hole whose boundary is two such arcs) would be one edge of the quad mesh
-  using Edge_identity = std::array<std::size_t, 4>;
-  std::map<std::pair<std::size_t, std::size_t>, Edge_identity> edge_identity;
-  auto identity_of = [&](std::size_t p, const std::array<int, 2>& a, const std::array<int, 2>& b) -> Edge_identity {
-    const int W = layout.patch_size[p][0], Hh = layout.patch_size[p][1];
-    int side = -1, lo = 0;
-    if (a[1] == 0 && b[1] == 0) side = 0, lo = (std::min)(a[0], b[0]);
-    else if (a[0] == W && b[0] == W) side = 1, lo = (std::min)(a[1], b[1]);
-    else if (a[1] == Hh && b[1] == Hh) side = 2, lo = W - (std::max)(a[0], b[0]);
-    else if (a[0] == 0 && b[0] == 0) side = 3, lo = Hh - (std::max)(a[1], b[1]);
-    if (side < 0) // inside the patch: horizontal or vertical, at its lower-left end
-      return {{0, p, std::size_t((std::min)(a[0], b[0])) * 2 + (a[1] == b[1] ? 0 : 1), std::size_t((std::min)(a[1], b[1]))}};
-    int before = 0;
-    for (std::size_t arc : tmesh.patches[p].sides[std::size_t(side)]) {
-      const int length = layout.arc_length[arc];
-      if (lo < before + length) {
-        const Tmesh_arc& t = tmesh.arcs[arc];
-        const bool forward = t.patch[0] == p && t.side[0] == side;
-        return {{1, arc, std::size_t(forward ? lo - before : before + length - lo - 1), 0}};
+    const auto igm_feature = get(CGAL::edge_is_feature, igm);
+    bool igm_has_hard = false;
+    const auto igm_hard = internal::find_feature_property<E, bool>(igm, Feature_property_names::hard, igm_has_hard);
+    for (std::size_t a = 0; a < tmesh.arcs.size(); ++a)
+      for (std::size_t hi : tmesh.arcs[a].halfedges) {
+        const E e = m.edge(H(static_cast<typename Mesh::size_type>(hi)));
+        arc_is_feature[a] = arc_is_feature[a] || get(igm_feature, e);
+        arc_is_hard[a] = arc_is_hard[a] || (igm_has_hard && get(igm_hard, e));
       }
-      before += length;
-    }
-    return {{2, p, std::size_t(side), std::size_t(lo)}};
-  };
+  }
+  auto quad_uv = quads.template add_property_map<H, Point_2>(Quad_mesh_property_names::uv, Point_2(0., 0.)).first;
+  auto feature = get(CGAL::edge_is_feature, quads);
+  auto hard = edge_is_hard_map(quads);
+  std::map<std::pair<std::size_t, std::size_t>, typename Numbering::Edge_identity> edge_identity;
   for (std::size_t p = 0; p < tmesh.patches.size(); ++p) {
     const int W = layout.patch_size[p][0], Hh = layout.patch_size[p][1];
     for (int j = 0; j < Hh; ++j)
       for (int i = 0; i < W; ++i) {
-        std::array<Grid_point, 4> g;
-        if (!grid_point(p, i, j, g[0]) || !grid_point(p, i + 1, j, g[1]) || !grid_point(p, i + 1, j + 1, g[2]) ||
-            !grid_point(p, i, j + 1, g[3]))
-          return fail("the sides of patch " + std::to_string(p) + " are shorter than its integer size");
         const std::array<std::array<int, 2>, 4> at{{{{i, j}}, {{i + 1, j}}, {{i + 1, j + 1}}, {{i, j + 1}}}};
+        std::array<std::size_t, 4> g;
         for (int k = 0; k < 4; ++k) {
-          const std::size_t u = g[std::size_t(k)].vertex, w = g[std::size_t((k + 1) % 4)].vertex;
-          const Edge_identity id = identity_of(p, at[std::size_t(k)], at[std::size_t((k + 1) % 4)]);
-          const auto key = std::make_pair((std::min)(u, w), (std::max)(u, w));
-          const auto seen = edge_identity.emplace(key, id);
-          if (!seen.second && seen.first->second != id) {
+          g[std::size_t(k)] = numbering.grid_point(p, at[std::size_t(k)][0], at[std::size_t(k)][1]);
+          if (g[std::size_t(k)] == none) return fail("the sides of patch " + std::to_string(p) + " are shorter than its integer size");
+        }
+        std::array<typename Numbering::Edge_identity, 4> id; // edge k: from corner k to corner k + 1
+        for (int k = 0; k < 4; ++k) {
+          const std::size_t u = g[std::size_t(k)], w = g[std::size_t((k + 1) % 4)];
+          id[std::size_t(k)] = numbering.edge_identity(p, at[std::size_t(k)], at[std::size_t((k + 1) % 4)]);
+          const auto seen = edge_identity.emplace(std::make_pair((std::min)(u, w), (std::max)(u, w)), id[std::size_t(k)]);
+          if (!seen.second && seen.first->second != id[std::size_t(k)]) {
             report.needs_finer_grid = true;
             return fail("two different quad edges of the T-mesh join the same two vertices (patch " + std::to_string(p) +
                         "): the integer lengths leave a hole or a band one quad wide; a smaller quad size splits them");
           }
         }
-        const F q = quads.add_face(quad_vertex[g[0].vertex], quad_vertex[g[1].vertex], quad_vertex[g[2].vertex], quad_vertex[g[3].vertex]);
+        const F q = quads.add_face(quad_vertex[g[0]], quad_vertex[g[1]], quad_vertex[g[2]], quad_vertex[g[3]]);
         if (q == Mesh::null_face())
           return fail("quad (" + std::to_string(i) + ", " + std::to_string(j) + ") of patch " + std::to_string(p) +
                       " cannot be glued to the others (a non-manifold or repeated face)");
-        origin_of_face.push_back({p, i, j});
-      }
-  }
-
-  // properties: integer-grid uv per corner, features along the wall arcs, input locations
-  auto quad_uv = quads.template add_property_map<H, Point_2>(Quad_mesh_property_names::uv, Point_2(0., 0.)).first;
-  auto feature = get(CGAL::edge_is_feature, quads);
-  auto hard = edge_is_hard_map(quads);
-  auto igm_feature = get(CGAL::edge_is_feature, igm);
-  bool igm_has_hard = false;
-  const auto igm_hard = internal::find_feature_property<E, bool>(igm, Feature_property_names::hard, igm_has_hard);
-  std::vector<char> arc_is_feature(tmesh.arcs.size(), 0), arc_is_hard(tmesh.arcs.size(), 0);
-  for (std::size_t a = 0; a < tmesh.arcs.size(); ++a)
-    for (std::size_t hi : tmesh.arcs[a].halfedges) {
-      const E e = m.edge(H(static_cast<typename Mesh::size_type>(hi)));
-      arc_is_feature[a] = arc_is_feature[a] || get(igm_feature, e);
-      arc_is_hard[a] = arc_is_hard[a] || (igm_has_hard && get(igm_hard, e));
-    }
-  for (F q : quads.faces()) {
-    const Quad_origin& o = origin_of_face[std::size_t(q)];
-    const internal::Chart_transition& motion = layout.motion[o.patch];
-    // halfedge(q) ends at the corner (i + 1, j): add_face links the halfedges in the order given
-    const std::array<std::array<int, 2>, 4> corner{{{{o.i, o.j}}, {{o.i + 1, o.j}}, {{o.i + 1, o.j + 1}}, {{o.i, o.j + 1}}}};
-    for (H h : CGAL::halfedges_around_face(quads.halfedge(q), quads)) {
-      const V t = quads.target(h);
-      for (int k = 0; k < 4; ++k) {
-        Grid_point g;
-        grid_point(o.patch, corner[std::size_t(k)][0], corner[std::size_t(k)][1], g);
-        if (quad_vertex[g.vertex] != t) continue;
-        const internal::Exact_point image = motion.apply(internal::Exact_point{internal::Exact(corner[std::size_t(k)][0]), internal::Exact(corner[std::size_t(k)][1])});
-        put(quad_uv, h, Point_2(CGAL::to_double(image.x), CGAL::to_double(image.y)));
-        // the quad edge from the previous corner to this one lies on an arc when both ends are on
-        // one side of the patch
-        const auto& from = corner[std::size_t((k + 3) % 4)];
-        const auto& to = corner[std::size_t(k)];
-        const int W = layout.patch_size[o.patch][0], Hh = layout.patch_size[o.patch][1];
-        int side = -1;
-        if (from[1] == 0 && to[1] == 0) side = 0;
-        else if (from[0] == W && to[0] == W) side = 1;
-        else if (from[1] == Hh && to[1] == Hh) side = 2;
-        else if (from[0] == 0 && to[0] == 0) side = 3;
-        if (side < 0) continue;
-        // the arc: the one inside which the edge's midpoint lies, found at the integer point of
-        // the end that is farther along the side
-        const int offset = side == 0 ? (std::max)(from[0], to[0]) : side == 1 ? (std::max)(from[1], to[1])
-                         : side == 2 ? W - (std::min)(from[0], to[0]) : Hh - (std::min)(from[1], to[1]);
-        int before = 0;
-        for (std::size_t a : tmesh.patches[o.patch].sides[std::size_t(side)]) {
-          if (offset <= before + layout.arc_length[a]) {
-            if (arc_is_feature[a] && !quads.is_border(quads.edge(h))) put(feature, quads.edge(h), true);
-            if (arc_is_hard[a] && !quads.is_border(quads.edge(h))) put(hard, quads.edge(h), true);
-            break;
+        // per corner its integer-grid uv; per edge on a wall arc its feature flags
+        const internal::Chart_transition& motion = layout.motion[p];
+        for (H h : CGAL::halfedges_around_face(quads.halfedge(q), quads)) {
+          int c = 0;
+          while (c < 3 && quad_vertex[g[std::size_t(c)]] != quads.target(h)) ++c;
+          const internal::Exact_point image =
+            motion.apply(internal::Exact_point{internal::Exact(at[std::size_t(c)][0]), internal::Exact(at[std::size_t(c)][1])});
+          put(quad_uv, h, Point_2(CGAL::to_double(image.x), CGAL::to_double(image.y)));
+          const auto& e = id[std::size_t((c + 3) % 4)]; // the edge that ends at corner c
+          if (e[0] == 1 && !quads.is_border(quads.edge(h))) {
+            if (arc_is_feature[e[1]]) put(feature, quads.edge(h), true);
+            if (arc_is_hard[e[1]]) put(hard, quads.edge(h), true);
           }
-          before += layout.arc_length[a];
         }
       }
-    }
   }
+  // per vertex its input face and barycentric coordinates there (least squares in the face's plane)
   {
     auto input_face = quads.template add_property_map<V, std::size_t>(Quad_mesh_property_names::input_face, none).first;
     auto input_weight = quads.template add_property_map<V, std::array<double, 3>>(Quad_mesh_property_names::input_barycentric).first;
     bool has_face_map = false;
     const auto igm_input_face = internal::find_refined_mesh_property<F, std::size_t>(igm, Refined_mesh_property_names::input_face, has_face_map);
     const Mesh& surface = input ? *input : igm;
-    for (std::size_t v = 0; v < count; ++v) {
+    for (std::size_t v = 0; v < numbering.size(); ++v) {
       const F f(static_cast<typename Mesh::size_type>(location[v].face));
       const std::size_t face = input && has_face_map ? get(igm_input_face, f) : std::size_t(f);
       if (face >= surface.num_faces()) continue;
-      // barycentric coordinates of the 3D point in its face's plane (least squares)
-      const F g(static_cast<typename Mesh::size_type>(face));
-      const H h0 = surface.halfedge(g), h1 = surface.next(h0), h2 = surface.next(h1);
+      const F s(static_cast<typename Mesh::size_type>(face));
+      const H h0 = surface.halfedge(s), h1 = surface.next(h0), h2 = surface.next(h1);
       const P &a = surface.point(surface.target(h0)), &b = surface.point(surface.target(h1)), &c = surface.point(surface.target(h2));
       const auto u = b - a, w = c - a, d = quads.point(quad_vertex[v]) - a;
       const double uu = u * u, uw = u * w, ww = w * w, du = d * u, dw = d * w, det = uu * ww - uw * uw;
@@ -561,105 +672,7 @@ Quad_mesh_report extract_quad_mesh(CGAL::Surface_mesh<P>& igm, const internal::I
       put(input_weight, quad_vertex[v], std::array<double, 3>{{1. - lb - lc, lb, lc}});
     }
   }
-
-  // checks
-  report.quads = quads.number_of_faces();
-  report.vertices = quads.number_of_vertices();
-  report.edges = quads.number_of_edges();
-  for (F q : quads.faces()) report.not_quads += CGAL::halfedges_around_face(quads.halfedge(q), quads).size() != 4;
-  report.valid_polygon_mesh = CGAL::is_valid_polygon_mesh(quads);
-  report.euler_input = internal::euler_characteristic(igm);
-  report.euler_quads = internal::euler_characteristic(quads);
-  {
-    auto igm_component = igm.template add_property_map<F, std::size_t>("f:penner_quad_check_component", 0).first;
-    report.components_input = CGAL::Polygon_mesh_processing::connected_components(igm, igm_component);
-    igm.remove_property_map(igm_component);
-    auto quad_component = quads.template add_property_map<F, std::size_t>("f:penner_quad_check_component", 0).first;
-    report.components_quads = CGAL::Polygon_mesh_processing::connected_components(quads, quad_component);
-    quads.remove_property_map(quad_component);
-  }
-  report.boundary_loops_input = internal::count_boundary_loops(igm);
-  report.boundary_loops_quads = internal::count_boundary_loops(quads);
-  for (E e : quads.edges()) {
-    report.feature_edges += get(feature, e);
-    report.hard_edges += get(hard, e);
-  }
-  if (igm_has_hard)
-    for (E e : m.edges())
-      if (get(igm_hard, e) && tmesh.arc_of_edge[std::size_t(e)] == none) ++report.hard_edges_uncovered;
-  // valences against the map's angles at the nodes: a node of k quarter turns has valence k
-  // inside, k + 1 on the boundary; every other vertex is regular
-  const std::vector<int> turns = internal::quarter_turns_at_vertices(igm, halfedge_uv_map(igm));
-  std::vector<int> expected(count, -1); // nodes only
-  for (V v : m.vertices())
-    if (node_vertex[std::size_t(v)] != none) expected[node_vertex[std::size_t(v)]] = turns[std::size_t(v)] + (m.is_border(v) ? 1 : 0);
-  auto irregular = quads.template add_property_map<V, bool>(Quad_mesh_property_names::irregular, false).first;
-  for (std::size_t v = 0; v < count; ++v) {
-    const V q = quad_vertex[v];
-    const int valence = int(CGAL::halfedges_around_target(quads.halfedge(q), quads).size());
-    const bool border = quads.is_border(q);
-    const int regular = border ? 3 : 4;
-    if (valence != regular) {
-      put(irregular, q, true);
-      ++report.irregular;
-      if (report.irregular_by_valence.size() <= std::size_t(valence)) report.irregular_by_valence.resize(std::size_t(valence) + 1, 0);
-      ++report.irregular_by_valence[std::size_t(valence)];
-    }
-    // a node's valence is its quarter turns (plus one on the boundary): T-junctions and the nodes
-    // on straight walls are regular that way, cones and corners are not; every other vertex is regular
-    if (expected[v] >= 0) {
-      if (valence != expected[v]) ++report.wrong_valence;
-    } else if (valence != regular) {
-      ++report.irregular_off_singularities;
-    }
-  }
-  // corner angles and aspect ratios in 3D
-  report.min_angle_degrees = 180.;
-  std::vector<std::pair<double, double>> aspect; // (ratio, area)
-  double total_area = 0.;
-  for (F q : quads.faces()) {
-    std::array<P, 4> c;
-    int k = 0;
-    for (H h : CGAL::halfedges_around_face(quads.halfedge(q), quads)) {
-      if (k < 4) c[std::size_t(k)] = quads.point(quads.target(h));
-      ++k;
-    }
-    if (k != 4) continue;
-    for (int i = 0; i < 4; ++i) {
-      const auto a = c[std::size_t((i + 3) % 4)] - c[std::size_t(i)], b = c[std::size_t((i + 1) % 4)] - c[std::size_t(i)];
-      const double angle = std::atan2(std::sqrt(CGAL::cross_product(a, b).squared_length()), a * b) * 180. / CGAL_PI;
-      report.min_angle_degrees = (std::min)(report.min_angle_degrees, angle);
-      report.max_angle_degrees = (std::max)(report.max_angle_degrees, angle);
-      report.angles_below_1 += angle < 1.;
-      report.angles_above_179 += angle > 179.;
-    }
-    const auto mid_u = (c[1] - CGAL::ORIGIN) + (c[2] - CGAL::ORIGIN) - (c[0] - CGAL::ORIGIN) - (c[3] - CGAL::ORIGIN);
-    const auto mid_v = (c[2] - CGAL::ORIGIN) + (c[3] - CGAL::ORIGIN) - (c[0] - CGAL::ORIGIN) - (c[1] - CGAL::ORIGIN);
-    const double lu = std::sqrt(mid_u.squared_length()), lv = std::sqrt(mid_v.squared_length());
-    const double area = 0.5 * std::sqrt(CGAL::cross_product(c[2] - c[0], c[3] - c[1]).squared_length());
-    aspect.push_back({(std::max)(lu, lv) / (std::max)((std::min)(lu, lv), 1e-300), area});
-    total_area += area;
-  }
-  std::sort(aspect.begin(), aspect.end());
-  double accumulated = 0.;
-  for (const auto& [ratio, area] : aspect) {
-    accumulated += area;
-    report.aspect_ratio_p99 = ratio;
-    if (accumulated >= 0.99 * total_area) break;
-  }
-  // the Hausdorff distance from the quads (triangulated) to the surface
-  if (!quads.is_empty()) {
-    Mesh triangles = quads;
-    CGAL::Polygon_mesh_processing::triangulate_faces(triangles);
-    const Mesh& surface = input ? *input : igm;
-    const auto box = CGAL::Polygon_mesh_processing::bbox(surface);
-    const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                      CGAL::square(box.zmax() - box.zmin()));
-    const double distance = CGAL::Polygon_mesh_processing::approximate_Hausdorff_distance<CGAL::Sequential_tag>(
-      triangles, surface, CGAL::parameters::number_of_points_on_faces(std::size_t(4000)).do_sample_edges(false),
-      CGAL::parameters::default_values());
-    report.hausdorff_over_diagonal = diagonal > 0. ? distance / diagonal : 0.;
-  }
+  internal::check_quad_mesh(igm, layout, numbering, quad_vertex, quads, input, report);
   report.ok = true;
   report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return report;
