@@ -458,19 +458,26 @@ void check_quad_mesh(CGAL::Surface_mesh<P>& igm, const Integer_grid_layout<P>& l
     report.aspect_ratio_p99 = ratio;
     if (accumulated >= 0.99 * total_area) break;
   }
-  // the Hausdorff distance from the quads (triangulated) to the surface, from 4000 points drawn with
-  // a fixed seed (the report is the same from run to run)
+  // the Hausdorff distance from the quads (triangulated) to the surface, measured at the vertices,
+  // the edge midpoints and the centroids of their triangles: the same points from run to run (CGAL's
+  // random sampling of approximate_Hausdorff_distance() is not, even with a seed), and where a chord
+  // is farthest from a smooth surface
   if (!quads.is_empty()) {
     Mesh triangles = quads;
     CGAL::Polygon_mesh_processing::triangulate_faces(triangles);
+    std::vector<P> samples;
+    for (V v : triangles.vertices()) samples.push_back(triangles.point(v));
+    for (E e : triangles.edges()) samples.push_back(CGAL::midpoint(triangles.point(triangles.vertex(e, 0)), triangles.point(triangles.vertex(e, 1))));
+    for (F f : triangles.faces()) {
+      const H h = triangles.halfedge(f);
+      samples.push_back(CGAL::centroid(triangles.point(triangles.target(h)), triangles.point(triangles.target(triangles.next(h))),
+                                       triangles.point(triangles.source(h))));
+    }
     const Mesh& surface = input ? *input : igm;
     const auto box = CGAL::Polygon_mesh_processing::bbox(surface);
     const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                       CGAL::square(box.zmax() - box.zmin()));
-    const double distance = CGAL::Polygon_mesh_processing::approximate_Hausdorff_distance<CGAL::Sequential_tag>(
-      triangles, surface,
-      CGAL::parameters::number_of_points_on_faces(std::size_t(4000)).do_sample_edges(false).random_seed(1),
-      CGAL::parameters::default_values());
+    const double distance = CGAL::Polygon_mesh_processing::max_distance_to_triangle_mesh<CGAL::Sequential_tag>(samples, surface);
     report.hausdorff_over_diagonal = diagonal > 0. ? distance / diagonal : 0.;
   }
 }
