@@ -12,9 +12,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
+#include <random>
 #include <string>
+#include <vector>
 
 namespace PP = CGAL::Penner_parameterization;
 using Mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
@@ -316,9 +319,8 @@ struct Cad_result
   double max_alignment_error = 0.;
 };
 
-Cad_result cad_signature(const std::string& name)
+Cad_result cad_signature_of(Mesh mesh)
 {
-  Mesh mesh = load(name);
   const PP::Feature_report features = PP::compute_feature_structure(mesh, PP::Feature_options());
   const auto is_feature = PP::edge_is_feature_map(mesh);
   PP::Cross_field_options options;
@@ -350,7 +352,73 @@ Cad_result cad_signature(const std::string& name)
   }
   return result;
 }
+
+Cad_result cad_signature(const std::string& name) { return cad_signature_of(load(name)); }
+
+// the unit icosahedron subdivided `levels` times (20 4^levels faces), every vertex moved radially by
+// a normal deviate of `noise` times the radius (Box-Muller on std::mt19937's raw output, the same on
+// every platform): the paper's Fig. 19 case of dense random sharp features, small
+Mesh noisy_sphere(int levels, double noise, unsigned seed)
+{
+  using Point = CGAL::Epick::Point_3;
+  const double t = (1. + std::sqrt(5.)) / 2.;
+  std::vector<CGAL::Epick::Vector_3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                                          {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<std::size_t, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                               {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                               {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                               {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for (auto& p : v) p = p / std::sqrt(p.squared_length());
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> middle;
+    auto mid = [&](std::size_t a, std::size_t b) {
+      const auto key = std::make_pair((std::min)(a, b), (std::max)(a, b));
+      const auto it = middle.find(key);
+      if (it != middle.end()) return it->second;
+      const CGAL::Epick::Vector_3 m = v[a] + v[b];
+      v.push_back(m / std::sqrt(m.squared_length()));
+      return middle[key] = v.size() - 1;
+    };
+    std::vector<std::array<std::size_t, 3>> finer;
+    for (const auto& [a, b, c] : f) {
+      const std::size_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+      finer.push_back({a, ab, ca});
+      finer.push_back({b, bc, ab});
+      finer.push_back({c, ca, bc});
+      finer.push_back({ab, bc, ca});
+    }
+    f = finer;
+  }
+  std::mt19937 random(seed);
+  auto uniform = [&]() { return (double(random()) + 1.) / 4294967297.; }; // in (0, 1)
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> vertex;
+  for (const auto& p : v) {
+    const double normal = std::sqrt(-2. * std::log(uniform())) * std::cos(2. * CGAL_PI * uniform());
+    vertex.push_back(mesh.add_vertex(Point(CGAL::ORIGIN + p * (1. + noise * normal))));
+  }
+  for (const auto& [a, b, c] : f) mesh.add_face(vertex[a], vertex[b], vertex[c]);
+  return mesh;
+}
 } // namespace
+
+// Dense random sharp features (paper Fig. 19): on a noisy sphere some sector has no neighbour that can
+// spare a quarter turn; the guard moves one along a path, and every target reaches its minimum
+TEST(Field, NoisySphereTargetsReachTheirMinimumAlongPaths)
+{
+  std::size_t paths = 0;
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const Cad_result r = cad_signature_of(noisy_sphere(4, 0.08, seed));
+    EXPECT_EQ(r.signature.unresolved, 0u) << "seed " << seed;
+    EXPECT_EQ(r.gauss_bonnet.violations, 0u) << "seed " << seed;
+    for (const PP::Angle_target& t : r.signature.targets)
+      EXPECT_GE(t.quarter_turns, PP::Holonomy_signature::minimum_quarter_turns(t)) << "seed " << seed << " vertex " << t.vertex;
+    std::cout << "noisy sphere, seed " << seed << ": " << r.signature.targets.size() << " targets, "
+              << r.signature.corrections.size() << " corrections, " << r.signature.path_corrections << " along paths\n";
+    paths += r.signature.path_corrections;
+  }
+  EXPECT_GT(paths, 0u) << "no draw needed a path: the test no longer sees the case";
+}
 
 TEST(Field, CubeCornersAreThreeQuarterSectors)
 {

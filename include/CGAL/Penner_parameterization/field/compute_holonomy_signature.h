@@ -53,6 +53,8 @@ struct Holonomy_signature
   std::vector<std::string> corrections;
   /// targets whose minimum angle could not be reached
   std::size_t unresolved = 0;
+  /// targets that got their missing quarter turn along a path (no neighbour could spare one)
+  std::size_t path_corrections = 0;
 
   /// the smallest allowed value of a target in quarter turns: π at interior vertices (no π/2 cones,
   /// appendix B(3)), π/2 for sectors (no zero sector), π at the end of a dangling feature edge
@@ -93,8 +95,10 @@ void move_quarter_turn(const CGAL::Surface_mesh<Point>& mesh, Cross_field<Point>
 /// \ingroup PkgPennerParameterizationField
 /// reads cone and sector angles from `field`, then
 /// enforces the minimum angles of `Holonomy_signature::minimum_quarter_turns` by moving quarter turns
-/// across edges from the neighbouring target with the largest surplus, updating the period jumps and
-/// rotations of `field` accordingly so that the field and the signature stay consistent.
+/// across edges from the neighbouring target with the largest surplus, or, when no neighbour has one,
+/// along the shortest path of non-cut edges from the nearest target that has (each target on the way
+/// takes one quarter turn and passes one on), updating the period jumps and rotations of `field`
+/// accordingly so that the field and the signature stay consistent.
 ///
 /// A target is Θ̂ = Σ α − Σ ω over its corners and the edges between them, with ω the field's rotation
 /// when crossing counter-clockwise around the vertex: parallel transport around a vertex turns by its
@@ -175,9 +179,43 @@ Holonomy_signature compute_holonomy_signature(const CGAL::Surface_mesh<Point>& m
           best = h;
         }
       }
-      if (best == Halfedge_index()) break;
-      move_quarter_turn(mesh, field, signature, best);
-      ++corrections;
+      if (best != Halfedge_index()) {
+        move_quarter_turn(mesh, field, signature, best);
+        ++corrections;
+        continue;
+      }
+      // No neighbour can spare one: the nearest target that can (breadth first over the non-cut
+      // edges between the targets' corners) gives a quarter turn along the path, each target on the
+      // way taking one and passing one on, so only the two ends change (appendix C's correction
+      // along a path)
+      std::vector<std::pair<int, Halfedge_index>> parent(signature.targets.size(), {-1, Halfedge_index()});
+      std::vector<int> queue{int(i)};
+      parent[i].first = int(i);
+      int found = -1;
+      for (std::size_t head = 0; head < queue.size() && found < 0; ++head) {
+        const int j = queue[head];
+        for (Halfedge_index h : CGAL::halfedges_around_target(typename Mesh::Vertex_index(signature.targets[j].vertex), mesh)) {
+          if (cut(h) || signature.target_of_corner[std::size_t(h)] != j) continue;
+          const int k = signature.target_of_corner[std::size_t(mesh.opposite(h))];
+          if (k < 0 || parent[k].first >= 0) continue;
+          parent[k] = {j, h};
+          if (surplus(signature.targets[k]) > 0) {
+            found = k;
+            break;
+          }
+          queue.push_back(k);
+        }
+      }
+      if (found < 0) break;
+      std::size_t edges = 0;
+      for (int k = found; k != int(i); k = parent[k].first, ++edges) {
+        move_quarter_turn(mesh, field, signature, parent[k].second);
+        ++corrections;
+      }
+      ++signature.path_corrections;
+      signature.corrections.push_back("moved pi/2 from vertex " + std::to_string(signature.targets[found].vertex) + " to vertex " +
+                                      std::to_string(signature.targets[i].vertex) + " along a path of " + std::to_string(edges) +
+                                      " edges (the moves above)");
     }
   }
   for (const Angle_target& t : signature.targets)
