@@ -18,7 +18,6 @@ numpy and matplotlib are Debian's python3-numpy and python3-matplotlib, which im
 """
 import argparse
 import math
-import os
 import sys
 
 HARD, SOFT, MISALIGNED, SEAM = "#d62728", "#2ca02c", "#ff7f0e", "#1f77b4"
@@ -247,79 +246,110 @@ def write_layout_png(path, primitives, size):
     plt.close(fig)
 
 
-def render_checker(path, obj, squares, azimuth, elevation, size):
-    """A z-buffered orthographic rendering of the surface, checkerboard through the uv map."""
-    import numpy as np
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    vertices, uvs, faces, face_uvs, lines = obj
-    V = np.asarray(vertices, dtype=float)
-    F = np.asarray(faces, dtype=np.int64)
-    T = np.asarray(uvs, dtype=float)[np.asarray(face_uvs, dtype=np.int64)]  # (m, 3, 2)
-    # the uv scale is free: squares across the larger side of the uv bounding box
-    extent = max(np.ptp(T[:, :, 0]), np.ptp(T[:, :, 1])) or 1.
-    period = extent / squares
-    a, e = math.radians(azimuth), math.radians(elevation)
-    # view: rotate about z by the azimuth, then tilt by the elevation; look along -z'
-    Rz = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])
-    Rx = np.array([[1, 0, 0], [0, math.cos(e), -math.sin(e)], [0, math.sin(e), math.cos(e)]])
-    P = (V - V.mean(axis=0)) @ (Rx @ np.array([[1, 0, 0], [0, 0, 1], [0, -1, 0]]) @ Rz).T
-    span = max(np.ptp(P[:, 0]), np.ptp(P[:, 1])) or 1.
-    pixel = (size - 20) / span
-    X = (P[:, 0] - P[:, 0].min()) * pixel + 10
-    Y = (P[:, 1].max() - P[:, 1]) * pixel + 10
-    Z = P[:, 2]
-    height = int(math.ceil(Y.max() + 10))
-    depth = np.full((height, size), -np.inf)
-    colour = np.ones((height, size, 3))
-    normals = np.cross(P[F[:, 1]] - P[F[:, 0]], P[F[:, 2]] - P[F[:, 0]])
-    lengths = np.linalg.norm(normals, axis=1)
-    shade = 0.35 + 0.65 * np.abs(normals[:, 2]) / np.where(lengths > 0, lengths, 1.)
-    for f in range(len(F)):
-        i = F[f]
+class _OrthographicView:
+    """An orthographic view of 3D points: rotated about z by the azimuth, tilted by the elevation,
+    looking along -z'; pixel coordinates X, Y and depth Z per point, a z-buffer and a colour image."""
+
+    def __init__(self, vertices, azimuth, elevation, size):
+        import numpy as np
+        self.np = np
+        V = np.asarray(vertices, dtype=float)
+        a, e = math.radians(azimuth), math.radians(elevation)
+        Rz = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])
+        Rx = np.array([[1, 0, 0], [0, math.cos(e), -math.sin(e)], [0, math.sin(e), math.cos(e)]])
+        self.P = (V - V.mean(axis=0)) @ (Rx @ np.array([[1, 0, 0], [0, 0, 1], [0, -1, 0]]) @ Rz).T
+        P = self.P
+        self.span = max(np.ptp(P[:, 0]), np.ptp(P[:, 1])) or 1.
+        pixel = (size - 20) / self.span
+        self.X = (P[:, 0] - P[:, 0].min()) * pixel + 10
+        self.Y = (P[:, 1].max() - P[:, 1]) * pixel + 10
+        self.Z = P[:, 2]
+        self.size = size
+        self.height = int(math.ceil(self.Y.max() + 10))
+        self.depth = np.full((self.height, size), -np.inf)
+        self.colour = np.ones((self.height, size, 3))
+
+    def shade(self, i):
+        """0.35 to 1 by how much triangle i (three point indices) faces the viewer."""
+        np, P = self.np, self.P
+        n = np.cross(P[i[1]] - P[i[0]], P[i[2]] - P[i[0]])
+        length = np.linalg.norm(n)
+        return 0.35 + 0.65 * (abs(n[2]) / length if length > 0 else 1.)
+
+    def fill(self, i):
+        """The pixels of triangle i nearer than the z-buffer, which gets their depth: (rows, cols,
+        barycentric weights w0, w1, w2), or None."""
+        np, X, Y, Z = self.np, self.X, self.Y, self.Z
         xs, ys = X[i], Y[i]
-        xmin, xmax = int(max(0, math.floor(xs.min()))), int(min(size - 1, math.ceil(xs.max())))
-        ymin, ymax = int(max(0, math.floor(ys.min()))), int(min(height - 1, math.ceil(ys.max())))
+        xmin, xmax = int(max(0, math.floor(xs.min()))), int(min(self.size - 1, math.ceil(xs.max())))
+        ymin, ymax = int(max(0, math.floor(ys.min()))), int(min(self.height - 1, math.ceil(ys.max())))
         if xmax < xmin or ymax < ymin:
-            continue
+            return None
         gx, gy = np.meshgrid(np.arange(xmin, xmax + 1) + 0.5, np.arange(ymin, ymax + 1) + 0.5)
         d = (ys[1] - ys[2]) * (xs[0] - xs[2]) + (xs[2] - xs[1]) * (ys[0] - ys[2])
         if abs(d) < 1e-12:
-            continue
+            return None
         w0 = ((ys[1] - ys[2]) * (gx - xs[2]) + (xs[2] - xs[1]) * (gy - ys[2])) / d
         w1 = ((ys[2] - ys[0]) * (gx - xs[2]) + (xs[0] - xs[2]) * (gy - ys[2])) / d
         w2 = 1 - w0 - w1
         inside = (w0 >= 0) & (w1 >= 0) & (w2 >= 0)
         if not inside.any():
-            continue
-        z = w0 * Z[i[0]] + w1 * Z[i[1]] + w2 * Z[i[2]]
+            return None
+        z = (w0 * Z[i[0]] + w1 * Z[i[1]] + w2 * Z[i[2]])[inside]
         rows, cols = gy[inside].astype(int), gx[inside].astype(int)
-        zin = z[inside]
-        closer = zin > depth[rows, cols]
+        closer = z > self.depth[rows, cols]
         if not closer.any():
+            return None
+        rows, cols = rows[closer], cols[closer]
+        self.depth[rows, cols] = z[closer]
+        return rows, cols, w0[inside][closer], w1[inside][closer], w2[inside][closer]
+
+    def segment(self, a, b, rgb, tolerance):
+        """The segment between points a and b where it is not hidden (by more than `tolerance` times
+        the view's span)."""
+        np, X, Y, Z = self.np, self.X, self.Y, self.Z
+        n = int(max(2, 2 * math.hypot(X[b] - X[a], Y[b] - Y[a])))
+        t = np.linspace(0, 1, n)
+        xs, ys = X[a] + t * (X[b] - X[a]), Y[a] + t * (Y[b] - Y[a])
+        zs = Z[a] + t * (Z[b] - Z[a])
+        c, r = xs.astype(int), ys.astype(int)
+        ok = (c >= 0) & (c < self.size) & (r >= 0) & (r < self.height)
+        c, r, zs = c[ok], r[ok], zs[ok]
+        visible = zs >= self.depth[r, c] - tolerance * self.span
+        self.colour[r[visible], c[visible]] = rgb
+
+    def save(self, path):
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        plt.imsave(path, self.np.clip(self.colour, 0, 1))
+
+
+def render_checker(path, obj, squares, azimuth, elevation, size):
+    """A z-buffered orthographic rendering of the surface, checkerboard through the uv map."""
+    import numpy as np
+    vertices, uvs, faces, face_uvs, lines = obj
+    F = np.asarray(faces, dtype=np.int64)
+    T = np.asarray(uvs, dtype=float)[np.asarray(face_uvs, dtype=np.int64)]  # (m, 3, 2)
+    # the uv scale is free: squares across the larger side of the uv bounding box
+    extent = max(np.ptp(T[:, :, 0]), np.ptp(T[:, :, 1])) or 1.
+    period = extent / squares
+    view = _OrthographicView(vertices, azimuth, elevation, size)
+    for f in range(len(F)):
+        pixels = view.fill(F[f])
+        if pixels is None:
             continue
-        rows, cols, zin = rows[closer], cols[closer], zin[closer]
-        b0, b1, b2 = w0[inside][closer], w1[inside][closer], w2[inside][closer]
+        rows, cols, b0, b1, b2 = pixels
         u = b0 * T[f, 0, 0] + b1 * T[f, 1, 0] + b2 * T[f, 2, 0]
         v = b0 * T[f, 0, 1] + b1 * T[f, 1, 1] + b2 * T[f, 2, 1]
         odd = (np.floor(u / period) + np.floor(v / period)) % 2 == 1
         base = np.where(odd[:, None], np.array([0.93, 0.93, 0.93]), np.array([0.25, 0.35, 0.55]))
-        depth[rows, cols] = zin
-        colour[rows, cols] = base * shade[f]
+        view.colour[rows, cols] = base * view.shade(F[f])
     # the aligned features on top, where they are not hidden
     for group, rgb in (("soft", (0.17, 0.63, 0.17)), ("hard", (0.84, 0.15, 0.16))):
         for a_, b_ in lines[group]:
-            n = int(max(2, 2 * math.hypot(X[b_] - X[a_], Y[b_] - Y[a_])))
-            t = np.linspace(0, 1, n)
-            xs, ys = X[a_] + t * (X[b_] - X[a_]), Y[a_] + t * (Y[b_] - Y[a_])
-            zs = Z[a_] + t * (Z[b_] - Z[a_])
-            c, r = xs.astype(int), ys.astype(int)
-            ok = (c >= 0) & (c < size) & (r >= 0) & (r < height)
-            c, r, zs = c[ok], r[ok], zs[ok]
-            visible = zs >= depth[r, c] - 0.01 * span
-            colour[r[visible], c[visible]] = rgb
-    plt.imsave(path, np.clip(colour, 0, 1))
+            view.segment(a_, b_, rgb, 0.01)
+    view.save(path)
 
 
 def read_polygon_obj(path):
@@ -344,60 +374,17 @@ def render_quads(path, mesh, azimuth, elevation, size):
     """A z-buffered orthographic rendering of a quad mesh: shaded faces, the quad edges in grey, the
     feature edges in red, and the irregular vertices as dots (valence 3 blue, 5 orange, other purple)."""
     import numpy as np
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     vertices, faces, features = mesh
-    V = np.asarray(vertices, dtype=float)
-    a, e = math.radians(azimuth), math.radians(elevation)
-    Rz = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])
-    Rx = np.array([[1, 0, 0], [0, math.cos(e), -math.sin(e)], [0, math.sin(e), math.cos(e)]])
-    P = (V - V.mean(axis=0)) @ (Rx @ np.array([[1, 0, 0], [0, 0, 1], [0, -1, 0]]) @ Rz).T
-    span = max(np.ptp(P[:, 0]), np.ptp(P[:, 1])) or 1.
-    pixel = (size - 20) / span
-    X = (P[:, 0] - P[:, 0].min()) * pixel + 10
-    Y = (P[:, 1].max() - P[:, 1]) * pixel + 10
-    Z = P[:, 2]
-    height = int(math.ceil(Y.max() + 10))
-    depth = np.full((height, size), -np.inf)
-    colour = np.ones((height, size, 3))
-    triangles = [(f[0], f[k], f[k + 1]) for f in faces for k in range(1, len(f) - 1)]
-    for i in triangles:
+    view = _OrthographicView(vertices, azimuth, elevation, size)
+    V, X, Y, Z, depth, colour, height, span = view.P, view.X, view.Y, view.Z, view.depth, view.colour, view.height, view.span
+    for i in [(f[0], f[k], f[k + 1]) for f in faces for k in range(1, len(f) - 1)]:
         i = list(i)
-        xs, ys = X[i], Y[i]
-        n = np.cross(P[i[1]] - P[i[0]], P[i[2]] - P[i[0]])
-        length = np.linalg.norm(n)
-        shade = 0.35 + 0.65 * (abs(n[2]) / length if length > 0 else 1.)
-        xmin, xmax = int(max(0, math.floor(xs.min()))), int(min(size - 1, math.ceil(xs.max())))
-        ymin, ymax = int(max(0, math.floor(ys.min()))), int(min(height - 1, math.ceil(ys.max())))
-        if xmax < xmin or ymax < ymin:
-            continue
-        gx, gy = np.meshgrid(np.arange(xmin, xmax + 1) + 0.5, np.arange(ymin, ymax + 1) + 0.5)
-        d = (ys[1] - ys[2]) * (xs[0] - xs[2]) + (xs[2] - xs[1]) * (ys[0] - ys[2])
-        if abs(d) < 1e-12:
-            continue
-        w0 = ((ys[1] - ys[2]) * (gx - xs[2]) + (xs[2] - xs[1]) * (gy - ys[2])) / d
-        w1 = ((ys[2] - ys[0]) * (gx - xs[2]) + (xs[0] - xs[2]) * (gy - ys[2])) / d
-        w2 = 1 - w0 - w1
-        inside = (w0 >= 0) & (w1 >= 0) & (w2 >= 0)
-        if not inside.any():
-            continue
-        z = (w0 * Z[i[0]] + w1 * Z[i[1]] + w2 * Z[i[2]])[inside]
-        rows, cols = gy[inside].astype(int), gx[inside].astype(int)
-        closer = z > depth[rows, cols]
-        depth[rows[closer], cols[closer]] = z[closer]
-        colour[rows[closer], cols[closer]] = np.array([0.78, 0.82, 0.9]) * shade
+        pixels = view.fill(i)
+        if pixels is not None:
+            colour[pixels[0], pixels[1]] = np.array([0.78, 0.82, 0.9]) * view.shade(i)
 
     def draw(a_, b_, rgb):
-        n = int(max(2, 2 * math.hypot(X[b_] - X[a_], Y[b_] - Y[a_])))
-        t = np.linspace(0, 1, n)
-        xs, ys = X[a_] + t * (X[b_] - X[a_]), Y[a_] + t * (Y[b_] - Y[a_])
-        zs = Z[a_] + t * (Z[b_] - Z[a_])
-        c, r = xs.astype(int), ys.astype(int)
-        ok = (c >= 0) & (c < size) & (r >= 0) & (r < height)
-        c, r, zs = c[ok], r[ok], zs[ok]
-        visible = zs >= depth[r, c] - 0.005 * span
-        colour[r[visible], c[visible]] = rgb
+        view.segment(a_, b_, rgb, 0.005)
     edges = {}
     for f in faces:
         for k in range(len(f)):
@@ -428,7 +415,7 @@ def render_quads(path, mesh, azimuth, elevation, size):
         disk = rr ** 2 + cc ** 2 <= 9
         rows, cols = (r0 + rr[disk]).clip(0, height - 1), (c0 + cc[disk]).clip(0, size - 1)
         colour[rows, cols] = rgb
-    plt.imsave(path, np.clip(colour, 0, 1))
+    view.save(path)
     return len(faces), irregular, len(features)
 
 
