@@ -138,7 +138,8 @@ Options parse_arguments(int argc, char** argv, bool& help)
                  wrap("write the parameterized mesh (v, vt, f v/vt, then the aligned feature edges as 'l' lines: hard ones, "
                  "then the met soft ones); default: <input stem>_uv.obj in the current folder"))
     ->type_name("FILE.obj");
-  app.add_option("--face-map", options.face_map, wrap("write the input face of every output face, one a line"))->type_name("FILE");
+  app.add_option("--face-map", options.face_map, wrap("write the input face of every output face, one a line (with --quads: the input face of each "
+                                                       "quad's center)"))->type_name("FILE");
   app.add_option("--misaligned", options.misaligned, wrap("list the soft feature edges the map could not align, with their errors"))
     ->type_name("FILE");
   app.add_option("--precision", precision,
@@ -354,6 +355,7 @@ Json signature_to_json(const PP::Holonomy_signature& signature, const PP::Signat
   for (const std::string& m : signature.corrections) list.push_back(m);
   for (const std::string& m : corrections.messages) list.push_back(m);
   j["corrections"] = list;
+  j["path_corrections"] = signature.path_corrections;
   return j;
 }
 
@@ -703,6 +705,7 @@ void add_quad_mesh_to_json(Json& report, const PP::Quad_mesh_report& q)
   quads["boundary_loops_input"] = q.boundary_loops_input;
   quads["boundary_loops_quads"] = q.boundary_loops_quads;
   quads["hard_edges_uncovered"] = q.hard_edges_uncovered;
+  quads["pinned_nodes_moved"] = q.pinned_nodes_moved;
   quads["max_location_error"] = q.max_location_error;
   quads["located_in_map"] = q.located_in_map;
   quads["located_in_start_map"] = q.located_in_start_map;
@@ -737,7 +740,7 @@ void print_quad_mesh(std::ostream& out, const PP::Quad_mesh_report& q)
         << q.euler_input << ", components " << q.components_quads << " / " << q.components_input << ", boundary loops "
         << q.boundary_loops_quads << " / " << q.boundary_loops_input << ", " << q.irregular_off_singularities
         << " irregular off the singularities, " << q.wrong_valence << " singularities of the wrong valence, " << q.hard_edges_uncovered
-        << " hard edges uncovered, location error " << q.max_location_error << "\n";
+        << " hard edges uncovered, " << q.pinned_nodes_moved << " cones or wall ends moved, location error " << q.max_location_error << "\n";
 }
 
 void print_integer_grid_map(std::ostream& out, const PP::Integer_grid_map_result& r)
@@ -913,13 +916,14 @@ int main(int argc, char** argv)
                   << " constraints (" << solve.number_of_loop_constraints << " loops)\n";
     }
     using Status = PP::Feature_aligned_parameterization_result<Mesh::Point>::Status;
-    if (timed_out) {
+    auto throw_time_limit = [&]() {
       std::ostringstream m;
       m << "time limit of " << options.time_limit << " s reached in stage " << stage_name << " after "
         << seconds_since(start) << " s";
       report["timed_out"] = true;
       throw std::runtime_error(m.str());
-    }
+    };
+    if (timed_out) throw_time_limit();
     if (result.status == Status::solve_failed || result.status == Status::cancelled) throw std::runtime_error(result.message);
     timings["overlay"] = result.seconds.overlay;
     timings["layout"] = result.seconds.layout;
@@ -1000,10 +1004,15 @@ int main(int argc, char** argv)
       Mesh igm, quads;
       PP::Integer_grid_map_result igm_result;
       PP::Quad_mesh_report quad_report;
-      if (options.quads)
-        PP::internal::integer_grid_quad_mesh(refined, PP::halfedge_uv_map(refined), &mesh, igm_options, igm, quads, igm_result, quad_report);
-      else
+      if (options.quads) {
+        if (PP::internal::integer_grid_quad_mesh(refined, PP::halfedge_uv_map(refined), &mesh, igm_options, igm, quads, igm_result,
+                                                 quad_report, visitor.stage_started) == PP::internal::Integer_grid_quad_outcome::cancelled)
+          throw_time_limit();
+      } else {
+        if (!visitor.stage_started(PP::Pipeline_stage::integer_grid_map))
+          throw_time_limit();
         igm_result = PP::compute_integer_grid_map(refined, PP::halfedge_uv_map(refined), igm, igm_options);
+      }
       timings["integer_grid_map"] = igm_result.seconds;
       add_integer_grid_map_to_json(report, igm_result);
       if (!options.quiet) print_integer_grid_map(std::cout, igm_result);
@@ -1016,6 +1025,8 @@ int main(int argc, char** argv)
           throw std::runtime_error(quad_report.ok ? "the quad mesh fails its checks" : "the quad mesh: " + quad_report.message);
         const auto quad_uv = quads.property_map<Mesh::Halfedge_index, CGAL::Epick::Point_2>(PP::Quad_mesh_property_names::uv).first;
         PP::IO::write_file_atomically(options.output, [&](std::ostream& out) { PP::IO::write_parameterized_obj(out, quads, quad_uv); });
+        if (!options.face_map.empty())
+          PP::IO::write_file_atomically(options.face_map, [&](std::ostream& out) { PP::IO::write_face_map(out, quads); });
         if (!options.quiet)
           std::cout << "output: quad mesh written to " << options.output
                     << (options.output_by_default ? " (the default name; -o FILE chooses another)" : "") << "\n";
@@ -1023,6 +1034,8 @@ int main(int argc, char** argv)
         PP::IO::write_file_atomically(options.output, [&](std::ostream& out) {
           PP::IO::write_parameterized_obj(out, igm, PP::halfedge_uv_map(igm));
         });
+        if (!options.face_map.empty())
+          PP::IO::write_file_atomically(options.face_map, [&](std::ostream& out) { PP::IO::write_face_map(out, igm); });
         if (!options.quiet)
           std::cout << "output: integer-grid map written to " << options.output
                     << (options.output_by_default ? " (the default name; -o FILE chooses another)" : "") << "\n";
@@ -1038,7 +1051,7 @@ int main(int argc, char** argv)
     if (!options.quiet && !options.integer_grid)
       std::cout << "output: parameterized mesh written to " << options.output
                 << (options.output_by_default ? " (the default name; -o FILE chooses another)" : "") << "\n";
-    if (!options.face_map.empty())
+    if (!options.face_map.empty() && !options.integer_grid)
       PP::IO::write_file_atomically(options.face_map, [&](std::ostream& out) { PP::IO::write_face_map(out, refined); });
     if (!options.misaligned.empty())
       PP::IO::write_file_atomically(options.misaligned, [&](std::ostream& out) {

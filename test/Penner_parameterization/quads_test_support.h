@@ -7,7 +7,9 @@
 #ifndef CGAL_PENNER_PARAMETERIZATION_TEST_QUADS_TEST_SUPPORT_H
 #define CGAL_PENNER_PARAMETERIZATION_TEST_QUADS_TEST_SUPPORT_H
 
+#include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
 #include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
+#include <CGAL/Penner_parameterization/quads/compute_integer_grid_map.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -69,6 +71,31 @@ inline Mesh make_flat_torus(int nu, int nv, double shift = 0.)
       }
     }
   return torus;
+}
+
+// the pipeline's seamless map of `mesh` and its integer-grid map, with what the extraction needs of
+// its T-mesh and start map: the setup of the quad tests that look inside the extraction
+struct Integer_grid_setup
+{
+  Mesh refined, igm;
+  PP::Feature_aligned_parameterization_result<K::Point_3> seamless;
+  PP::Integer_grid_map_result result;
+  PP::internal::Integer_grid_layout<K::Point_3> layout;
+};
+
+// the quad size, or 0 for half as many quads as `mesh` has faces; false (with a test failure) when
+// either map fails
+inline bool make_integer_grid_map(const Mesh& mesh, double quad_size, Integer_grid_setup& setup)
+{
+  setup.seamless = PP::compute_feature_aligned_parameterization(mesh, setup.refined);
+  EXPECT_TRUE(setup.seamless.has_map()) << setup.seamless.message;
+  if (!setup.seamless.has_map()) return false;
+  PP::Integer_grid_map_options<K::Point_3> options;
+  options.quad_size = quad_size;
+  options.target_quads = double(mesh.number_of_faces()) / 2.;
+  setup.result = PP::compute_integer_grid_map(setup.refined, PP::halfedge_uv_map(setup.refined), setup.igm, options, &setup.layout);
+  EXPECT_TRUE(setup.result.ok()) << setup.result.message;
+  return setup.result.ok();
 }
 
 } // namespace penner_quads_test

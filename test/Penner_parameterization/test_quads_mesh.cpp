@@ -35,7 +35,9 @@ namespace penner_quad_mesh_test {
 namespace PP = CGAL::Penner_parameterization;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<K::Point_3>;
+using penner_quads_test::Integer_grid_setup;
 using penner_quads_test::make_flat_torus;
+using penner_quads_test::make_integer_grid_map;
 using penner_quads_test::read_data_mesh;
 
 // a polygon mesh as its OBJ says: vertices, faces, `l` segments (0-based)
@@ -155,6 +157,34 @@ TEST(QuadMesh, CubeIsSixNByNGrids)
   }
 }
 
+// the visitor of compute_quad_mesh() hears of the integer-grid map and of the extraction after the
+// seamless map's stages, and a visitor that stops there leaves no quads
+TEST(QuadMesh, VisitorSeesAndCancelsTheQuadStages)
+{
+  const Mesh mesh = read_data_mesh("cube.off");
+  PP::Parameterization_visitor visitor;
+  std::vector<PP::Pipeline_stage> stages;
+  visitor.stage_started = [&](PP::Pipeline_stage s) {
+    stages.push_back(s);
+    return true;
+  };
+  Mesh quads;
+  const auto r = PP::compute_quad_mesh(mesh, quads, PP::parameters::quad_size(1., CGAL::parameters::visitor(visitor)));
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_GE(stages.size(), 3u);
+  EXPECT_EQ(stages[stages.size() - 3], PP::Pipeline_stage::optimization);
+  EXPECT_EQ(stages[stages.size() - 2], PP::Pipeline_stage::integer_grid_map);
+  EXPECT_EQ(stages.back(), PP::Pipeline_stage::quad_extraction);
+  EXPECT_EQ(quads.number_of_faces(), 24u);
+  for (PP::Pipeline_stage stop : {PP::Pipeline_stage::integer_grid_map, PP::Pipeline_stage::quad_extraction}) {
+    visitor.stage_started = [stop](PP::Pipeline_stage s) { return s != stop; };
+    const auto cancelled = PP::compute_quad_mesh(mesh, quads, PP::parameters::quad_size(1., CGAL::parameters::visitor(visitor)));
+    EXPECT_EQ(cancelled.status, PP::Quad_mesh_status::cancelled) << PP::to_string(stop);
+    EXPECT_EQ(quads.number_of_faces(), 0u) << PP::to_string(stop);
+    EXPECT_TRUE(cancelled.parameterization.has_map()) << "the seamless map is kept";
+  }
+}
+
 // a flat torus without cones: one patch of 6 x 4 quads, every vertex of valence 4
 TEST(QuadMesh, FlatTorusIsARegularGrid)
 {
@@ -180,19 +210,17 @@ TEST(QuadMesh, FlatTorusIsARegularGrid)
 // with the input's Euler characteristic, the irregular vertices exactly at the integer-grid map's
 // cones (found here by their uv angle sums) with valence = quarter turns, every hard edge of the
 // map's mesh on `l` segments of the quad mesh
-TEST(QuadMesh, JointHasItsConesAndHardEdges)
+void check_cad_quad_mesh(const std::string& name, bool dangling_end)
 {
-  const Mesh mesh = read_data_mesh("joint.off");
-  Mesh refined, igm, quads;
-  const auto seamless = PP::compute_feature_aligned_parameterization(mesh, refined);
-  ASSERT_TRUE(seamless.has_map()) << seamless.message;
-  PP::Integer_grid_map_options<K::Point_3> options;
-  options.target_quads = double(mesh.number_of_faces()) / 2.;
-  PP::internal::Integer_grid_layout<K::Point_3> layout;
-  const PP::Integer_grid_map_result r = PP::compute_integer_grid_map(refined, PP::halfedge_uv_map(refined), igm, options, &layout);
-  ASSERT_TRUE(r.ok()) << r.message;
+  SCOPED_TRACE(name);
+  const Mesh mesh = read_data_mesh(name + ".off");
+  Integer_grid_setup setup;
+  ASSERT_TRUE(make_integer_grid_map(mesh, 0., setup));
+  Mesh& igm = setup.igm;
+  const auto& layout = setup.layout;
+  Mesh quads;
   const PP::Quad_mesh_report q = PP::extract_quad_mesh(igm, layout, quads, &mesh);
-  std::cout << "joint: " << q.quads << " quads, " << q.irregular << " irregular, " << q.feature_edges << " feature edges, "
+  std::cout << name << ": " << q.quads << " quads, " << q.irregular << " irregular, " << q.feature_edges << " feature edges, "
             << q.located_in_map << " vertices in the map, " << q.located_in_start_map << " in the start map, aspect p99 "
             << q.aspect_ratio_p99 << ", Hausdorff " << q.hausdorff_over_diagonal << "\n";
   ASSERT_TRUE(q.is_valid()) << q.message;
@@ -275,11 +303,66 @@ TEST(QuadMesh, JointHasItsConesAndHardEdges)
     for (const auto& [a, b] : obj.lines) best = (std::min)(best, distance_to_segment(CGAL::midpoint(s, w), obj.vertices[a], obj.vertices[b]));
     far_edges += best > 0.25 * mean_edge;
   }
-  std::cout << "joint: " << hard_segments.size() << " hard edges, " << obj.lines.size() << " feature segments, " << ends_off << " segment ends off, " << curve_ends_missed << " curve ends missed, " << far_edges << " far edges\n";
+  std::cout << name << ": " << hard_segments.size() << " hard edges, " << obj.lines.size() << " feature segments, " << ends_off << " segment ends off, " << curve_ends_missed << " curve ends missed, " << far_edges << " far edges\n";
   EXPECT_EQ(ends_off, 0u);
   EXPECT_EQ(curve_ends_missed, 0u);
   EXPECT_EQ(far_edges, 0u);
+  // the face map: every quad's input face holds a point near the quad (the quad's centroid within one
+  // mean quad edge of that face), as the OBJ's face map file writes it
+  std::ostringstream face_map;
+  PP::IO::write_face_map(face_map, quads);
+  std::istringstream lines(face_map.str());
+  std::size_t quad = 0, far_faces = 0;
+  for (std::size_t face; lines >> face; ++quad) {
+    ASSERT_LT(face, mesh.number_of_faces()) << "quad " << quad;
+    const auto h = mesh.halfedge(Mesh::Face_index(static_cast<Mesh::size_type>(face)));
+    const K::Triangle_3 triangle(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)), mesh.point(mesh.target(mesh.next(h))));
+    const auto& f = obj.faces[quad];
+    const K::Point_3 centroid = CGAL::centroid(obj.vertices[f[0]], obj.vertices[f[1]], obj.vertices[f[2]], obj.vertices[f[3]]);
+    far_faces += std::sqrt(CGAL::to_double(CGAL::squared_distance(centroid, triangle))) > mean_edge;
+  }
+  EXPECT_EQ(quad, obj.faces.size());
+  EXPECT_EQ(far_faces, 0u);
+  // an end of a dangling hard curve moved along its line by 1/128 of a quad: still an
+  // integer-grid map, but the curve's chain of quad edges would stop short of it; the checks say so
+  if (!dangling_end) return;
+  Mesh::Vertex_index end;
+  for (auto v : igm.vertices())
+    if (!igm.is_border(v) && hard_degree[std::size_t(v)] == 1 && feature_degree[std::size_t(v)] == 1) end = v;
+  ASSERT_NE(end, Mesh::null_vertex()) << "no dangling end of a hard curve";
+  // the move in every corner's chart: along the curve in the face that holds it, then rotated across
+  // each edge around the vertex by that edge's transition (a seam may pass through the end)
+  Mesh::Halfedge_index g;
+  for (auto h : CGAL::halfedges_around_target(igm.halfedge(end), igm))
+    if (get(hard, igm.edge(h)) && !igm.is_border(h)) g = h;
+  ASSERT_NE(g, Mesh::null_halfedge());
+  K::Vector_2 along = get(uv, igm.prev(g)) - get(uv, g);
+  // the curve is on an iso-line, so this is an axis times 1/128: each corner's sum is exact, the
+  // transitions stay exact
+  along = along / std::sqrt(CGAL::to_double(along.squared_length())) / 128.;
+  for (std::size_t corners = CGAL::halfedges_around_target(g, igm).size(); corners > 0; --corners) {
+    put(uv, g, get(uv, g) + along);
+    const auto next = igm.opposite(igm.next(g));
+    if (igm.is_border(next)) break;
+    const K::Vector_2 a = get(uv, igm.next(g)) - get(uv, g), b = get(uv, igm.prev(next)) - get(uv, next);
+    const int r = PP::internal::quarter_turns_between(a.x(), a.y(), b.x(), b.y());
+    const auto rotated = PP::internal::rotate_quarter_turns(r, along.x(), along.y());
+    along = K::Vector_2(rotated.first, rotated.second);
+    g = next;
+  }
+  Mesh moved;
+  const PP::Quad_mesh_report m = PP::extract_quad_mesh(igm, layout, moved, &mesh);
+  EXPECT_TRUE(m.ok) << m.message;
+  EXPECT_EQ(m.pinned_nodes_moved, 1u);
+  EXPECT_FALSE(m.is_valid());
 }
+
+// joint and fandisk, read back from their OBJ: all quads, an oriented manifold with the input's Euler
+// characteristic, irregular vertices exactly at the cones with their valences, every hard feature
+// edge on quad edges
+TEST(QuadMesh, JointHasItsConesAndHardEdges) { check_cad_quad_mesh("joint", false); }
+// fandisk's two dangling hard curves end at quad vertices (their ends keep their integer points)
+TEST(QuadMesh, FandiskHasItsConesAndHardEdges) { check_cad_quad_mesh("fandisk", true); }
 
 // a planar square with boundary and no feature: an n x n grid whose four corners have valence 2 and
 // whose boundary quad edges run along the square's sides
@@ -323,16 +406,11 @@ TEST(QuadMesh, HoleOfTwoUnitArcsGetsAFinerGrid)
 {
   Mesh mesh = read_data_mesh("corner_with_sharp_edge.off");
   CGAL::Polygon_mesh_processing::triangulate_faces(mesh); // its faces are quads, as the tool's reader does
-  Mesh refined, igm, quads;
-  const auto seamless = PP::compute_feature_aligned_parameterization(mesh, refined);
-  ASSERT_TRUE(seamless.has_map()) << seamless.message;
-  PP::Integer_grid_map_options<K::Point_3> options;
-  options.target_quads = double(mesh.number_of_faces()) / 2.;
-  PP::internal::Integer_grid_layout<K::Point_3> layout;
-  const PP::Integer_grid_map_result r = PP::compute_integer_grid_map(refined, PP::halfedge_uv_map(refined), igm, options, &layout);
-  ASSERT_TRUE(r.ok()) << r.message;
-  const PP::Quad_mesh_report coarse = PP::extract_quad_mesh(igm, layout, quads);
-  std::cout << "corner_with_sharp_edge, " << r.quads << " quads: " << coarse.message << "\n";
+  Integer_grid_setup setup;
+  ASSERT_TRUE(make_integer_grid_map(mesh, 0., setup));
+  Mesh quads;
+  const PP::Quad_mesh_report coarse = PP::extract_quad_mesh(setup.igm, setup.layout, quads);
+  std::cout << "corner_with_sharp_edge, " << setup.result.quads << " quads: " << coarse.message << "\n";
   EXPECT_FALSE(coarse.ok);
   EXPECT_TRUE(coarse.needs_finer_grid);
   EXPECT_TRUE(quads.is_empty());
@@ -349,14 +427,10 @@ TEST(QuadMesh, HoleOfTwoUnitArcsGetsAFinerGrid)
 TEST(QuadMesh, CorruptedIntegerGridMapIsRefused)
 {
   const Mesh mesh = read_data_mesh("cube.off");
-  Mesh refined, igm;
-  const auto seamless = PP::compute_feature_aligned_parameterization(mesh, refined);
-  ASSERT_TRUE(seamless.has_map()) << seamless.message;
-  PP::Integer_grid_map_options<K::Point_3> options;
-  options.quad_size = 1.;
-  PP::internal::Integer_grid_layout<K::Point_3> layout;
-  const PP::Integer_grid_map_result r = PP::compute_integer_grid_map(refined, PP::halfedge_uv_map(refined), igm, options, &layout);
-  ASSERT_TRUE(r.ok()) << r.message;
+  Integer_grid_setup setup;
+  ASSERT_TRUE(make_integer_grid_map(mesh, 1., setup));
+  Mesh& igm = setup.igm;
+  const auto& layout = setup.layout;
   {
     Mesh quads;
     ASSERT_TRUE(PP::extract_quad_mesh(igm, layout, quads).is_valid());

@@ -654,9 +654,10 @@ TEST(Tool, IntegerGridWritesTheIntegerGridMap)
 // `quads` section valid (manual: PennerQuadMesh)
 TEST(Tool, QuadsWritesTheQuadMesh)
 {
-  const std::string report = temp_path("cube_quads.json"), output = temp_path("cube_quads.obj");
+  const std::string report = temp_path("cube_quads.json"), output = temp_path("cube_quads.obj"),
+                    face_map = temp_path("cube_quads_faces.txt");
   const Tool_run run = run_tool("'" + CGAL::data_file_path("meshes/cube.off") + "' --quads --quad-size 1 -o '" + output +
-                                "' --report '" + report + "'");
+                                "' --report '" + report + "' --face-map '" + face_map + "'");
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("quad mesh: valid"), std::string::npos) << run.out;
   const nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_all(report));
@@ -702,5 +703,44 @@ TEST(Tool, QuadsWritesTheQuadMesh)
   EXPECT_EQ(lines, 24u);
   EXPECT_EQ(off_grid, 0u);
   EXPECT_EQ(not_unit, 0u);
+  // the face map: one input triangle per quad, in the plane of the quad (the cube's faces are planes
+  // x, y or z = +-1), read from the input OFF here
+  std::istringstream off(read_all(CGAL::data_file_path("meshes/cube.off")));
+  std::string header;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  off >> header >> nv >> nf >> ne;
+  std::vector<std::array<double, 3>> cube(nv);
+  for (auto& p : cube) off >> p[0] >> p[1] >> p[2];
+  std::vector<std::array<std::size_t, 3>> triangles(nf);
+  for (auto& t : triangles) {
+    std::size_t n = 0;
+    off >> n >> t[0] >> t[1] >> t[2];
+  }
+  std::istringstream map(read_all(face_map));
+  std::vector<std::size_t> quad_face;
+  for (std::size_t f; map >> f;) quad_face.push_back(f);
+  ASSERT_EQ(quad_face.size(), 24u);
+  std::istringstream again(read_all(output));
+  std::size_t quad = 0, off_plane = 0;
+  while (std::getline(again, line)) {
+    std::istringstream in(line);
+    std::string tag;
+    in >> tag;
+    if (tag != "f") continue;
+    std::array<double, 3> centroid{};
+    std::string corner;
+    while (in >> corner)
+      for (int c = 0; c < 3; ++c) centroid[std::size_t(c)] += v.at(std::stoul(corner.substr(0, corner.find('/'))) - 1)[std::size_t(c)] / 4;
+    ASSERT_LT(quad_face[quad], triangles.size());
+    const auto& t = triangles[quad_face[quad++]];
+    bool in_plane = false;
+    for (int c = 0; c < 3; ++c) {
+      const double x = cube[t[0]][std::size_t(c)];
+      in_plane = in_plane || (cube[t[1]][std::size_t(c)] == x && cube[t[2]][std::size_t(c)] == x && std::abs(centroid[std::size_t(c)] - x) < 1e-9);
+    }
+    off_plane += !in_plane;
+  }
+  EXPECT_EQ(quad, 24u);
+  EXPECT_EQ(off_plane, 0u);
 }
 #endif

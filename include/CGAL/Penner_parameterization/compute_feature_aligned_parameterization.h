@@ -54,7 +54,9 @@ enum class Pipeline_stage
   stitching,      ///< the charts zipped across the feature edges
   simplification, ///< inserted vertices removed where no uv triangle inverts
   validation,     ///< exact orientation, seams, cones, feature alignment
-  optimization    ///< the shape of the valid map improved, its structure kept (appendix D), and checked again
+  optimization,   ///< the shape of the valid map improved, its structure kept (appendix D), and checked again
+  integer_grid_map, ///< `compute_quad_mesh()`: the integer-grid map of the seamless map (at each quad size tried)
+  quad_extraction   ///< `compute_quad_mesh()`: its quad mesh, extracted and checked
 };
 
 inline const char* to_string(Pipeline_stage s)
@@ -68,6 +70,8 @@ inline const char* to_string(Pipeline_stage s)
   case Pipeline_stage::simplification: return "simplification";
   case Pipeline_stage::validation: return "validation";
   case Pipeline_stage::optimization: return "optimization";
+  case Pipeline_stage::integer_grid_map: return "integer_grid_map";
+  case Pipeline_stage::quad_extraction: return "quad_extraction";
   }
   return "unknown";
 }

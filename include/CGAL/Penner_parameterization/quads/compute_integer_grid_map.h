@@ -519,10 +519,17 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
   }
   if (!glue_problem.empty()) return finish(Integer_grid_map_result::Status::map_failed, glue_problem);
 
-  // the walls and cones of the refined mesh
+  // the walls of the refined mesh, and the vertices that keep their integer point: the cones and the
+  // dangling ends of the walls (a node of the T-mesh, where a feature's chain of quad edges ends; on
+  // its integer line alone the optimization would slide it along the line, fandisk's two dangling
+  // hard curves by up to a quarter of a quad)
   std::vector<char> wall(m.num_edges(), 0), cone(m.num_vertices(), 0);
   for (E e : m.edges()) wall[std::size_t(e)] = r.wall[std::size_t(e)];
-  for (V v : m.vertices()) cone[std::size_t(v)] = tmesh.is_cone[std::size_t(v)];
+  for (V v : m.vertices()) {
+    int walls = 0;
+    for (H h : CGAL::halfedges_around_target(m.halfedge(v), m)) walls += wall[std::size_t(m.edge(h))];
+    cone[std::size_t(v)] = tmesh.is_cone[std::size_t(v)] || (walls == 1 && !m.is_border(v));
+  }
   std::vector<Point_2> corner(m.num_halfedges(), Point_2(0., 0.));
   auto assemble = [&]() {
     for (F f : m.faces()) {

@@ -42,6 +42,8 @@ struct Quad_mesh_property_names
   /// `halfedge(face)`'s target on)
   static constexpr const char* input_face = "v:penner_input_face";
   static constexpr const char* input_barycentric = "v:penner_input_barycentric";
+  /// per face: the face of the input mesh that holds the quad's center (`std::size_t`)
+  static constexpr const char* quad_input_face = "f:penner_input_face";
   /// per halfedge: the integer-grid coordinates of its target in its face (`CGAL::Epick::Point_2`)
   static constexpr const char* uv = "h:penner_quad_uv";
   /// per vertex: its valence is not 4 (3 on the boundary), a cone or a corner of the boundary or of
@@ -77,6 +79,9 @@ struct Quad_mesh_report
   std::size_t components_input = 0, components_quads = 0, boundary_loops_input = 0, boundary_loops_quads = 0;
   /// hard feature edges of the integer-grid map's mesh that no quad edge covers
   std::size_t hard_edges_uncovered = 0;
+  /// cones and dangling ends of the walls (features, boundaries) whose quad vertex is not at their
+  /// 3D point (to 1e-9 of the bounding-box diagonal): a feature chain that stops short of its curve's end
+  std::size_t pinned_nodes_moved = 0;
   /// the largest distance, in integer-grid units, between a located vertex's map image and its
   /// integer point: the location's own check
   double max_location_error = 0.;
@@ -95,7 +100,7 @@ struct Quad_mesh_report
   {
     return ok && not_quads == 0 && valid_polygon_mesh && euler_input == euler_quads && components_input == components_quads &&
            boundary_loops_input == boundary_loops_quads && irregular_off_singularities == 0 && wrong_valence == 0 &&
-           hard_edges_uncovered == 0 && max_location_error <= 1e-6 && std::abs(integer_area - double(quads)) <= 1e-6 * (1. + integer_area);
+           hard_edges_uncovered == 0 && pinned_nodes_moved == 0 && max_location_error <= 1e-6 && std::abs(integer_area - double(quads)) <= 1e-6 * (1. + integer_area);
   }
 };
 
@@ -128,8 +133,7 @@ std::vector<int> quarter_turns_at_vertices(const Mesh& mesh, UvMap uv)
   for (auto f : mesh.faces())
     for (auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
       const auto &p = get(uv, h), &a = get(uv, mesh.next(h)), &b = get(uv, mesh.prev(h));
-      const double ax = a.x() - p.x(), ay = a.y() - p.y(), bx = b.x() - p.x(), by = b.y() - p.y();
-      angle[std::size_t(mesh.target(h))] += std::atan2(std::abs(ax * by - ay * bx), ax * bx + ay * by);
+      angle[std::size_t(mesh.target(h))] += unsigned_angle(a.x() - p.x(), a.y() - p.y(), b.x() - p.x(), b.y() - p.y());
     }
   std::vector<int> turns(mesh.num_vertices(), 0);
   for (auto v : mesh.vertices()) turns[std::size_t(v)] = int(std::lround(angle[std::size_t(v)] / (CGAL_PI / 2)));
@@ -243,6 +247,58 @@ struct Quad_vertex_location
   std::array<double, 2> target{{0., 0.}};
 };
 
+// keeps face f of the start map for the point q of its patch's rectangle when q is deeper inside f
+// (by its smallest barycentric coordinate) than in the face `l` holds
+template <typename P>
+void offer_start_map_face(const Integer_grid_layout<P>& layout, typename CGAL::Surface_mesh<P>::Face_index f,
+                          const std::array<double, 2>& q, Quad_vertex_location& l)
+{
+  const CGAL::Surface_mesh<P>& m = layout.tmesh.refined.mesh;
+  const auto h0 = m.halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
+  const auto &a = layout.rect[std::size_t(h0)], &b = layout.rect[std::size_t(h1)], &c = layout.rect[std::size_t(h2)];
+  const double det = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  std::array<double, 3> w;
+  w[1] = ((q[0] - a[0]) * (c[1] - a[1]) - (q[1] - a[1]) * (c[0] - a[0])) / det;
+  w[2] = ((b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0])) / det;
+  w[0] = 1. - w[1] - w[2];
+  const double score = (std::min)({w[0], w[1], w[2]});
+  if (!(score > l.score)) return;
+  l.face = std::size_t(f);
+  l.weight = w;
+  l.score = score;
+  l.target = q;
+}
+
+// every quad's center (i + 1/2, j + 1/2 in its patch's rectangle) in the start map, quads numbered
+// patch by patch, row by row: the face of the quad mesh's face map
+template <typename P>
+std::vector<Quad_vertex_location> locate_quad_centers_in_start_map(const Integer_grid_layout<P>& layout)
+{
+  using F = typename CGAL::Surface_mesh<P>::Face_index;
+  const Tmesh<P>& tmesh = layout.tmesh;
+  const CGAL::Surface_mesh<P>& m = tmesh.refined.mesh;
+  std::vector<std::size_t> first(tmesh.patches.size() + 1, 0);
+  for (std::size_t p = 0; p < tmesh.patches.size(); ++p)
+    first[p + 1] = first[p] + std::size_t(layout.patch_size[p][0]) * std::size_t(layout.patch_size[p][1]);
+  std::vector<Quad_vertex_location> location(first.back());
+  for (F f : m.faces()) {
+    const std::size_t p = tmesh.patch_of_face[std::size_t(f)];
+    const int W = layout.patch_size[p][0], Hh = layout.patch_size[p][1];
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    for (auto h : CGAL::halfedges_around_face(m.halfedge(f), m))
+      for (int c = 0; c < 2; ++c) {
+        lo[c] = (std::min)(lo[c], layout.rect[std::size_t(h)][std::size_t(c)]);
+        hi[c] = (std::max)(hi[c], layout.rect[std::size_t(h)][std::size_t(c)]);
+      }
+    const int i0 = (std::max)(0, int(std::ceil(lo[0] - 0.5 - 1e-9))), i1 = (std::min)(W - 1, int(std::floor(hi[0] - 0.5 + 1e-9)));
+    const int j0 = (std::max)(0, int(std::ceil(lo[1] - 0.5 - 1e-9))), j1 = (std::min)(Hh - 1, int(std::floor(hi[1] - 0.5 + 1e-9)));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i)
+        offer_start_map_face(layout, f, {{i + 0.5, j + 0.5}}, location[first[p] + std::size_t(j) * std::size_t(W) + std::size_t(i)]);
+  }
+  return location;
+}
+
 // every quad vertex in the start map, where each patch is exactly its integer rectangle: a node at a
 // corner of a face around it, an arc's point on the arc's edges (in patch[0]'s rectangle), a patch's
 // point in the face of the patch that holds it best (each face offers the integer points of its box)
@@ -256,22 +312,7 @@ std::vector<Quad_vertex_location> locate_in_start_map(const Integer_grid_layout<
   const Tmesh<P>& tmesh = layout.tmesh;
   const Mesh& m = tmesh.refined.mesh;
   std::vector<Quad_vertex_location> location(numbering.size());
-  auto offer = [&](std::size_t vertex, F f, const std::array<double, 2>& q) {
-    const H h0 = m.halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
-    const auto &a = layout.rect[std::size_t(h0)], &b = layout.rect[std::size_t(h1)], &c = layout.rect[std::size_t(h2)];
-    const double det = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-    std::array<double, 3> w;
-    w[1] = ((q[0] - a[0]) * (c[1] - a[1]) - (q[1] - a[1]) * (c[0] - a[0])) / det;
-    w[2] = ((b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0])) / det;
-    w[0] = 1. - w[1] - w[2];
-    const double score = (std::min)({w[0], w[1], w[2]});
-    Quad_vertex_location& l = location[vertex];
-    if (!(score > l.score)) return;
-    l.face = std::size_t(f);
-    l.weight = w;
-    l.score = score;
-    l.target = q;
-  };
+  auto offer = [&](std::size_t vertex, F f, const std::array<double, 2>& q) { offer_start_map_face(layout, f, q, location[vertex]); };
   for (V v : m.vertices()) {
     if (numbering.node(std::size_t(v)) == Quad_vertex_numbering<P>::none) continue;
     for (H h : CGAL::halfedges_around_target(m.halfedge(v), m)) {
@@ -402,6 +443,21 @@ void check_quad_mesh(CGAL::Surface_mesh<P>& igm, const Integer_grid_layout<P>& l
   if (igm_has_hard)
     for (E e : m.edges())
       if (get(igm_hard, e) && layout.tmesh.arc_of_edge[std::size_t(e)] == Tmesh_arc::none) ++report.hard_edges_uncovered;
+  // the cones and the dangling wall ends keep their integer point in the map, so their quad vertex
+  // is the vertex itself
+  {
+    const auto box = CGAL::Polygon_mesh_processing::bbox(m);
+    const double tolerance = 1e-9 * std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                              CGAL::square(box.zmax() - box.zmin()));
+    for (V v : m.vertices()) {
+      const std::size_t node = numbering.node(std::size_t(v));
+      if (node == Quad_vertex_numbering<P>::none || m.is_border(v)) continue;
+      int walls = 0;
+      for (H h : CGAL::halfedges_around_target(m.halfedge(v), m)) walls += layout.tmesh.refined.wall[std::size_t(m.edge(h))];
+      if (!layout.tmesh.is_cone[std::size_t(v)] && walls != 1) continue;
+      report.pinned_nodes_moved += std::sqrt(CGAL::to_double(CGAL::squared_distance(quads.point(quad_vertex[node]), m.point(v)))) > tolerance;
+    }
+  }
   // a node's valence is its quarter turns in the map (one more on the boundary): T-junctions and the
   // nodes on straight walls are regular that way, cones and corners are not; every other vertex is
   // regular
@@ -563,29 +619,36 @@ Quad_mesh_report extract_quad_mesh(CGAL::Surface_mesh<P>& igm, const internal::I
       return fail("quad vertex " + std::to_string(v) + (numbering.is_node(v) ? " (a node)" : "") +
                   " is in no triangle of its patch (best barycentric coordinate " + std::to_string(l.score) + ")");
   }
-  {
-    const auto uv = halfedge_uv_map(igm);
-    std::uint64_t state = 0x9E3779B97F4A7C15ull; // a fixed sequence: the walk is reproducible
-    for (internal::Quad_vertex_location& l : location) {
+  const auto uv = halfedge_uv_map(igm);
+  std::uint64_t state = 0x9E3779B97F4A7C15ull; // a fixed sequence: the walk is reproducible
+  // each location moved from the start map to the integer-grid map, where a walk finds it; with
+  // `counted` into the report's counts and location error
+  auto locate_in_map = [&](std::vector<internal::Quad_vertex_location>& locations, bool counted) {
+    for (internal::Quad_vertex_location& l : locations) {
+      if (l.face == none) continue;
       F f(static_cast<typename Mesh::size_type>(l.face));
       const internal::Chart_transition& motion = layout.motion[tmesh.patch_of_face[l.face]];
       const internal::Exact_point image = motion.apply(internal::Exact_point{internal::Exact(l.target[0]), internal::Exact(l.target[1])});
       Point_2 g(CGAL::to_double(image.x), CGAL::to_double(image.y));
       std::array<double, 3> weight;
       if (!internal::walk_to_point(igm, uv, f, g, state, weight)) {
-        ++report.located_in_start_map;
+        if (counted) ++report.located_in_start_map;
         continue;
       }
-      ++report.located_in_map;
       l.face = std::size_t(f);
       l.weight = weight;
+      if (!counted) continue;
+      ++report.located_in_map;
       // the location's own check: the map image of its barycentric point
       const H h0 = igm.halfedge(f), h1 = igm.next(h0), h2 = igm.next(h1);
       const double x = weight[0] * get(uv, h0).x() + weight[1] * get(uv, h1).x() + weight[2] * get(uv, h2).x();
       const double y = weight[0] * get(uv, h0).y() + weight[1] * get(uv, h1).y() + weight[2] * get(uv, h2).y();
       report.max_location_error = (std::max)(report.max_location_error, std::hypot(x - g.x(), y - g.y()));
     }
-  }
+  };
+  locate_in_map(location, true);
+  std::vector<internal::Quad_vertex_location> center = internal::locate_quad_centers_in_start_map(layout);
+  locate_in_map(center, false);
 
   // the quad mesh: its vertices at their 3D points, its faces patch by patch; two different quad
   // edges between the same two vertices (two arcs of length 1 between the same nodes, a hole whose
@@ -658,13 +721,21 @@ Quad_mesh_report extract_quad_mesh(CGAL::Surface_mesh<P>& igm, const internal::I
         }
       }
   }
-  // per vertex its input face and barycentric coordinates there (least squares in the face's plane)
+  // per vertex its input face and barycentric coordinates there (least squares in the face's plane),
+  // per quad the input face of its center
   {
     auto input_face = quads.template add_property_map<V, std::size_t>(Quad_mesh_property_names::input_face, none).first;
     auto input_weight = quads.template add_property_map<V, std::array<double, 3>>(Quad_mesh_property_names::input_barycentric).first;
     bool has_face_map = false;
     const auto igm_input_face = internal::find_refined_mesh_property<F, std::size_t>(igm, Refined_mesh_property_names::input_face, has_face_map);
     const Mesh& surface = input ? *input : igm;
+    auto quad_input_face = quads.template add_property_map<F, std::size_t>(Quad_mesh_property_names::quad_input_face, none).first;
+    std::size_t k = 0; // the quads were added in the order of their centers
+    for (F q : quads.faces()) {
+      const std::size_t f = k < center.size() ? center[k++].face : none;
+      if (f == none) continue;
+      put(quad_input_face, q, input && has_face_map ? get(igm_input_face, F(static_cast<typename Mesh::size_type>(f))) : f);
+    }
     for (std::size_t v = 0; v < numbering.size(); ++v) {
       const F f(static_cast<typename Mesh::size_type>(location[v].face));
       const std::size_t face = input && has_face_map ? get(igm_input_face, f) : std::size_t(f);
