@@ -525,11 +525,7 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
   // hard curves by up to a quarter of a quad)
   std::vector<char> wall(m.num_edges(), 0), cone(m.num_vertices(), 0);
   for (E e : m.edges()) wall[std::size_t(e)] = r.wall[std::size_t(e)];
-  for (V v : m.vertices()) {
-    int walls = 0;
-    for (H h : CGAL::halfedges_around_target(m.halfedge(v), m)) walls += wall[std::size_t(m.edge(h))];
-    cone[std::size_t(v)] = tmesh.is_cone[std::size_t(v)] || (walls == 1 && !m.is_border(v));
-  }
+  for (V v : m.vertices()) cone[std::size_t(v)] = tmesh.is_cone[std::size_t(v)] || tmesh.is_dangling_wall_end[std::size_t(v)];
   std::vector<Point_2> corner(m.num_halfedges(), Point_2(0., 0.));
   auto assemble = [&]() {
     for (F f : m.faces()) {

@@ -84,6 +84,9 @@ struct Tmesh
   std::vector<std::size_t> arc_of_edge;    ///< per edge of the refined mesh: its arc, or none
   std::vector<char> is_node;               ///< per vertex of the refined mesh
   std::vector<char> is_cone;               ///< per vertex of the refined mesh: an interior vertex whose angle is not 2 pi
+  /// per vertex of the refined mesh: an interior vertex with exactly one wall edge, where a feature
+  /// curve ends (with the cones, the vertices the integer-grid map keeps at their integer point)
+  std::vector<char> is_dangling_wall_end;
 };
 
 /// \ingroup PkgPennerParameterizationQuads
@@ -109,6 +112,7 @@ struct Vertex_sectors
 {
   std::vector<char> stop;           // per vertex: 0, 1 on a wall, 2 a node
   std::vector<char> cone;           // per vertex
+  std::vector<char> dangling_end;   // per vertex: interior, exactly one wall edge
   std::vector<Trace_start> starts;
   std::size_t cones = 0, wall_corners = 0;
 };
@@ -125,6 +129,7 @@ Vertex_sectors<P> classify_vertices(const Exact_charts<P>& charts, const std::ve
   Vertex_sectors<P> out;
   out.stop.assign(mesh.num_vertices(), 0);
   out.cone.assign(mesh.num_vertices(), 0);
+  out.dangling_end.assign(mesh.num_vertices(), 0);
   auto is_wall = [&](H h) { return mesh.is_border(mesh.edge(h)) || wall[std::size_t(mesh.edge(h))]; };
   auto corner_angle = [&](H h) {
     const auto &w = charts.uv_double(h), &a = charts.uv_double(mesh.next(h)), &b = charts.uv_double(mesh.prev(h));
@@ -144,6 +149,7 @@ Vertex_sectors<P> classify_vertices(const Exact_charts<P>& charts, const std::ve
     }
     for (H h : CGAL::halfedges_around_target(first, mesh)) corners.push_back(h);
     if (walls > 0) out.stop[std::size_t(v)] = 1;
+    out.dangling_end[std::size_t(v)] = walls == 1 && !mesh.is_border(v);
     // the sectors: runs of corners between walls (a border halfedge ends one too)
     std::vector<std::vector<H>> sectors(1);
     for (std::size_t i = 0; i < corners.size(); ++i) {
@@ -195,7 +201,7 @@ Vertex_sectors<P> classify_vertices(const Exact_charts<P>& charts, const std::ve
           out.cone[std::size_t(v)] = 1;
           ++out.cones;
         }
-      } else if (walls == 1 && !mesh.is_border(v)) {
+      } else if (out.dangling_end[std::size_t(v)]) {
         // a dangling wall: its end sends the continuation (the direction opposite the wall), or
         // every direction at a cone
         if (k == 4) {
@@ -413,11 +419,13 @@ Tmesh_report compute_tmesh(const CGAL::Surface_mesh<P>& mesh, UVMap uv, Tmesh<P>
     // patches and becomes a node below
     tmesh.is_node.assign(m.num_vertices(), 0);
     tmesh.is_cone.assign(m.num_vertices(), 0);
+    tmesh.is_dangling_wall_end.assign(m.num_vertices(), 0);
     for (V v : m.vertices()) {
       std::size_t degree = 0;
       for (H h : CGAL::halfedges_around_target(m.halfedge(v), m)) degree += r.arc[std::size_t(m.edge(h))];
       const std::size_t o = r.vertex_origin[std::size_t(v)];
       if (o != none && sectors.cone[o]) tmesh.is_cone[std::size_t(v)] = 1;
+      if (o != none && sectors.dangling_end[o]) tmesh.is_dangling_wall_end[std::size_t(v)] = 1;
       if ((degree != 0 && degree != 2) || (o != none && sectors.stop[o] == 2)) tmesh.is_node[std::size_t(v)] = 1;
     }
 

@@ -269,33 +269,42 @@ void offer_start_map_face(const Integer_grid_layout<P>& layout, typename CGAL::S
   l.target = q;
 }
 
+// calls visit(p, i, j) for the points (i + offset, j + offset) of the box of face f in the rectangle
+// of its patch p, for first <= i < W and first <= j < H, W x H the patch's size
+template <typename P, typename Visit>
+void for_each_grid_point_in_face_box(const Integer_grid_layout<P>& layout, typename CGAL::Surface_mesh<P>::Face_index f,
+                                     double offset, int first, Visit visit)
+{
+  const CGAL::Surface_mesh<P>& m = layout.tmesh.refined.mesh;
+  const std::size_t p = layout.tmesh.patch_of_face[std::size_t(f)];
+  const int W = layout.patch_size[p][0], Hh = layout.patch_size[p][1];
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  for (auto h : CGAL::halfedges_around_face(m.halfedge(f), m))
+    for (int c = 0; c < 2; ++c) {
+      lo[c] = (std::min)(lo[c], layout.rect[std::size_t(h)][std::size_t(c)]);
+      hi[c] = (std::max)(hi[c], layout.rect[std::size_t(h)][std::size_t(c)]);
+    }
+  const int i0 = (std::max)(first, int(std::ceil(lo[0] - offset - 1e-9))), i1 = (std::min)(W - 1, int(std::floor(hi[0] - offset + 1e-9)));
+  const int j0 = (std::max)(first, int(std::ceil(lo[1] - offset - 1e-9))), j1 = (std::min)(Hh - 1, int(std::floor(hi[1] - offset + 1e-9)));
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) visit(p, i, j);
+}
+
 // every quad's center (i + 1/2, j + 1/2 in its patch's rectangle) in the start map, quads numbered
 // patch by patch, row by row: the face of the quad mesh's face map
 template <typename P>
 std::vector<Quad_vertex_location> locate_quad_centers_in_start_map(const Integer_grid_layout<P>& layout)
 {
-  using F = typename CGAL::Surface_mesh<P>::Face_index;
   const Tmesh<P>& tmesh = layout.tmesh;
-  const CGAL::Surface_mesh<P>& m = tmesh.refined.mesh;
   std::vector<std::size_t> first(tmesh.patches.size() + 1, 0);
   for (std::size_t p = 0; p < tmesh.patches.size(); ++p)
     first[p + 1] = first[p] + std::size_t(layout.patch_size[p][0]) * std::size_t(layout.patch_size[p][1]);
   std::vector<Quad_vertex_location> location(first.back());
-  for (F f : m.faces()) {
-    const std::size_t p = tmesh.patch_of_face[std::size_t(f)];
-    const int W = layout.patch_size[p][0], Hh = layout.patch_size[p][1];
-    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-    for (auto h : CGAL::halfedges_around_face(m.halfedge(f), m))
-      for (int c = 0; c < 2; ++c) {
-        lo[c] = (std::min)(lo[c], layout.rect[std::size_t(h)][std::size_t(c)]);
-        hi[c] = (std::max)(hi[c], layout.rect[std::size_t(h)][std::size_t(c)]);
-      }
-    const int i0 = (std::max)(0, int(std::ceil(lo[0] - 0.5 - 1e-9))), i1 = (std::min)(W - 1, int(std::floor(hi[0] - 0.5 + 1e-9)));
-    const int j0 = (std::max)(0, int(std::ceil(lo[1] - 0.5 - 1e-9))), j1 = (std::min)(Hh - 1, int(std::floor(hi[1] - 0.5 + 1e-9)));
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i)
-        offer_start_map_face(layout, f, {{i + 0.5, j + 0.5}}, location[first[p] + std::size_t(j) * std::size_t(W) + std::size_t(i)]);
-  }
+  for (auto f : tmesh.refined.mesh.faces())
+    for_each_grid_point_in_face_box(layout, f, 0.5, 0, [&](std::size_t p, int i, int j) {
+      offer_start_map_face(layout, f, {{i + 0.5, j + 0.5}},
+                           location[first[p] + std::size_t(j) * std::size_t(layout.patch_size[p][0]) + std::size_t(i)]);
+    });
   return location;
 }
 
@@ -342,21 +351,10 @@ std::vector<Quad_vertex_location> locate_in_start_map(const Integer_grid_layout<
       }
     }
   }
-  for (F f : m.faces()) {
-    const std::size_t p = tmesh.patch_of_face[std::size_t(f)];
-    const int W = layout.patch_size[p][0], Hh = layout.patch_size[p][1];
-    if (W < 2 || Hh < 2) continue;
-    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-    for (H h : CGAL::halfedges_around_face(m.halfedge(f), m))
-      for (int c = 0; c < 2; ++c) {
-        lo[c] = (std::min)(lo[c], layout.rect[std::size_t(h)][std::size_t(c)]);
-        hi[c] = (std::max)(hi[c], layout.rect[std::size_t(h)][std::size_t(c)]);
-      }
-    const int i0 = (std::max)(1, int(std::ceil(lo[0] - 1e-9))), i1 = (std::min)(W - 1, int(std::floor(hi[0] + 1e-9)));
-    const int j0 = (std::max)(1, int(std::ceil(lo[1] - 1e-9))), j1 = (std::min)(Hh - 1, int(std::floor(hi[1] + 1e-9)));
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) offer(numbering.patch_point(p, i, j), f, {{double(i), double(j)}});
-  }
+  for (F f : m.faces())
+    for_each_grid_point_in_face_box(layout, f, 0., 1, [&](std::size_t p, int i, int j) {
+      offer(numbering.patch_point(p, i, j), f, {{double(i), double(j)}});
+    });
   return location;
 }
 
@@ -452,9 +450,7 @@ void check_quad_mesh(CGAL::Surface_mesh<P>& igm, const Integer_grid_layout<P>& l
     for (V v : m.vertices()) {
       const std::size_t node = numbering.node(std::size_t(v));
       if (node == Quad_vertex_numbering<P>::none || m.is_border(v)) continue;
-      int walls = 0;
-      for (H h : CGAL::halfedges_around_target(m.halfedge(v), m)) walls += layout.tmesh.refined.wall[std::size_t(m.edge(h))];
-      if (!layout.tmesh.is_cone[std::size_t(v)] && walls != 1) continue;
+      if (!layout.tmesh.is_cone[std::size_t(v)] && !layout.tmesh.is_dangling_wall_end[std::size_t(v)]) continue;
       report.pinned_nodes_moved += std::sqrt(CGAL::to_double(CGAL::squared_distance(quads.point(quad_vertex[node]), m.point(v)))) > tolerance;
     }
   }
