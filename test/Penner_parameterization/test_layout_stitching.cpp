@@ -306,3 +306,56 @@ TEST(FeatureAlignedParameterization, NamedParametersReachTheStages)
   EXPECT_EQ(cancelled.status, PP::Feature_aligned_parameterization_result<Point>::Status::cancelled);
   EXPECT_NE(cancelled.message.find("stitching"), std::string::npos) << cancelled.message;
 }
+
+// The rotation of a chart rounds its uv, and a triangle thinner than that can come out non-positive
+// (manual, section PennerFeatureMap): its vertex inside the chart and off the seams moves off the line
+// through the other two, by the least that leaves every triangle around it positive, and nothing else
+// moves; a seam vertex (two uv) is left as it is.
+TEST(LayoutAlignment, ARoundingFlipIsNudgedBackByItsFreeVertex)
+{
+  using H = Mesh::Halfedge_index;
+  for (bool seam : {false, true}) {
+    Mesh mesh;
+    const auto r0 = mesh.add_vertex(Point(0, 0, 0)), r1 = mesh.add_vertex(Point(1, 0, 0)), r2 = mesh.add_vertex(Point(1, 1, 0)),
+               r3 = mesh.add_vertex(Point(0, 1, 0)), x = mesh.add_vertex(Point(0.5, 0.1, 0));
+    const std::vector<Mesh::Face_index> faces = {mesh.add_face(x, r0, r1), mesh.add_face(x, r1, r2), mesh.add_face(x, r2, r3),
+                                                 mesh.add_face(x, r3, r0)};
+    auto uv = mesh.add_property_map<H, Uv>("h:test_uv").first;
+    for (H h : mesh.halfedges()) {
+      if (!mesh.is_border(h)) put(uv, h, Uv(mesh.point(mesh.target(h)).x(), mesh.point(mesh.target(h)).y()));
+    }
+    // x 1e-17 below the side r0 r1: the sliver (x, r0, r1) is negative, as a rounding would leave it
+    for (H h : CGAL::halfedges_around_target(mesh.halfedge(x), mesh)) put(uv, h, Uv(0.5, -1e-17));
+    if (seam) put(uv, mesh.halfedge(faces[2]), Uv(0.5, -1e-17 + 0.25)); // x's corner in (x, r2, r3): another piece
+    auto positive = [&](Mesh::Face_index f) {
+      const H h = mesh.halfedge(f);
+      return CGAL::orientation(get(uv, h), get(uv, mesh.next(h)), get(uv, mesh.prev(h))) == CGAL::POSITIVE;
+    };
+    ASSERT_FALSE(positive(faces[0]));
+    const std::map<H, Uv> before = [&] {
+      std::map<H, Uv> m;
+      for (H h : mesh.halfedges()) {
+        if (!mesh.is_border(h)) m.emplace(h, get(uv, h));
+      }
+      return m;
+    }();
+    const std::size_t nudged = PP::internal::nudge_rounding_flips(mesh, uv, faces);
+    double moved = 0.;
+    for (const auto& [h, p] : before) {
+      const double d = std::hypot(get(uv, h).x() - p.x(), get(uv, h).y() - p.y());
+      if (mesh.target(h) != x) {
+        EXPECT_EQ(d, 0.) << "a vertex other than x moved";
+      }
+      moved = std::max(moved, d);
+    }
+    if (seam) {
+      EXPECT_EQ(nudged, 0u);
+      EXPECT_EQ(moved, 0.);
+      continue;
+    }
+    EXPECT_EQ(nudged, 1u);
+    for (auto f : faces) EXPECT_TRUE(positive(f)) << f;
+    EXPECT_GT(moved, 0.);
+    EXPECT_LE(moved, 1e-12) << "more than the least step that makes the sliver positive";
+  }
+}

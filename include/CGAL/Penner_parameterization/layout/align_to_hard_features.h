@@ -35,6 +35,8 @@ struct Chart_alignment_report
   std::size_t snapped_lines = 0;  ///< lines of aligned sides made exactly axis-parallel
   std::size_t unsnapped_lines = 0; ///< lines left as they were: the snap would invert a uv triangle
   double max_snap = 0.;           ///< largest uv distance a point moved
+  /// interior vertices moved off a triangle that the rotation's rounding turned non-positive
+  std::size_t nudged_vertices = 0;
 };
 
 namespace internal {
@@ -58,6 +60,56 @@ void rotate_corners(const Mesh& mesh, Uv_map uv, const Faces& faces, const CGAL:
       const double x = p.x() - pivot.x(), y = p.y() - pivot.y();
       put(uv, h, Uv(pivot.x() + c * x - s * y, pivot.y() + s * x + c * y));
     }
+}
+
+// A rotation in double rounds every uv, and a positive triangle thinner than that rounding (an
+// overlay crossing within 1e-16 of a feature side: manual, section PennerFeatureMap) can come out
+// non-positive. Such a triangle gets one of its vertices moved off the line through the other two:
+// a vertex inside the chart and off the seams (all its corners share one uv), by the smallest of
+// 1e-14, 1e-13, ..., 1e-6 times its longest edge that leaves every triangle around it positive
+// (exact orientation). Returns the number of vertices moved.
+template <typename Mesh, typename Uv_map, typename Faces>
+std::size_t nudge_rounding_flips(const Mesh& mesh, Uv_map uv, const Faces& faces)
+{
+  using Uv = CGAL::Epick::Point_2;
+  using H = typename Mesh::Halfedge_index;
+  std::size_t nudged = 0;
+  auto positive = [&](H h, const Uv& at) { return CGAL::orientation(at, get(uv, mesh.next(h)), get(uv, mesh.prev(h))) == CGAL::POSITIVE; };
+  for (auto f : faces) {
+    const H h0 = mesh.halfedge(f);
+    if (positive(h0, get(uv, h0))) continue;
+    for (H h : CGAL::halfedges_around_face(h0, mesh)) {
+      const auto x = mesh.target(h);
+      const Uv at = get(uv, h);
+      if (mesh.is_border(x)) continue;
+      bool one_piece = true;
+      double longest = 0.;
+      for (H g : CGAL::halfedges_around_target(h, mesh)) {
+        one_piece = one_piece && get(uv, g) == at;
+        const Uv& q = get(uv, mesh.next(g));
+        longest = (std::max)(longest, std::hypot(q.x() - at.x(), q.y() - at.y()));
+      }
+      if (!one_piece) continue;
+      const Uv &y = get(uv, mesh.next(h)), &z = get(uv, mesh.prev(h));
+      const double dx = z.x() - y.x(), dy = z.y() - y.y(), length = std::hypot(dx, dy);
+      if (!(length > 0.)) continue;
+      bool moved = false;
+      for (double t = 1e-14; t <= 1.5e-6 && !moved; t *= 10.) {
+        // to the left of y -> z, where (x, y, z) is positive
+        const Uv to(at.x() - t * longest * dy / length, at.y() + t * longest * dx / length);
+        bool all = true;
+        for (H g : CGAL::halfedges_around_target(h, mesh)) all = all && positive(g, to);
+        if (!all) continue;
+        for (H g : CGAL::halfedges_around_target(h, mesh)) put(uv, g, to);
+        moved = true;
+      }
+      if (moved) {
+        ++nudged;
+        break;
+      }
+    }
+  }
+  return nudged;
 }
 
 } // namespace internal
@@ -115,6 +167,7 @@ std::size_t align_boundary_to_axes(CGAL::Surface_mesh<P>& refined)
     const double theta = internal::rotation_to_nearest_axis(b.x() - a.x(), b.y() - a.y());
     if (theta == 0.) continue;
     internal::rotate_corners(refined, uv, faces, a, theta);
+    internal::nudge_rounding_flips(refined, uv, faces);
     ++rotated;
   }
   return rotated;
@@ -219,6 +272,7 @@ Chart_alignment_report align_to_hard_features(const CGAL::Surface_mesh<P>& input
     ++report.rotated;
     report.max_rotation = (std::max)(report.max_rotation, std::abs(theta));
     internal::rotate_corners(refined_cut, uv, chart_faces[chart], pivot, theta);
+    report.nudged_vertices += internal::nudge_rounding_flips(refined_cut, uv, chart_faces[chart]);
     return true;
   };
   for (const auto& entry : longest) rotate_chart(entry.first, hard_sides[entry.second.second]);
