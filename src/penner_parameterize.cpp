@@ -335,8 +335,10 @@ Json features_to_json(const PP::Feature_report& f)
   return j;
 }
 
-Json signature_to_json(const PP::Holonomy_signature& signature, const PP::Signature_corrections& corrections)
+Json field_to_json(const PP::Feature_aligned_parameterization_result<Mesh::Point>& result)
 {
+  const PP::Holonomy_signature& signature = result.signature;
+  const PP::Signature_corrections& corrections = result.corrections;
   std::map<int, std::size_t> cones, sectors;
   for (const PP::Angle_target& t : signature.targets) {
     if (t.is_sector) ++sectors[t.quarter_turns];
@@ -356,6 +358,23 @@ Json signature_to_json(const PP::Holonomy_signature& signature, const PP::Signat
   for (const std::string& m : corrections.messages) list.push_back(m);
   j["corrections"] = list;
   j["path_corrections"] = signature.path_corrections;
+  // what became of the targets below their minimum (manual, section PennerUnresolvedTargets)
+  j["below_minimum"] = result.targets_below_minimum;
+  j["resolved_by_correction"] = result.targets_below_minimum - result.targets_left_by_corrections;
+  j["resolved_by_dropping"] = result.targets_left_by_corrections - std::min(result.targets_left_by_corrections, signature.unresolved);
+  j["unresolved"] = signature.unresolved;
+  Json dropped = Json::array();
+  for (const PP::Dropped_feature_edge& d : result.dropped_feature_edges) {
+    Json e = Json::object();
+    e["edge"] = {d.source, d.target};
+    e["vertex"] = d.vertex;
+    e["quarter_turns"] = d.quarter_turns;
+    e["minimum_quarter_turns"] = d.minimum_quarter_turns;
+    e["hard"] = d.was_hard;
+    e["reason"] = d.reason;
+    dropped.push_back(e);
+  }
+  j["dropped_feature_edges"] = dropped;
   return j;
 }
 
@@ -390,6 +409,7 @@ Json layout_to_json(const PP::Feature_aligned_parameterization_result<Mesh::Poin
   j["charts_rotated_by_boundary"] = r.alignment.rotated_by_boundary;
   j["snapped_lines"] = r.alignment.snapped_lines;
   j["unsnapped_lines"] = r.alignment.unsnapped_lines;
+  j["nudged_vertices"] = r.alignment.nudged_vertices;
   j["min_uv_angle"] = v.min_uv_angle;
   j["overlay_vertices_inserted"] = l.inserted_before_simplification;
   j["removed_by_simplification"] = l.removed_by_simplification + r.simplification.removed;
@@ -887,8 +907,11 @@ int main(int argc, char** argv)
                 << result.features.cut_components << " region(s); " << result.features.refinement_vertices_added
                 << " vertices added by refinement\n";
     timings["field"] = result.seconds.field;
-    report["field"] = signature_to_json(result.signature, result.corrections);
-    if (!options.quiet) print_signature(result.signature, result.corrections);
+    report["field"] = field_to_json(result);
+    if (!options.quiet) {
+      print_signature(result.signature, result.corrections);
+      for (const PP::Dropped_feature_edge& d : result.dropped_feature_edges) std::cout << "  " << d.reason << "\n";
+    }
     if (!options.write_field.empty() && options.cones.empty())
       PP::IO::write_file_atomically(options.write_field,
                                     [&](std::ostream& out) { PP::write_cross_field(out, result.feature_mesh, result.field); });

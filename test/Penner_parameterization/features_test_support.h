@@ -20,9 +20,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace penner_features_test {
@@ -54,6 +56,38 @@ inline Mesh make_grid(int nx, int ny, const std::function<double(int, int)>& hei
       mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
       mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
     }
+  return mesh;
+}
+
+/// A flat disk (a center, rings at radius 1/2 and 1) with three straight feature curves from the
+/// center to the boundary at 0, `thin_degrees` and 180 degrees: the sector between the first two is
+/// thin, and the field reads it as 0 quarter turns (paper §6 needs at least 1). Vertex 0 is the
+/// center; `features` receives the feature edges as vertex pairs, the thin sector's two first.
+inline Mesh make_fan_with_thin_sector(double thin_degrees, std::vector<std::pair<std::size_t, std::size_t>>& features)
+{
+  std::vector<double> angles = {0., thin_degrees};
+  for (int a = 15; a < 360; a += 15) angles.push_back(a);
+  const std::size_t n = angles.size(), spoke_at_180 = 2 + 11; // 15 * (11 + 1) = 180
+  Mesh mesh;
+  const Mesh::Vertex_index center = mesh.add_vertex(Point(0, 0, 0));
+  std::vector<Mesh::Vertex_index> inner, outer;
+  for (double a : angles) {
+    const double r = a * CGAL_PI / 180.;
+    inner.push_back(mesh.add_vertex(Point(0.5 * std::cos(r), 0.5 * std::sin(r), 0)));
+  }
+  for (double a : angles) {
+    const double r = a * CGAL_PI / 180.;
+    outer.push_back(mesh.add_vertex(Point(std::cos(r), std::sin(r), 0)));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    mesh.add_face(center, inner[i], inner[j]);
+    mesh.add_face(inner[i], outer[i], outer[j]);
+    mesh.add_face(inner[i], outer[j], inner[j]);
+  }
+  features.clear();
+  for (std::size_t k : {std::size_t(0), std::size_t(1), spoke_at_180}) features.emplace_back(std::size_t(center), std::size_t(inner[k]));
+  for (std::size_t k : {std::size_t(0), std::size_t(1), spoke_at_180}) features.emplace_back(std::size_t(inner[k]), std::size_t(outer[k]));
   return mesh;
 }
 

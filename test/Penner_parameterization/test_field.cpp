@@ -4,6 +4,7 @@
 #include <CGAL/Penner_parameterization/field/compute_holonomy_signature.h>
 #include <CGAL/Penner_parameterization/field/correct_infeasible_signature.h>
 #include <CGAL/Penner_parameterization/field/salient_curvature_directions.h>
+#include <CGAL/Penner_parameterization/input/make_noisy_sphere.h>
 #include <CGAL/Penner_parameterization/input/read_triangle_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -12,10 +13,8 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
 #include <map>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -355,49 +354,11 @@ Cad_result cad_signature_of(Mesh mesh)
 
 Cad_result cad_signature(const std::string& name) { return cad_signature_of(load(name)); }
 
-// the unit icosahedron subdivided `levels` times (20 4^levels faces), every vertex moved radially by
-// a normal deviate of `noise` times the radius (Box-Muller on std::mt19937's raw output, the same on
-// every platform): the paper's Fig. 19 case of dense random sharp features, small
-Mesh noisy_sphere(int levels, double noise, unsigned seed)
+// the paper's Fig. 19 case of dense random sharp features, small (5,120 faces)
+Mesh noisy_sphere(int subdivisions, double noise, unsigned seed)
 {
-  using Point = CGAL::Epick::Point_3;
-  const double t = (1. + std::sqrt(5.)) / 2.;
-  std::vector<CGAL::Epick::Vector_3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                                          {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<std::array<std::size_t, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                                               {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                               {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                                               {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-  for (auto& p : v) p = p / std::sqrt(p.squared_length());
-  for (int level = 0; level < levels; ++level) {
-    std::map<std::pair<std::size_t, std::size_t>, std::size_t> middle;
-    auto mid = [&](std::size_t a, std::size_t b) {
-      const auto key = std::make_pair((std::min)(a, b), (std::max)(a, b));
-      const auto it = middle.find(key);
-      if (it != middle.end()) return it->second;
-      const CGAL::Epick::Vector_3 m = v[a] + v[b];
-      v.push_back(m / std::sqrt(m.squared_length()));
-      return middle[key] = v.size() - 1;
-    };
-    std::vector<std::array<std::size_t, 3>> finer;
-    for (const auto& [a, b, c] : f) {
-      const std::size_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
-      finer.push_back({a, ab, ca});
-      finer.push_back({b, bc, ab});
-      finer.push_back({c, ca, bc});
-      finer.push_back({ab, bc, ca});
-    }
-    f = finer;
-  }
-  std::mt19937 random(seed);
-  auto uniform = [&]() { return (double(random()) + 1.) / 4294967297.; }; // in (0, 1)
   Mesh mesh;
-  std::vector<Mesh::Vertex_index> vertex;
-  for (const auto& p : v) {
-    const double normal = std::sqrt(-2. * std::log(uniform())) * std::cos(2. * CGAL_PI * uniform());
-    vertex.push_back(mesh.add_vertex(Point(CGAL::ORIGIN + p * (1. + noise * normal))));
-  }
-  for (const auto& [a, b, c] : f) mesh.add_face(vertex[a], vertex[b], vertex[c]);
+  PP::make_noisy_sphere(subdivisions, noise, seed, mesh);
   return mesh;
 }
 } // namespace
@@ -456,5 +417,68 @@ TEST(Field, CadMeshesHaveValidSignatures)
       cones += !t.is_sector && t.quarter_turns != 4;
     }
     std::cout << name << ": " << cones << " cones, " << r.signature.corrections.size() << " guard corrections\n";
+  }
+}
+
+#include <CGAL/Penner_parameterization/field/drop_features_of_unresolved_targets.h>
+
+#include "features_test_support.h"
+
+// The rule of last resort (manual, section PennerUnresolvedTargets), with the guards switched off so
+// that the thin sector of a fan stays at 0: one of its two bounding feature edges is dropped, the soft
+// one when there is one, and the sectors computed again all reach their minimum.
+TEST(Field, DroppingAFeatureEdgeMergesAnUnresolvedSector)
+{
+  for (bool first_soft : {false, true}) {
+    std::vector<std::pair<std::size_t, std::size_t>> edges;
+    Mesh mesh = penner_features_test::make_fan_with_thin_sector(4., edges);
+    const auto is_feature = PP::edge_is_feature_map(mesh);
+    const auto is_hard = PP::edge_is_hard_map(mesh);
+    auto edge_of = [&](std::size_t a, std::size_t b) {
+      return mesh.edge(mesh.halfedge(Mesh::Vertex_index(Mesh::size_type(a)), Mesh::Vertex_index(Mesh::size_type(b))));
+    };
+    for (const auto& [a, b] : edges) put(is_feature, edge_of(a, b), true);
+    PP::Feature_options given;
+    given.source = PP::Feature_source::given;
+    PP::compute_feature_structure(mesh, given);
+    if (first_soft) put(is_hard, edge_of(edges[0].first, edges[0].second), false);
+    PP::Cross_field<Mesh::Point> field = PP::compute_cross_field(mesh, is_feature);
+    const PP::Holonomy_signature unguarded = PP::compute_holonomy_signature(mesh, is_feature, field, 0);
+    ASSERT_GE(unguarded.unresolved, 1u) << "the thin sector is no longer read as 0";
+    std::size_t thin = 0;
+    for (const PP::Angle_target& t : unguarded.targets) thin += t.vertex == 0 && t.is_sector && t.quarter_turns == 0;
+    ASSERT_EQ(thin, 1u);
+
+    const std::vector<PP::Dropped_feature_edge> dropped = PP::drop_features_of_unresolved_targets(mesh, is_feature, is_hard, unguarded);
+    std::size_t at_center = 0;
+    for (const PP::Dropped_feature_edge& d : dropped) {
+      EXPECT_FALSE(get(is_feature, edge_of(d.source, d.target))) << d.reason;
+      EXPECT_NE(d.reason.find("vertex " + std::to_string(d.vertex)), std::string::npos) << d.reason;
+      if (d.vertex != 0) continue;
+      ++at_center;
+      const auto e = std::make_pair((std::min)(d.source, d.target), (std::max)(d.source, d.target));
+      EXPECT_TRUE(e == edges[0] || e == edges[1]) << "dropped (" << d.source << ", " << d.target << "), not an edge of the thin sector";
+      EXPECT_EQ(d.quarter_turns, 0);
+      EXPECT_EQ(d.minimum_quarter_turns, 1);
+      if (first_soft) {
+        EXPECT_EQ(e, edges[0]) << "the soft bounding edge goes first";
+        EXPECT_FALSE(d.was_hard);
+      }
+      std::cout << d.reason << "\n";
+    }
+    EXPECT_EQ(at_center, 1u);
+
+    PP::compute_feature_structure(mesh, given);
+    field = PP::compute_cross_field(mesh, is_feature);
+    const PP::Holonomy_signature merged = PP::compute_holonomy_signature(mesh, is_feature, field);
+    EXPECT_EQ(merged.unresolved, 0u);
+    std::size_t center_sectors = 0;
+    for (const PP::Angle_target& t : merged.targets)
+      if (t.vertex == 0) {
+        EXPECT_TRUE(t.is_sector);
+        EXPECT_GE(t.quarter_turns, 1);
+        ++center_sectors;
+      }
+    EXPECT_EQ(center_sectors, 2u);
   }
 }

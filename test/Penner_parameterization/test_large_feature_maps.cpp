@@ -95,13 +95,13 @@ double distance_to_quarter_turn(double angle)
   return std::abs(angle - q * std::round(angle / q));
 }
 
-// Runs the tool on CGAL's mesh `name` with `arguments` and checks its OBJ as an outside reader
-// would; returns the report.
-std::string expect_valid_feature_aligned_obj(const std::string& name, const std::string& arguments = "")
+// Runs the tool on the mesh file `input` with `arguments` and checks its OBJ as an outside reader
+// would; returns the report. `name` names the outputs and the failures.
+std::string expect_valid_feature_aligned_obj_of(const std::string& input, const std::string& name, const std::string& arguments)
 {
   const std::string obj = temp_path(name + ".obj"), report = temp_path(name + ".json");
-  const std::string command = std::string(CGAL_PENNER_TEST_TOOL) + " '" + CGAL::data_file_path("meshes/" + name + ".off") +
-                              "' -q " + arguments + " -o '" + obj + "' --report '" + report + "'";
+  const std::string command = std::string(CGAL_PENNER_TEST_TOOL) + " '" + input + "' -q " + arguments + " -o '" + obj +
+                              "' --report '" + report + "'";
   const int raw = std::system(command.c_str());
   EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << name;
   const std::string json = read_all(report);
@@ -152,6 +152,12 @@ std::string expect_valid_feature_aligned_obj(const std::string& name, const std:
     }
   EXPECT_LE(hard_error, 1e-10) << name;
   return json;
+}
+
+// the same on CGAL's mesh `name`
+std::string expect_valid_feature_aligned_obj(const std::string& name, const std::string& arguments = "")
+{
+  return expect_valid_feature_aligned_obj_of(CGAL::data_file_path("meshes/" + name + ".off"), name, arguments);
 }
 
 } // namespace
@@ -260,4 +266,50 @@ TEST(FeatureMapsLarge, ARotatedInputGivesTheSameAlignment)
     EXPECT_EQ(a.error <= 1e-10, b.error <= 1e-10) << "edge " << a.input_edge;
     EXPECT_NEAR(a.error, b.error, 1e-9) << "edge " << a.input_edge;
   }
+}
+
+#include <CGAL/Penner_parameterization/input/make_noisy_sphere.h>
+
+#include "features_test_support.h"
+
+// Dense random sharp features, the paper's Fig. 19 case (manual, section PennerNoisySpheres): a sphere
+// of 5,120 faces, every vertex moved radially by 4% of the radius (normal deviates), about 1,400
+// feature edges and 350 cones; three draws, each a valid map read back from the OBJ.
+TEST(FeatureMapsLarge, NoisySpheresGiveValidFeatureAlignedObjFiles)
+{
+  for (unsigned seed : {1u, 2u, 3u}) {
+    Mesh sphere;
+    PP::make_noisy_sphere(4, 0.04, seed, sphere);
+    const std::string name = "noisy_sphere_seed" + std::to_string(seed), input = temp_path(name + ".off");
+    ASSERT_TRUE(CGAL::IO::write_polygon_mesh(input, sphere, CGAL::parameters::stream_precision(17)));
+    const std::string json = expect_valid_feature_aligned_obj_of(input, name, "");
+    EXPECT_GT(json_number(json, "features", "feature_edges"), 1000.) << name << ": the features are no longer dense";
+    EXPECT_EQ(json_number(json, "field", "unresolved"), 0.) << name;
+    std::cout << name << ": " << json_number(json, "features", "feature_edges") << " feature edges, "
+              << json_number(json, "field", "cones") << " cones, p99 " << json_number(json, "quality", "symmetric_dirichlet_p99")
+              << "\n";
+  }
+}
+
+// A fan of three feature curves with a sector of 4 degrees, read by the field as 0 quarter turns: the
+// tool maps it, and the report's field section says how the sector was resolved.
+TEST(FeatureMapsLarge, AThinSectorIsResolvedAndReported)
+{
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  const Mesh fan = penner_features_test::make_fan_with_thin_sector(4., edges);
+  const std::string input = temp_path("fan.off"), features = temp_path("fan_features.txt");
+  ASSERT_TRUE(CGAL::IO::write_polygon_mesh(input, fan, CGAL::parameters::stream_precision(17)));
+  {
+    std::ofstream out(features);
+    for (const auto& [a, b] : edges) out << a << " " << b << "\n";
+  }
+  const std::string json = expect_valid_feature_aligned_obj_of(input, "fan", "--features '" + features + "'");
+  EXPECT_GE(json_number(json, "field", "below_minimum"), 1.);
+  EXPECT_EQ(json_number(json, "field", "unresolved"), 0.);
+  EXPECT_EQ(json_number(json, "field", "below_minimum"),
+            json_number(json, "field", "resolved_by_correction") + json_number(json, "field", "resolved_by_dropping"));
+  // the thin sector at the center, vertex 0, got its quarter turn from a neighbour: a sentence names it
+  EXPECT_NE(json.find("to vertex 0 "), std::string::npos) << json.substr(json.find("\"field\""), 2000);
+  EXPECT_EQ(json_number(json, "field", "resolved_by_dropping"), 0.) << "a correction exists: no feature edge is dropped";
+  EXPECT_GE(json_number(json, "features", "feature_edges"), double(edges.size()));
 }

@@ -10,6 +10,7 @@
 #include <CGAL/Penner_parameterization/field/compute_cross_field.h>
 #include <CGAL/Penner_parameterization/field/compute_holonomy_signature.h>
 #include <CGAL/Penner_parameterization/field/correct_infeasible_signature.h>
+#include <CGAL/Penner_parameterization/field/drop_features_of_unresolved_targets.h>
 #include <CGAL/Penner_parameterization/field/prescribed_cones.h>
 #include <CGAL/Penner_parameterization/field/salient_curvature_directions.h>
 #include <CGAL/Penner_parameterization/input/mesh_statistics.h>
@@ -220,6 +221,15 @@ struct Feature_aligned_parameterization_result
   Cross_field<P> field;
   Holonomy_signature signature;
   Signature_corrections corrections;
+  /// targets below their minimum angle as the first field gave them, before any correction
+  std::size_t targets_below_minimum = 0;
+  /// of these, the targets the corrections of the first signature left below their minimum (then
+  /// resolved by `dropped_feature_edges`, unless `signature.unresolved` says otherwise)
+  std::size_t targets_left_by_corrections = 0;
+  /// the feature edges dropped because a target next to them stayed below its minimum after every
+  /// correction (`drop_features_of_unresolved_targets()`), in the order they were dropped; the
+  /// feature structure, field and signature are those computed after the last drop
+  std::vector<Dropped_feature_edge> dropped_feature_edges;
   /// the targets the metric met (loops, cone and sector angles)
   Metric_targets targets;
   std::size_t cones = 0; ///< interior vertices with a target other than 2 pi
@@ -499,9 +509,7 @@ compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh,
   if (!enter(Pipeline_stage::field)) return finish();
   stage = Clock::now();
   const auto is_feature = edge_is_feature_map(work);
-  if (!options.cone_angles.empty()) {
-    result.signature = prescribed_signature(work, options.cone_angles);
-  } else {
+  auto compute_field_and_signature = [&]() {
     if (options.cross_field) {
       result.field = options.cross_field(work);
     } else {
@@ -511,11 +519,37 @@ compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh,
     }
     result.signature = compute_holonomy_signature(work, is_feature, result.field);
     result.corrections = correct_infeasible_signatures(work, is_feature, result.field, result.signature);
+  };
+  if (!options.cone_angles.empty()) result.signature = prescribed_signature(work, options.cone_angles);
+  else compute_field_and_signature();
+  result.targets_below_minimum = result.signature.below_minimum;
+  result.targets_left_by_corrections = result.signature.unresolved;
+  // A target no correction can lift to its minimum merges with its neighbour: one of its feature
+  // edges leaves the feature set, and the features, field and signature are computed again (the
+  // manual's section PennerUnresolvedTargets); each round drops at least one edge.
+  for (int round = 0; result.signature.unresolved > 0 && options.cone_angles.empty() && round < 64; ++round) {
+    const std::vector<Dropped_feature_edge> dropped =
+      drop_features_of_unresolved_targets(work, is_feature, edge_is_hard_map(work), result.signature);
+    if (dropped.empty()) break;
+    result.dropped_feature_edges.insert(result.dropped_feature_edges.end(), dropped.begin(), dropped.end());
+    Feature_options again = options.features;
+    again.source = Feature_source::given;
+    again.hard_edges_given = options.features.hard_edges_given; // else the forest is chosen again
+    const Feature_report first = result.features;
+    result.features = compute_feature_structure(work, again);
+    result.features.detected = first.detected;
+    result.features.after_cleanup = first.after_cleanup;
+    result.features.refinement_vertices_added = work.number_of_vertices() - mesh.number_of_vertices();
+    result.has_features = result.features.feature_edges > 0;
+    compute_field_and_signature();
   }
   for (const Angle_target& a : result.signature.targets) result.cones += (!a.is_sector && a.quarter_turns != 4);
   result.seconds.field = internal::seconds_since(stage);
   if (result.signature.unresolved > 0) {
-    result.message = std::to_string(result.signature.unresolved) + " cone or sector targets stay below their minimum angle";
+    result.message = std::to_string(result.signature.unresolved) + " cone or sector targets stay below their minimum angle" +
+                     (result.dropped_feature_edges.empty() ? std::string()
+                                                           : " after dropping " + std::to_string(result.dropped_feature_edges.size()) +
+                                                               " feature edges");
     return finish();
   }
 

@@ -51,6 +51,8 @@ struct Holonomy_signature
   double max_rounding_error = 0.;
   /// human-readable record of every change the guards made to the field's period jumps
   std::vector<std::string> corrections;
+  /// targets below their minimum angle as read from the field, before the guards
+  std::size_t below_minimum = 0;
   /// targets whose minimum angle could not be reached
   std::size_t unresolved = 0;
   /// targets that got their missing quarter turn along a path (no neighbour could spare one)
@@ -163,6 +165,7 @@ Holonomy_signature compute_holonomy_signature(const CGAL::Surface_mesh<Point>& m
   // Changing the period jump of edge e by ±1 moves π/2 between the targets at its two ends.
   auto surplus = [&](const Angle_target& t) { return t.quarter_turns - Holonomy_signature::minimum_quarter_turns(t); };
   int corrections = 0;
+  for (const Angle_target& t : signature.targets) signature.below_minimum += surplus(t) < 0;
   for (std::size_t i = 0; i < signature.targets.size(); ++i) {
     while (surplus(signature.targets[i]) < 0 && corrections < max_corrections) {
       // Candidate edges: the non-cut edges at the target's corners; h_v has the target's vertex as target.
