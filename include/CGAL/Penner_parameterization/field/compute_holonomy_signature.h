@@ -67,6 +67,24 @@ struct Holonomy_signature
   }
 };
 
+namespace internal {
+
+// Visits the corners of the sector whose first corner is `first` (see `Angle_target::first_halfedge`),
+// clockwise: from face(g) across edge(next(g)), which is not cut, into face(opposite(next(g))), until
+// edge(next(g)) is a cut edge. Every corner after the first is entered across its own edge, counter-
+// clockwise seen from the next one. Returns the last corner.
+template <class Mesh, class IsCut, class Visit>
+typename Mesh::Halfedge_index for_each_sector_corner(const Mesh& mesh, const IsCut& cut, typename Mesh::Halfedge_index first,
+                                                    Visit visit)
+{
+  for (typename Mesh::Halfedge_index g = first;; g = mesh.opposite(mesh.next(g))) {
+    visit(g);
+    if (cut(mesh.next(g))) return g;
+  }
+}
+
+} // namespace internal
+
 /// \ingroup PkgPennerParameterizationField
 /// moves π/2 of target angle across the non-cut edge of `h`, from the target holding the corners at
 /// `source(h)` to the one holding the corners at `target(h)`, by changing the edge's period jump; the
@@ -143,16 +161,13 @@ Holonomy_signature compute_holonomy_signature(const CGAL::Surface_mesh<Point>& m
       t.first_halfedge = std::size_t(h);
       t.is_sector = true;
       t.is_dangling_end = cut_edges == 1;
-      // Clockwise through the sector: from face(g) across edge(next(g)) into face(opp(next(g))).
-      for (Halfedge_index g = h;;) {
+      internal::for_each_sector_corner(mesh, cut, h, [&](Halfedge_index g) {
         t.input_angle += field.corner_angle[std::size_t(g)];
         t.raw_angle += field.corner_angle[std::size_t(g)];
+        // entered across edge(g), counter-clockwise from face(g) to the previous corner's face
+        if (g != h) t.raw_angle -= field.rotation_across(mesh, g);
         signature.target_of_corner[std::size_t(g)] = int(signature.targets.size());
-        if (cut(mesh.next(g))) break;
-        const Halfedge_index crossing = mesh.opposite(mesh.next(g)); // counter-clockwise: face(crossing) -> face(g)
-        t.raw_angle -= field.rotation_across(mesh, crossing);
-        g = crossing;
-      }
+      });
       signature.targets.push_back(t);
     }
   }

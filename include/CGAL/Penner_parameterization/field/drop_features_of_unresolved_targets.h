@@ -65,8 +65,7 @@ std::vector<Dropped_feature_edge> drop_features_of_unresolved_targets(const CGAL
     std::vector<std::pair<Edge_index, int>> candidates;
     if (t.is_sector) {
       const Halfedge_index first(static_cast<typename Halfedge_index::size_type>(t.first_halfedge));
-      Halfedge_index last = first;
-      while (!cut(mesh.next(last))) last = mesh.opposite(mesh.next(last));
+      const Halfedge_index last = internal::for_each_sector_corner(mesh, cut, first, [](Halfedge_index) {});
       const Halfedge_index before = mesh.prev(mesh.opposite(first)), after = mesh.opposite(mesh.next(last));
       const auto across = [&](Halfedge_index h) { return mesh.is_border(h) ? -1 : signature.target_of_corner[std::size_t(h)]; };
       if (get(is_feature, mesh.edge(first))) candidates.emplace_back(mesh.edge(first), across(before));
