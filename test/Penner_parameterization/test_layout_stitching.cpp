@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <set>
 #include <vector>
@@ -358,4 +359,50 @@ TEST(LayoutAlignment, ARoundingFlipIsNudgedBackByItsFreeVertex)
     EXPECT_GT(moved, 0.);
     EXPECT_LE(moved, 1e-12) << "more than the least step that makes the sliver positive";
   }
+}
+
+// Two slivers stacked along one line, both flattened by the rounding (manual, section
+// PennerFeatureMap): (x, y, z) needs x below the line y z, (x, z, b) needs x above the line z b, so x
+// alone cannot move, and the single-vertex nudge mends (x, z, b) by moving b but leaves (x, y, z).
+// Moved together, b below and x between, every triangle is positive again; y and z, on the chart's
+// border, stay where they are.
+TEST(LayoutAlignment, FlattenedStackedSliversAreUntangledTogether)
+{
+  using H = Mesh::Halfedge_index;
+  Mesh mesh;
+  auto vertex = [&](double u, double v) { return mesh.add_vertex(Point(u, v, 0)); };
+  const auto z = vertex(0, 0), y = vertex(1, 0), x = vertex(1.05, 0), b = vertex(1.1, 0), a = vertex(0.5, 1),
+             c = vertex(0.5, -1), d = vertex(2, 0);
+  const std::vector<Mesh::Face_index> faces = {mesh.add_face(x, y, z), mesh.add_face(x, z, b), mesh.add_face(x, b, a),
+                                               mesh.add_face(x, a, y), mesh.add_face(b, z, c), mesh.add_face(b, c, d),
+                                               mesh.add_face(b, d, a)};
+  for (auto f : faces) ASSERT_NE(f, Mesh::null_face());
+  ASSERT_FALSE(mesh.is_border(x));
+  ASSERT_FALSE(mesh.is_border(b));
+  auto uv = mesh.add_property_map<H, Uv>("h:test_uv").first;
+  for (H h : mesh.halfedges()) {
+    if (!mesh.is_border(h)) put(uv, h, Uv(mesh.point(mesh.target(h)).x(), mesh.point(mesh.target(h)).y()));
+  }
+  auto positive = [&](Mesh::Face_index f) {
+    const H h = mesh.halfedge(f);
+    return CGAL::orientation(get(uv, h), get(uv, mesh.next(h)), get(uv, mesh.prev(h))) == CGAL::POSITIVE;
+  };
+  ASSERT_FALSE(positive(faces[0]));
+  ASSERT_FALSE(positive(faces[1]));
+  for (std::size_t i = 2; i < faces.size(); ++i) ASSERT_TRUE(positive(faces[i])) << i;
+  const std::size_t nudged = PP::internal::nudge_rounding_flips(mesh, uv, faces);
+  for (auto f : faces) EXPECT_TRUE(positive(f)) << f;
+  EXPECT_GE(nudged, 2u) << "x and b both move";
+  for (H h : mesh.halfedges()) {
+    if (mesh.is_border(h)) continue;
+    const Point& p = mesh.point(mesh.target(h));
+    const double d = std::hypot(get(uv, h).x() - p.x(), get(uv, h).y() - p.y());
+    if (mesh.target(h) == x || mesh.target(h) == b) {
+      EXPECT_LE(d, 1e-7) << "more than the search's largest step";
+    } else {
+      EXPECT_EQ(d, 0.) << "a border vertex moved: " << mesh.target(h);
+    }
+  }
+  std::cout << "stacked slivers: " << nudged << " vertices moved, x at v = " << get(uv, mesh.halfedge(x)).y()
+            << ", b at v = " << get(uv, mesh.halfedge(b)).y() << '\n';
 }

@@ -657,7 +657,8 @@ compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh,
         result.layout = compute_seamless_layout(work, *triangulation, lambda, refined, layout_options, correction);
         // the boundary on iso-lines, as the charts of a map with features have it
         result.alignment = Chart_alignment_report();
-        result.alignment.rotated = result.alignment.rotated_by_boundary = align_boundary_to_axes(refined);
+        result.alignment.rotated = result.alignment.rotated_by_boundary =
+          align_boundary_to_axes(refined, &result.alignment.nudged_vertices);
         result.seconds.simplification = result.layout.seconds_simplification;
         auto hard = edge_is_hard_map(refined); // the feature-free map has no hard feature
         for (auto e : refined.edges()) put(hard, e, false);

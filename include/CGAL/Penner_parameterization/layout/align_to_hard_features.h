@@ -12,8 +12,10 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <vector>
@@ -60,6 +62,118 @@ void rotate_corners(const Mesh& mesh, Uv_map uv, const Faces& faces, const CGAL:
       const double x = p.x() - pivot.x(), y = p.y() - pivot.y();
       put(uv, h, Uv(pivot.x() + c * x - s * y, pivot.y() + s * x + c * y));
     }
+}
+
+// Where the rotation's rounding has flattened a stack of slivers along one line, no single vertex can
+// be moved: an overlay crossing within 1e-17 of a hard side's line, past the corner where the side
+// ends, lies between two slivers that need it on opposite sides of the line until a neighbouring
+// crossing on the same line has moved first (an 81,920-face sphere at 8% noise: manual, section
+// PennerFeatureMap). The free vertices within two rings of the non-positive triangles whose star
+// holds a sliver then move, one at a time and for at most 64 passes, each to the best point of a
+// small search (16 directions, 1e-14 to 1e-8 times its longest edge) by the smallest doubled area
+// of the triangles around it, until every triangle there is positive (exact orientation); unless
+// fewer triangles there are non-positive than before, every move is undone. Returns the number of
+// vertices moved.
+template <typename Mesh, typename Uv_map, typename Faces>
+std::size_t untangle_rounding_flips(const Mesh& mesh, Uv_map uv, const Faces& faces)
+{
+  using Uv = CGAL::Epick::Point_2;
+  using H = typename Mesh::Halfedge_index;
+  using V = typename Mesh::Vertex_index;
+  using F = typename Mesh::Face_index;
+  auto positive_face = [&](F f) {
+    const H h0 = mesh.halfedge(f), h1 = mesh.next(h0), h2 = mesh.next(h1);
+    return CGAL::orientation(get(uv, h0), get(uv, h1), get(uv, h2)) == CGAL::POSITIVE;
+  };
+  std::vector<F> bad;
+  for (auto f : faces)
+    if (!positive_face(f)) bad.push_back(f);
+  if (bad.empty()) return 0;
+  // free: inside the chart and off the seams (all its corners share one uv)
+  auto is_free = [&](V v) {
+    if (mesh.is_border(v)) return false;
+    const Uv at = get(uv, mesh.halfedge(v));
+    for (H g : CGAL::halfedges_around_target(mesh.halfedge(v), mesh))
+      if (get(uv, g) != at) return false;
+    return true;
+  };
+  std::vector<char> in_ring(mesh.num_vertices(), 0);
+  std::vector<V> ring;
+  for (F f : bad)
+    for (V v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      if (!in_ring[std::size_t(v)]) {
+        in_ring[std::size_t(v)] = 1;
+        ring.push_back(v);
+      }
+  for (int k = 0; k < 2; ++k)
+    for (std::size_t i = 0, n = ring.size(); i < n; ++i)
+      for (V w : CGAL::vertices_around_target(mesh.halfedge(ring[i]), mesh))
+        if (!in_ring[std::size_t(w)]) {
+          in_ring[std::size_t(w)] = 1;
+          ring.push_back(w);
+        }
+  // the smallest doubled area of the star of v with v at p
+  auto star_minimum = [&](V v, const Uv& p) {
+    double m = std::numeric_limits<double>::infinity();
+    for (H g : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
+      const Uv &a = get(uv, mesh.next(g)), &b = get(uv, mesh.prev(g));
+      m = (std::min)(m, (a.x() - p.x()) * (b.y() - p.y()) - (a.y() - p.y()) * (b.x() - p.x()));
+    }
+    return m;
+  };
+  struct Free_vertex { V v; Uv start; double longest; };
+  std::vector<Free_vertex> region;
+  std::vector<F> checked = bad;
+  for (V v : ring) {
+    for (H g : CGAL::halfedges_around_target(mesh.halfedge(v), mesh))
+      if (!mesh.is_border(g)) checked.push_back(mesh.face(g));
+    if (!is_free(v)) continue;
+    const Uv at = get(uv, mesh.halfedge(v));
+    double longest = 0.;
+    for (H g : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
+      const Uv& q = get(uv, mesh.next(g));
+      longest = (std::max)(longest, std::hypot(q.x() - at.x(), q.y() - at.y()));
+    }
+    // a star without a sliver is left where it is
+    if (longest > 0. && star_minimum(v, at) < 1e-6 * longest * longest) region.push_back({v, at, longest});
+  }
+  std::sort(checked.begin(), checked.end());
+  checked.erase(std::unique(checked.begin(), checked.end()), checked.end());
+  auto non_positive_count = [&]() {
+    std::size_t n = 0;
+    for (F f : checked) n += !positive_face(f);
+    return n;
+  };
+  auto place = [&](V v, const Uv& p) {
+    for (H g : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) put(uv, g, p);
+  };
+  const std::size_t before = non_positive_count();
+  std::size_t now = before;
+  for (int pass = 0; pass < 64 && now > 0; ++pass) {
+    for (const Free_vertex& x : region) {
+      const Uv at = get(uv, mesh.halfedge(x.v));
+      Uv best_point = at;
+      double best = star_minimum(x.v, at);
+      for (double t = 1e-14; t <= 1.5e-8; t *= 10.)
+        for (int k = 0; k < 16; ++k) {
+          const double angle = k * CGAL_PI / 8;
+          const Uv p(at.x() + t * x.longest * std::cos(angle), at.y() + t * x.longest * std::sin(angle));
+          const double m = star_minimum(x.v, p);
+          if (m > best) {
+            best = m;
+            best_point = p;
+          }
+        }
+      if (best_point != at) place(x.v, best_point);
+    }
+    now = non_positive_count();
+  }
+  std::size_t moved = 0;
+  for (const Free_vertex& x : region) {
+    if (!(now < before)) place(x.v, x.start);
+    else moved += get(uv, mesh.halfedge(x.v)) != x.start;
+  }
+  return moved;
 }
 
 // A rotation in double rounds every uv, and a positive triangle thinner than that rounding (an
@@ -109,7 +223,7 @@ std::size_t nudge_rounding_flips(const Mesh& mesh, Uv_map uv, const Faces& faces
       }
     }
   }
-  return nudged;
+  return nudged + untangle_rounding_flips(mesh, uv, faces);
 }
 
 } // namespace internal
@@ -124,9 +238,11 @@ std::size_t nudge_rounding_flips(const Mesh& mesh, Uv_map uv, const Faces& faces
 /// rotations between them (eq. 12). One rotation therefore puts every boundary edge of the component
 /// on an iso-line (to the solve's accuracy), which the post-optimization then keeps as a constraint
 /// instead of pinning the boundary. A rotation by the same angle of every chart of a component keeps
-/// the seam transitions rotations by multiples of pi/2. Returns the number of components rotated.
+/// the seam transitions rotations by multiples of pi/2. Returns the number of components rotated;
+/// when given, `nudged_vertices` is raised by the vertices moved off a triangle that the rotation's
+/// rounding made non-positive (as `Chart_alignment_report::nudged_vertices`).
 template <typename P>
-std::size_t align_boundary_to_axes(CGAL::Surface_mesh<P>& refined)
+std::size_t align_boundary_to_axes(CGAL::Surface_mesh<P>& refined, std::size_t* nudged_vertices = nullptr)
 {
   using Mesh = CGAL::Surface_mesh<P>;
   using F = typename Mesh::Face_index;
@@ -167,7 +283,8 @@ std::size_t align_boundary_to_axes(CGAL::Surface_mesh<P>& refined)
     const double theta = internal::rotation_to_nearest_axis(b.x() - a.x(), b.y() - a.y());
     if (theta == 0.) continue;
     internal::rotate_corners(refined, uv, faces, a, theta);
-    internal::nudge_rounding_flips(refined, uv, faces);
+    const std::size_t nudged = internal::nudge_rounding_flips(refined, uv, faces);
+    if (nudged_vertices) *nudged_vertices += nudged;
     ++rotated;
   }
   return rotated;
