@@ -268,13 +268,15 @@ TEST(LayoutOverlay, HighPrecisionGivesTheSameMap)
 #endif
 
 #ifdef CGAL_PENNER_HAS_MPFR
-// A case that needs it: on the camel, with the metric Newton returns without polishing, the double
+// A case that needs it: on the camel, with the metric Newton returns without polishing and with the
+// descent test on every trial (its last steps halved, manual, section PennerNewtonDetails), the double
 // layout misses the 1e-10 seam accuracy, so the automatic mode reruns in MPFR and the map then passes
 // every check.
 TEST(LayoutOverlay, AutomaticPrecisionRepairsTheCamel)
 {
   PP::Newton_options unpolished;
   unpolished.polish_steps = 0;
+  unpolished.strong_decrease = 0.;
   PP::Layout_options double_only;
   double_only.precision = PP::Layout_options::Precision::double_only;
   PP::Layout_report rd, ra;

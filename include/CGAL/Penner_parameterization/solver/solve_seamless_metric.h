@@ -40,6 +40,10 @@ struct Newton_options
   double max_step_range = 2.5;
   /// below this step size the line search keeps only the descent-direction test (manual, section PennerNewtonDetails)
   double norm_test_threshold = 1e-8;
+  /// a trial that lowers ||F||^2 to at most this share of the current value is accepted without the
+  /// descent-direction test: near the solution a full step leaves a residual of second order, whose
+  /// direction against J d says nothing (manual, section PennerNewtonDetails); 0 keeps the test always
+  double strong_decrease = 0.25;
   /// the line search gives up below this step size
   double min_step_size = 1e-16;
   /// preprocessing of Capouellez and Zorin (2024): when the Delaunay mesh of the start has a face
@@ -187,6 +191,7 @@ inline void check_newton_options(const Newton_options& options, const char* call
   if (!(options.interpolation_factor > 0.) || !(options.interpolation_factor < 1.))
     fail("interpolation_factor must lie in (0, 1)");
   if (std::isnan(options.max_seconds)) fail("max_seconds must be a number");
+  if (!(options.strong_decrease >= 0.) || !(options.strong_decrease < 1.)) fail("strong_decrease must lie in [0, 1)");
 }
 
 /// the preprocessing of Capouellez and Zorin (2024): while the Delaunay mesh of
@@ -408,8 +413,10 @@ inline Metric_result newton_solve(Metric_constraint_system& system, const Newton
       evaluation = system.evaluate(lambda_trial, F_trial, nullptr, true);
       if (!evaluation.delaunay_succeeded) return finish(Status::delaunay_failed);
       const bool descent = F_trial.dot(Jd) <= 0.;
-      const bool decrease = beta <= options.norm_test_threshold || F_trial.squaredNorm() <= norm_squared;
-      if (F_trial.allFinite() && descent && decrease) { accepted = true; break; }
+      const double trial_squared = F_trial.squaredNorm();
+      const bool decrease = beta <= options.norm_test_threshold || trial_squared <= norm_squared;
+      const bool strong = trial_squared <= options.strong_decrease * norm_squared;
+      if (F_trial.allFinite() && (descent || strong) && decrease) { accepted = true; break; }
       beta *= 0.5;
     }
     if (!accepted) {
