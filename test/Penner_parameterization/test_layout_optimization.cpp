@@ -780,7 +780,12 @@ TEST(UvRefinement, PipelineRefinesWhereTheOptimizedMapStaysDistorted)
   EXPECT_LE(p99, 10.);
   // each round's optimization keeps to the rounds' budget, and improves its start
   const PP::Feature_aligned_parameterization_options<Point> defaults;
-  const int budget = defaults.refinement_iterations > 0 ? defaults.refinement_iterations : defaults.optimization.max_total_iterations;
+  const int first_run_budget =
+    defaults.refinement_iterations > 0 ? defaults.refinement_iterations : defaults.optimization.max_total_iterations;
+  // the rounds of a kept run on the refined input have their own budget
+  const int budget = r.input_refinement.kept && defaults.input_refinement_round_iterations > 0
+                       ? defaults.input_refinement_round_iterations
+                       : first_run_budget;
   ASSERT_GE(r.refinement.optimizations.size(), std::size_t(r.refinement.rounds));
   for (const PP::Uv_optimization_report& round : r.refinement.optimizations) {
     EXPECT_LE(round.iterations_first_norm + round.iterations_fallback_norm, budget);

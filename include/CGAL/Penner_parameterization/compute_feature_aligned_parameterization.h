@@ -178,6 +178,14 @@ struct Feature_aligned_parameterization_options
   /// the rounds' time but leave the refined fans' worst triangles (CGAL's triceratops: maximum
   /// 5.7e3 against 307; manual, section PennerRefinement)
   int refinement_iterations = 0;
+  /// the same budget for the rounds of the run on the refined input (`refine_input_where_distorted`),
+  /// the last chance of a map that stays above `quality_target`; 0: `refinement_iterations`. Twice the
+  /// first optimization's 12 lets those rounds finish where every step is cut short by a triangle
+  /// about to flip (CGAL's boeing: p99 10.3 -> 8.4, mpi_triang 12.3 -> 9.9), while the rounds of
+  /// the first run, whose map the refined input's then replaces, keep the smaller budget (a noisy
+  /// sphere of 20,480 faces at 8% noise: 379 s with 24 steps there, 201 s with 12; manual, section
+  /// PennerRefinement)
+  int input_refinement_round_iterations = 24;
   /// when the map, optimized and refined, stays above `quality_target`: the whole run once more on
   /// the input with its faces refined by `refine_input_faces()` (every input vertex and edge kept,
   /// every new face inside an input face), and that map instead when it passes what the first one
@@ -895,6 +903,8 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
     record.faces.parent_face.clear();
     Feature_aligned_parameterization_options<P> second_options = options;
     second_options.refine_input_where_distorted = false;
+    if (options.input_refinement_round_iterations > 0)
+      second_options.refinement_iterations = options.input_refinement_round_iterations;
     Mesh second_refined;
     auto second = internal::compute_feature_aligned_parameterization_once(refined_input, second_refined, second_options, visitor);
     if (second.has_map())
