@@ -64,6 +64,22 @@ void rotate_corners(const Mesh& mesh, Uv_map uv, const Faces& faces, const CGAL:
     }
 }
 
+// The longest uv edge at target(h) when that vertex is free: inside the chart and off the seams (all
+// its corners share the uv of h); -1 otherwise.
+template <typename Mesh, typename Uv_map>
+double free_vertex_longest_edge(const Mesh& mesh, const Uv_map& uv, typename Mesh::Halfedge_index h)
+{
+  if (mesh.is_border(mesh.target(h))) return -1.;
+  const CGAL::Epick::Point_2 at = get(uv, h);
+  double longest = 0.;
+  for (auto g : CGAL::halfedges_around_target(h, mesh)) {
+    if (get(uv, g) != at) return -1.;
+    const CGAL::Epick::Point_2& q = get(uv, mesh.next(g));
+    longest = (std::max)(longest, std::hypot(q.x() - at.x(), q.y() - at.y()));
+  }
+  return longest;
+}
+
 // Where the rotation's rounding has flattened a stack of slivers along one line, no single vertex can
 // be moved: an overlay crossing within 1e-17 of a hard side's line, past the corner where the side
 // ends, lies between two slivers that need it on opposite sides of the line until a neighbouring
@@ -89,14 +105,6 @@ std::size_t untangle_rounding_flips(const Mesh& mesh, Uv_map uv, const Faces& fa
   for (auto f : faces)
     if (!positive_face(f)) bad.push_back(f);
   if (bad.empty()) return 0;
-  // free: inside the chart and off the seams (all its corners share one uv)
-  auto is_free = [&](V v) {
-    if (mesh.is_border(v)) return false;
-    const Uv at = get(uv, mesh.halfedge(v));
-    for (H g : CGAL::halfedges_around_target(mesh.halfedge(v), mesh))
-      if (get(uv, g) != at) return false;
-    return true;
-  };
   std::vector<char> in_ring(mesh.num_vertices(), 0);
   std::vector<V> ring;
   for (F f : bad)
@@ -127,13 +135,8 @@ std::size_t untangle_rounding_flips(const Mesh& mesh, Uv_map uv, const Faces& fa
   for (V v : ring) {
     for (H g : CGAL::halfedges_around_target(mesh.halfedge(v), mesh))
       if (!mesh.is_border(g)) checked.push_back(mesh.face(g));
-    if (!is_free(v)) continue;
+    const double longest = free_vertex_longest_edge(mesh, uv, mesh.halfedge(v));
     const Uv at = get(uv, mesh.halfedge(v));
-    double longest = 0.;
-    for (H g : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
-      const Uv& q = get(uv, mesh.next(g));
-      longest = (std::max)(longest, std::hypot(q.x() - at.x(), q.y() - at.y()));
-    }
     // a star without a sliver is left where it is
     if (longest > 0. && star_minimum(v, at) < 1e-6 * longest * longest) region.push_back({v, at, longest});
   }
@@ -188,22 +191,15 @@ std::size_t nudge_rounding_flips(const Mesh& mesh, Uv_map uv, const Faces& faces
   using Uv = CGAL::Epick::Point_2;
   using H = typename Mesh::Halfedge_index;
   std::size_t nudged = 0;
+  std::vector<typename Mesh::Face_index> unmended; // for untangle_rounding_flips()
   auto positive = [&](H h, const Uv& at) { return CGAL::orientation(at, get(uv, mesh.next(h)), get(uv, mesh.prev(h))) == CGAL::POSITIVE; };
   for (auto f : faces) {
     const H h0 = mesh.halfedge(f);
     if (positive(h0, get(uv, h0))) continue;
     for (H h : CGAL::halfedges_around_face(h0, mesh)) {
-      const auto x = mesh.target(h);
+      const double longest = free_vertex_longest_edge(mesh, uv, h);
+      if (longest < 0.) continue;
       const Uv at = get(uv, h);
-      if (mesh.is_border(x)) continue;
-      bool one_piece = true;
-      double longest = 0.;
-      for (H g : CGAL::halfedges_around_target(h, mesh)) {
-        one_piece = one_piece && get(uv, g) == at;
-        const Uv& q = get(uv, mesh.next(g));
-        longest = (std::max)(longest, std::hypot(q.x() - at.x(), q.y() - at.y()));
-      }
-      if (!one_piece) continue;
       const Uv &y = get(uv, mesh.next(h)), &z = get(uv, mesh.prev(h));
       const double dx = z.x() - y.x(), dy = z.y() - y.y(), length = std::hypot(dx, dy);
       if (!(length > 0.)) continue;
@@ -222,8 +218,10 @@ std::size_t nudge_rounding_flips(const Mesh& mesh, Uv_map uv, const Faces& faces
         break;
       }
     }
+    if (!positive(h0, get(uv, h0))) unmended.push_back(f);
   }
-  return nudged + untangle_rounding_flips(mesh, uv, faces);
+  // a triangle this loop left non-positive is in `unmended`: a move keeps every triangle around it positive
+  return nudged + untangle_rounding_flips(mesh, uv, unmended);
 }
 
 } // namespace internal
