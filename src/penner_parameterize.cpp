@@ -486,6 +486,7 @@ Json input_refinement_to_json(const PP::Feature_aligned_parameterization_result<
   j["min_angle_degrees_after"] = i.faces.min_angle_degrees_after;
   j["p99_before"] = i.p99_before;
   j["p99_after"] = i.p99_after;
+  j["first_rounds_deferred"] = i.first_rounds_deferred;
   j["seconds"] = i.seconds;
   if (!i.rejected.empty()) j["rejected"] = i.rejected;
   return j;
@@ -993,7 +994,8 @@ int main(int argc, char** argv)
         if (i.ran)
           std::cout << "input refinement: the map stayed at p99 " << i.p99_before << "; the input's faces refined, "
                     << i.faces.faces_before << " -> " << i.faces.faces_after << " faces (edge length " << i.faces.target_edge_length
-                    << "), mapped again at p99 " << i.p99_after << " in " << i.seconds << " s; "
+                    << "), mapped again at p99 " << i.p99_after << " in " << i.seconds << " s"
+                    << (i.first_rounds_deferred ? " (the first run's refinement rounds deferred to it)" : "") << "; "
                     << (i.kept ? "kept (the lines above are of that run)" : "not kept: " + i.rejected) << "\n";
         const PP::Distortion_statistics& b = o.quality_before;
         std::cout << "quality before optimization: symmetric Dirichlet mean " << b.symmetric_dirichlet_mean << ", p99 "

@@ -24,6 +24,7 @@
 
 #include <cmath>
 #include <array>
+#include <limits>
 #include <random>
 
 namespace {
@@ -809,6 +810,50 @@ TEST(UvRefinement, PipelineRefinesWhereTheOptimizedMapStaysDistorted)
   EXPECT_EQ(v.soft_misaligned, p.validation.soft_misaligned);
   const auto input_face = PP::face_input_face_map(refined);
   for (auto f : refined.faces()) EXPECT_LT(get(input_face, f), mesh.number_of_faces());
+}
+
+TEST(UvRefinement, FirstRunDefersItsRoundsToTheRefinedInput)
+{
+  // CGAL's part with defer_rounds_above below its first optimized p99 (about 56): the first run's
+  // rounds wait for the run on the refined input. Where that run cannot replace the map (here its
+  // refinement throws on an infinite edge length), the first run is repeated with its rounds, and the
+  // result is the map of the default run, exactly
+  Mesh mesh = penner_test::load_mesh("part.off");
+  Mesh plain, repeated, deferred;
+  const auto p = PP::compute_feature_aligned_parameterization(mesh, plain, PP::Feature_aligned_parameterization_options<Point>());
+  ASSERT_TRUE(p.ok()) << p.message;
+  ASSERT_GE(p.refinement.rounds, 1);
+  ASSERT_FALSE(p.input_refinement.ran) << "the rounds bring part below the target";
+  PP::Feature_aligned_parameterization_options<Point> options;
+  options.defer_rounds_above = 20.;
+  options.input_refinement_edge_length = std::numeric_limits<double>::infinity();
+  const auto r = PP::compute_feature_aligned_parameterization(mesh, repeated, options);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_TRUE(r.input_refinement.ran);
+  EXPECT_TRUE(r.input_refinement.first_rounds_deferred);
+  EXPECT_FALSE(r.input_refinement.kept);
+  EXPECT_NE(r.input_refinement.rejected.find("threw"), std::string::npos) << r.input_refinement.rejected;
+  EXPECT_FALSE(r.refinement.deferred);
+  EXPECT_EQ(r.refinement.rounds, p.refinement.rounds);
+  EXPECT_EQ(r.refinement.p99, p.refinement.p99);
+  ASSERT_EQ(repeated.number_of_faces(), plain.number_of_faces());
+  const auto uv = PP::halfedge_uv_map(repeated), plain_uv = PP::halfedge_uv_map(plain);
+  for (auto h : repeated.halfedges()) ASSERT_EQ(get(uv, h), get(plain_uv, h));
+  // with the default edge length the refined input's run follows the deferred rounds; whichever map
+  // is kept passes every check, and the record says the rounds were deferred
+  options.input_refinement_edge_length = 0.;
+  const auto d = PP::compute_feature_aligned_parameterization(mesh, deferred, options);
+  ASSERT_TRUE(d.ok()) << d.message;
+  EXPECT_TRUE(d.input_refinement.ran);
+  EXPECT_TRUE(d.input_refinement.first_rounds_deferred);
+  EXPECT_GT(d.input_refinement.p99_before, 20.) << "the p99 of the first map, before any round";
+  std::cout << "part, rounds deferred: p99 " << d.input_refinement.p99_before << " -> " << d.input_refinement.p99_after
+            << (d.input_refinement.kept ? ", refined input kept" : ", not kept: " + d.input_refinement.rejected) << "\n";
+  const PP::Parameterization_validation& v = d.validation;
+  EXPECT_EQ(v.inverted + v.degenerate, 0u);
+  EXPECT_LE(v.max_seam_angle_error, 1e-10);
+  EXPECT_LE(v.max_cone_error, 1e-10);
+  EXPECT_LE(v.max_hard_alignment_error, 1e-10);
 }
 
 TEST(UvOptimization, PipelineStopsOnceTheDecrementIsSmall)

@@ -9,6 +9,8 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iostream>
 #include <random>
 #include <vector>
 
@@ -78,6 +80,110 @@ TEST(Solver_linear_step, ReusesTheAnalysisForContainedPatterns)
   ASSERT_TRUE(step.compute(other, F, d));
   EXPECT_EQ(step.analyses(), 3u);
   EXPECT_LT((Eigen::MatrixXd(other) * d + F).norm(), 1e-10);
+}
+
+// the Jacobian of a side x side grid of rows, each on its own column and those of its right and
+// lower neighbours: J J^T couples the rows of a 2D grid (at least Fill_reducing_ordering::min_rows
+// rows for side >= 100, so that the fill-reducing ordering is CHOLMOD's)
+Row_major grid_jacobian(int side, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1., 1.);
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j) {
+      const int r = i * side + j;
+      triplets.emplace_back(r, r, 3. + u(rng));
+      if (j + 1 < side) triplets.emplace_back(r, r + 1, u(rng));
+      if (i + 1 < side) triplets.emplace_back(r, r + side, u(rng));
+    }
+  Row_major J(side * side, side * side);
+  J.setFromTriplets(triplets.begin(), triplets.end());
+  return J;
+}
+
+TEST(Solver_linear_step, KeepsTheOrderingWhileThePatternChangesALittle)
+{
+  // a new pattern is analyzed under the ordering of the first one, a new number of rows gets a new
+  // ordering, and every step still solves the linearized constraints
+  const Row_major J = grid_jacobian(100, 5);
+  const Eigen::VectorXd F = Eigen::VectorXd::LinSpaced(J.rows(), -1., 1.);
+  Step step;
+  Eigen::VectorXd d;
+  ASSERT_TRUE(step.compute(J, F, d));
+  EXPECT_EQ(step.analyses(), 1u);
+  EXPECT_EQ(step.orderings(), 1u);
+  EXPECT_LT((J * d + F).norm(), 1e-10 * F.norm());
+  Row_major more = J;
+  more.coeffRef(5, 77) += 0.5;
+  more.coeffRef(2000, 3) += 0.5;
+  ASSERT_TRUE(step.compute(more, F, d));
+  EXPECT_EQ(step.analyses(), 2u);
+  EXPECT_EQ(step.orderings(), 1u);
+  EXPECT_LT((more * d + F).norm(), 1e-10 * F.norm());
+  // the reused factorization of the permuted matrix
+  const Eigen::VectorXd G = Eigen::VectorXd::LinSpaced(J.rows(), 2., -3.);
+  ASSERT_TRUE(step.resolve(more, G, d));
+  EXPECT_LT((more * d + G).norm(), 1e-10 * G.norm());
+  const Row_major larger = grid_jacobian(110, 6);
+  const Eigen::VectorXd H = Eigen::VectorXd::Ones(larger.rows());
+  ASSERT_TRUE(step.compute(larger, H, d));
+  EXPECT_EQ(step.orderings(), 2u);
+  EXPECT_LT((larger * d + H).norm(), 1e-10 * H.norm());
+  // a small system after it: CHOLMOD's own ordering again
+  const Row_major J_small = random_jacobian(30, 80, 1, 0.05);
+  const Eigen::VectorXd F_small = Eigen::VectorXd::LinSpaced(30, -1., 2.);
+  ASSERT_TRUE(step.compute(J_small, F_small, d));
+  EXPECT_LT((Eigen::MatrixXd(J_small) * d + F_small).norm(), 1e-10);
+}
+
+TEST(Solver_linear_step, OrderingPermutesSymmetricallyAndKeepsExplicitZeros)
+{
+  // the 2D grid Laplacian of 100 x 100 vertices, with an explicit zero on its pattern
+  using Ordering = CGAL::Penner_parameterization::internal::Fill_reducing_ordering;
+  const int side = 100, n = side * side;
+  ASSERT_GE(n, Ordering::min_rows);
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j) {
+      const int v = i * side + j;
+      triplets.emplace_back(v, v, 4.5 + 0.001 * v);
+      if (i + 1 < side) triplets.emplace_back(v + side, v, -1. - 0.0001 * v);
+      if (j + 1 < side) triplets.emplace_back(v + 1, v, v == 7 ? 0. : -1.);
+    }
+  Eigen::SparseMatrix<double> lower(n, n);
+  lower.setFromTriplets(triplets.begin(), triplets.end());
+  Ordering ordering;
+  ASSERT_TRUE(ordering.compute(lower));
+  ASSERT_EQ(ordering.size(), n);
+  Eigen::SparseMatrix<double> permuted;
+  ordering.permute(lower, permuted);
+  EXPECT_EQ(permuted.nonZeros(), lower.nonZeros()) << "the explicit zero is kept";
+  // entry (i, j) of A is entry (P(i), P(j)) of P A P^T, in its lower triangle
+  const auto& p = ordering.permutation().indices();
+  for (int j = 0; j < n; ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(lower, j); it; ++it) {
+      const int a = p[it.row()], b = p[j];
+      ASSERT_EQ(permuted.coeff((std::max)(a, b), (std::min)(a, b)), it.value());
+    }
+  for (int j = 0; j < n; ++j) // sorted rows in every column, as CHOLMOD's view declares
+    for (int k = permuted.outerIndexPtr()[j] + 1; k < permuted.outerIndexPtr()[j + 1]; ++k)
+      ASSERT_LT(permuted.innerIndexPtr()[k - 1], permuted.innerIndexPtr()[k]);
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+  // a fill-reducing ordering: the factor of the natural (banded) ordering has about side^3 entries
+  EXPECT_TRUE(ordering.active());
+  EXPECT_GT(ordering.fill(), 0.);
+  EXPECT_LT(ordering.fill(), 0.5 * double(side) * double(n));
+  std::cout << "grid " << side << " x " << side << ": factor entries " << ordering.fill() << " against about "
+            << double(side) * n << " in the natural ordering\n";
+#endif
+  // below min_rows: the identity
+  Ordering small;
+  Eigen::SparseMatrix<double> block = lower.topLeftCorner(900, 900), block_permuted;
+  ASSERT_TRUE(small.compute(block));
+  EXPECT_FALSE(small.active());
+  small.permute(block, block_permuted);
+  EXPECT_EQ((Eigen::MatrixXd(block_permuted) - Eigen::MatrixXd(block)).norm(), 0.);
 }
 
 TEST(Solver_linear_step, DependentRowsFail)

@@ -35,6 +35,7 @@
 
 #include <chrono>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -186,6 +187,14 @@ struct Feature_aligned_parameterization_options
   /// sphere of 20,480 faces at 8% noise: 379 s with 24 steps there, 201 s with 12; manual, section
   /// PennerRefinement)
   int input_refinement_round_iterations = 24;
+  /// when the run on the refined input applies (`refine_input_where_distorted`) and the first
+  /// optimized map's p99 is above this, the first run's refinement rounds wait for that run, and run
+  /// only if its map is not kept (the first run is then repeated with them). So far above the target
+  /// the rounds seldom reach it and the refined input's map replaces theirs: a noisy sphere of 20,480
+  /// faces at 4% noise spent 42 of 63 s in first-run rounds whose map was discarded (manual, section
+  /// PennerInputRefinement). Every map of CGAL's data set that the first run's rounds bring to the
+  /// target starts below 60
+  double defer_rounds_above = 100.;
   /// when the map, optimized and refined, stays above `quality_target`: the whole run once more on
   /// the input with its faces refined by `refine_input_faces()` (every input vertex and edge kept,
   /// every new face inside an input face), and that map instead when it passes what the first one
@@ -271,6 +280,9 @@ struct Feature_aligned_parameterization_result
     /// the map kept, `p99` has the p99 before the first round and after every round that passed its
     /// checks, `optimizations` every round that ran
     std::string rejected;
+    /// the rounds did not run: the optimized map's p99 was above `defer_rounds_above` and the run
+    /// on the refined input was to follow (in the first run's result only)
+    bool deferred = false;
     /// the Newton steps of every round's optimization
     int newton_steps() const
     {
@@ -287,6 +299,9 @@ struct Feature_aligned_parameterization_result
   struct Input_refinement
   {
     bool ran = false, kept = false;
+    /// the first run deferred its refinement rounds (`defer_rounds_above`); when the second map is
+    /// not kept, the first run was repeated with them
+    bool first_rounds_deferred = false;
     Input_face_refinement_report faces;
     double p99_before = 0., p99_after = 0.;
     double seconds = 0.;
@@ -471,7 +486,8 @@ template <typename P>
 Feature_aligned_parameterization_result<P>
 compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh, CGAL::Surface_mesh<P>& refined,
                                               const Feature_aligned_parameterization_options<P>& options,
-                                              const Parameterization_visitor& visitor)
+                                              const Parameterization_visitor& visitor,
+                                              double defer_rounds_above = std::numeric_limits<double>::infinity())
 {
   using Mesh = CGAL::Surface_mesh<P>;
   using Result = Feature_aligned_parameterization_result<P>;
@@ -850,7 +866,10 @@ compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh,
         result.message = first_message;
       } else {
         result.optimized = true;
-        if (options.refinement_rounds > 0) refine_where_distorted(optimization);
+        if (options.refinement_rounds > 0 && p99_after > options.quality_target && p99_after > defer_rounds_above)
+          result.refinement.deferred = true;
+        else if (options.refinement_rounds > 0)
+          refine_where_distorted(optimization);
       }
     } else if (!result.optimization.message.empty()) {
       result.optimization_rejected = "the optimization did not run: " + result.optimization.message;
@@ -877,13 +896,14 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
 {
   using Mesh = CGAL::Surface_mesh<P>;
   const auto start = std::chrono::steady_clock::now();
-  auto result = internal::compute_feature_aligned_parameterization_once(mesh, refined, options, visitor);
   // when the optimization ran: a map it could not improve at all (CGAL's cheese, whose hard features
   // fix nearly every value: p99 9451, 6.74 on the refined input) is the one that most needs other triangles
-  const bool applies = options.refine_input_where_distorted && options.optimize && result.has_map() &&
-                       options.cone_angles.empty() && !options.cross_field && !options.features.hard_edges_given &&
-                       (options.features.source == Feature_source::automatic || options.features.source == Feature_source::none);
-  if (!applies) return result;
+  const bool may_apply = options.refine_input_where_distorted && options.optimize && options.cone_angles.empty() &&
+                         !options.cross_field && !options.features.hard_edges_given &&
+                         (options.features.source == Feature_source::automatic || options.features.source == Feature_source::none);
+  auto result = internal::compute_feature_aligned_parameterization_once(
+    mesh, refined, options, visitor, may_apply ? options.defer_rounds_above : std::numeric_limits<double>::infinity());
+  if (!may_apply || !result.has_map()) return result;
   std::vector<double> energy;
   const double p99 = internal::measure_distortion(refined, halfedge_uv_map(refined), energy).symmetric_dirichlet_p99;
   if (!(p99 > options.quality_target)) return result;
@@ -892,6 +912,7 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
   typename Feature_aligned_parameterization_result<P>::Input_refinement record;
   record.ran = true;
   record.p99_before = p99;
+  record.first_rounds_deferred = result.refinement.deferred;
   Mesh refined_input;
   try {
     record.faces = refine_input_faces(mesh, refined_input, options.input_refinement_edge_length);
@@ -935,6 +956,12 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
       second.seconds.total = internal::seconds_since(start);
       return second;
     }
+  }
+  if (result.refinement.deferred) {
+    // the refined input's map is not kept: the first run again, with the rounds it deferred (the same
+    // map before them, the run being deterministic)
+    refined.clear();
+    result = internal::compute_feature_aligned_parameterization_once(mesh, refined, options, visitor);
   }
   record.seconds = internal::seconds_since(second_start);
   result.input_refinement = std::move(record);

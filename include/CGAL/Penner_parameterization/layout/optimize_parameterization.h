@@ -9,6 +9,7 @@
 #include <CGAL/Penner_parameterization/layout/internal/uv_constraint_elimination.h>
 #include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
 #include <CGAL/Penner_parameterization/named_parameters.h>
+#include <CGAL/Penner_parameterization/solver/internal/Fill_reducing_ordering.h>
 #include <CGAL/Penner_parameterization/validation/measure_distortion.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -299,33 +300,57 @@ Uv_constraint_rows uv_constraint_rows(const CGAL::Surface_mesh<P>& mesh, const C
 }
 
 /// The Newton solver of the reduced system: Eigen's simplicial LDL^T, analyzed once (the pattern is
-/// fixed). Measured on fandisk's map (12,335 free variables) it factors in 55 ms, CHOLMOD's simplicial
+/// fixed), on the matrix permuted by CHOLMOD's better of AMD and METIS (`Fill_reducing_ordering`) when
+/// it has at least `Fill_reducing_ordering::min_rows` rows, with Eigen's AMD otherwise.
+/// Measured on fandisk's map (12,335 free variables) Eigen factors in 55 ms, CHOLMOD's simplicial
 /// LDL^T in 70 ms, and CHOLMOD's supernodal LL^T in 72 ms with Debian's reference BLAS, which moreover
 /// fails on the (projected, hence only semidefinite up to rounding) Hessian at almost every step and
-/// needs a second, shifted factorization (manual, section PennerOptimization).
+/// needs a second, shifted factorization. On the map of a 92,000-face noisy sphere (75,724 free
+/// variables) METIS halves the factor's operations, and Eigen factors in 0.35-0.45 s instead of
+/// 1.05-1.25 s with its own AMD ordering (manual, section PennerOptimization).
 class Uv_newton_solver
 {
 public:
   using Sparse_matrix = Eigen::SparseMatrix<double>;
-  using Solver = Eigen::SimplicialLDLT<Sparse_matrix>;
   /// factors the lower triangle `lower` (its pattern fixed after the first call); false on failure
   bool factor(const Sparse_matrix& lower)
   {
     if (!m_analyzed) {
-      m_solver.analyzePattern(lower);
+      m_ordering.compute(lower);
+      if (m_ordering.active()) {
+        m_ordering.permute(lower, m_permuted);
+        m_permuted_solver.analyzePattern(m_permuted);
+      } else {
+        m_solver.analyzePattern(lower);
+      }
       m_analyzed = true;
     }
-    m_solver.factorize(lower);
-    return m_solver.info() == Eigen::Success;
+    if (!m_ordering.active()) {
+      m_solver.factorize(lower);
+      return m_solver.info() == Eigen::Success;
+    }
+    m_ordering.permute(lower, m_permuted);
+    m_permuted_solver.factorize(m_permuted);
+    return m_permuted_solver.info() == Eigen::Success;
   }
   bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x)
   {
-    x = m_solver.solve(rhs);
-    return m_solver.info() == Eigen::Success && x.allFinite();
+    if (!m_ordering.active()) {
+      x = m_solver.solve(rhs);
+      return m_solver.info() == Eigen::Success && x.allFinite();
+    }
+    m_permuted_x = m_permuted_solver.solve(m_ordering.permutation() * rhs);
+    if (m_permuted_solver.info() != Eigen::Success || !m_permuted_x.allFinite()) return false;
+    x = m_ordering.permutation().transpose() * m_permuted_x;
+    return true;
   }
 
 private:
-  Solver m_solver;
+  Eigen::SimplicialLDLT<Sparse_matrix> m_solver; // with its own AMD ordering
+  Eigen::SimplicialLDLT<Sparse_matrix, Eigen::Lower, Eigen::NaturalOrdering<int>> m_permuted_solver;
+  Fill_reducing_ordering m_ordering;
+  Sparse_matrix m_permuted;
+  Eigen::VectorXd m_permuted_x;
   bool m_analyzed = false;
 };
 

@@ -4,6 +4,8 @@
 #ifndef CGAL_PENNER_PARAMETERIZATION_SOLVER_INTERNAL_MIN_NORM_STEP_H
 #define CGAL_PENNER_PARAMETERIZATION_SOLVER_INTERNAL_MIN_NORM_STEP_H
 
+#include <CGAL/Penner_parameterization/solver/internal/Fill_reducing_ordering.h>
+
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #ifdef CGAL_PENNER_HAS_CHOLMOD
@@ -27,13 +29,18 @@ namespace internal {
 ///
 /// The symbolic analysis (fill-reducing ordering, elimination tree, supernodes) depends only on the
 /// pattern of J J^T, which changes only when flips change the pattern of J; it is redone only then
-/// (see `fit_analyzed_pattern()` for the exact rule).
+/// (see `fit_analyzed_pattern()` for the exact rule). The fill-reducing ordering is kept even longer:
+/// a new pattern is analyzed under the old ordering, and a new ordering is computed only for a new
+/// number of rows or when the factor would grow by more than a quarter (`analyze()`).
 class Min_norm_step
 {
 public:
   using Sparse_matrix = Eigen::SparseMatrix<double>;
 #ifdef CGAL_PENNER_HAS_CHOLMOD
-  using Solver = Eigen::CholmodSupernodalLLT<Sparse_matrix>;
+  // under an active ordering CHOLMOD's simplicial LL^T: with Debian's reference BLAS it factors the
+  // METIS-ordered normal matrix of a 92,000-face feature solve in 0.2-0.3 s, the supernodal one in
+  // 0.35-0.45 s; otherwise the supernodal LL^T with CHOLMOD's own ordering (`configure_solver()`)
+  using Solver = Eigen::CholmodDecomposition<Sparse_matrix, Eigen::Lower>;
   static constexpr const char* solver_name = "cholmod";
 #else
   using Solver = Eigen::SimplicialLDLT<Sparse_matrix>;
@@ -62,7 +69,8 @@ public:
     m_product_seconds = std::chrono::duration<double>(product_end - start).count();
     m_factorization_seconds = 0.;
     m_last_shift = 0.;
-    if (!fit_analyzed_pattern() && !analyze()) return finish(start, false);
+    if (fit_analyzed_pattern()) m_ordering.permute(m_normal, m_permuted);
+    else if (!analyze()) return finish(start, false);
     if (solve_shifted(F, 0.)) {
       step = J.transpose() * m_mu;
       return finish(start, step.allFinite());
@@ -93,8 +101,7 @@ public:
   bool resolve(const Row_major_matrix& J, const Eigen::VectorXd& F, Eigen::VectorXd& step)
   {
     if (m_outer.empty() || m_solver.info() != Eigen::Success || F.size() != m_normal.rows()) return false;
-    m_mu = m_solver.solve(-F);
-    if (m_solver.info() != Eigen::Success || !m_mu.allFinite()) return false;
+    if (!solve_factored(F)) return false;
     step = J.transpose() * m_mu;
     return step.allFinite();
   }
@@ -112,6 +119,8 @@ public:
   double residual_tolerance() const { return m_residual_tolerance; }
   /// number of symbolic analyses done so far
   std::size_t analyses() const { return m_analyses; }
+  /// number of fill-reducing orderings computed so far (see `analyze()`)
+  std::size_t orderings() const { return m_orderings; }
   /// seconds spent in the last `compute()` (normal matrix, analysis, factorization, solves)
   double last_seconds() const { return m_last_seconds; }
   /// seconds of the product J J^T in the last `compute()`
@@ -124,8 +133,24 @@ public:
 private:
   bool analyze()
   {
-    m_solver.analyzePattern(m_normal);
+    if (m_ordering.size() != m_normal.rows()) {
+      m_ordering.compute(m_normal);
+      ++m_orderings;
+    }
+    configure_solver();
+    m_ordering.permute(m_normal, m_permuted);
+    m_solver.analyzePattern(m_permuted);
     if (m_solver.info() != Eigen::Success) return false;
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+    // flips moved the pattern far from the one the ordering was computed for
+    if (m_ordering.active() && m_solver.cholmod().lnz > 1.25 * m_ordering.fill() && m_ordering.compute(m_normal)) {
+      configure_solver();
+      m_ordering.permute(m_normal, m_permuted);
+      m_solver.analyzePattern(m_permuted);
+      if (m_solver.info() != Eigen::Success) return false;
+      ++m_orderings;
+    }
+#endif
     ++m_analyses;
     m_outer.assign(m_normal.outerIndexPtr(), m_normal.outerIndexPtr() + m_normal.outerSize() + 1);
     m_inner.assign(m_normal.innerIndexPtr(), m_normal.innerIndexPtr() + m_normal.nonZeros());
@@ -138,7 +163,7 @@ private:
   {
     m_solver.setShift(shift);
     const auto factorization_start = std::chrono::steady_clock::now();
-    m_solver.factorize(m_normal);
+    m_solver.factorize(m_permuted);
     m_factorization_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - factorization_start).count();
     m_solver.setShift(0.);
     if (m_solver.info() != Eigen::Success) {
@@ -146,10 +171,35 @@ private:
       m_outer.clear();
       return false;
     }
-    m_mu = m_solver.solve(-F);
-    if (m_solver.info() != Eigen::Success || !m_mu.allFinite()) return false;
+    if (!solve_factored(F)) return false;
     m_residual = m_normal.selfadjointView<Eigen::Lower>() * m_mu + F + shift * m_mu;
     return m_residual.norm() <= m_residual_tolerance * (F.norm() + 1e-300);
+  }
+
+  void configure_solver()
+  {
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+    // the rows arrive permuted by an active m_ordering
+    if (m_ordering.active()) {
+      m_solver.setMode(Eigen::CholmodSimplicialLLt);
+      m_solver.cholmod().nmethods = 1;
+      m_solver.cholmod().method[0].ordering = CHOLMOD_NATURAL;
+    } else {
+      cholmod_defaults(&m_solver.cholmod()); // CHOLMOD's own choice of ordering
+      m_solver.cholmod().print = 0;
+      m_solver.setMode(Eigen::CholmodSupernodalLLt);
+    }
+#endif
+  }
+
+  // mu = -N^{-1} F with the factorization of P N P^T
+  bool solve_factored(const Eigen::VectorXd& F)
+  {
+    m_permuted_rhs = m_ordering.permutation() * (-F);
+    m_permuted_mu = m_solver.solve(m_permuted_rhs);
+    if (m_solver.info() != Eigen::Success || !m_permuted_mu.allFinite()) return false;
+    m_mu = m_ordering.permutation().transpose() * m_permuted_mu;
+    return true;
   }
 
   // The lower triangle of N = J J^T, column by column: N(i, j) = sum_k J(i, k) J(j, k) for i >= j, from
@@ -257,7 +307,9 @@ private:
   }
 
   Solver m_solver;
-  Sparse_matrix m_normal, m_columns;
+  Fill_reducing_ordering m_ordering;
+  Sparse_matrix m_normal, m_permuted, m_columns;
+  Eigen::VectorXd m_permuted_rhs, m_permuted_mu;
   std::vector<int> m_normal_outer, m_normal_inner, m_list;
   std::vector<double> m_normal_values, m_accumulator, m_fitted_values;
   std::vector<char> m_occupied;
@@ -265,7 +317,7 @@ private:
   Eigen::VectorXd m_mu, m_residual;
   double m_residual_tolerance = 1e-6;
   double m_max_relative_shift = 0., m_last_shift = 0.;
-  std::size_t m_analyses = 0, m_regularized_solves = 0;
+  std::size_t m_analyses = 0, m_orderings = 0, m_regularized_solves = 0;
   double m_last_seconds = 0., m_product_seconds = 0., m_factorization_seconds = 0.;
 };
 

@@ -1,0 +1,105 @@
+// Copyright (c) 2026 The CGAL Penner_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PENNER_PARAMETERIZATION_SOLVER_INTERNAL_FILL_REDUCING_ORDERING_H
+#define CGAL_PENNER_PARAMETERIZATION_SOLVER_INTERNAL_FILL_REDUCING_ORDERING_H
+
+#include <Eigen/Sparse>
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
+
+namespace CGAL {
+namespace Penner_parameterization {
+namespace internal {
+
+/// A fill-reducing ordering of a sparse symmetric matrix, kept while the matrix's pattern changes a
+/// little (manual, section PennerLinearSolves). With CHOLMOD it is the better of AMD and METIS nested
+/// dissection by the fill of the factor, as CHOLMOD chooses it; the factorization then runs on the
+/// permuted matrix with the natural ordering, so a new pattern costs only a symbolic analysis and not
+/// a new METIS ordering (about 0.6 s on 95,000 rows, against 0.02 s for the analysis). On the
+/// meshes of the package's measurements METIS halves the factor's operations against AMD (1.5e9 ->
+/// 0.6e9 on the normal matrix of a 92,000-face feature solve), which AMD alone, CHOLMOD's default
+/// choice there, misses. Below `min_rows` rows, and without CHOLMOD, the ordering is the identity
+/// (`active()` false) and the factorization keeps its own ordering: there the factorization takes
+/// milliseconds, and the analysis of two orderings costs more than it saves (the post-optimization
+/// of CGAL's anchor, 9,224 variables: 0.164 s against 0.143 s; of fandisk, 12,311: 0.295 s against
+/// 0.356 s).
+class Fill_reducing_ordering
+{
+public:
+  using Sparse_matrix = Eigen::SparseMatrix<double>;
+  using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+  static constexpr Eigen::Index min_rows = 10000;
+
+  /// computes the ordering of the matrix whose lower triangle is `lower`; false if CHOLMOD fails
+  /// (the ordering is then the identity)
+  bool compute(const Sparse_matrix& lower)
+  {
+    const Eigen::Index n = lower.rows();
+    m_permutation.setIdentity(n);
+    m_fill = 0.;
+    m_active = false;
+    if (n < min_rows) return true;
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+    cholmod_common common;
+    cholmod_start(&common);
+    common.print = 0;
+    common.nmethods = 2;
+    common.method[0].ordering = CHOLMOD_AMD;
+    common.method[1].ordering = CHOLMOD_METIS;
+    common.postorder = 1;
+    common.supernodal = CHOLMOD_SIMPLICIAL; // only the ordering and its fill are read
+    cholmod_sparse view = Eigen::viewAsCholmod(lower.selfadjointView<Eigen::Lower>());
+    cholmod_factor* factor = cholmod_analyze(&view, &common);
+    const bool ok = factor != nullptr && common.status == CHOLMOD_OK;
+    if (ok) {
+      const int* order = static_cast<const int*>(factor->Perm);
+      // CHOLMOD's Perm[k] is the old index of new index k; Eigen's twistedBy(P) puts old i at P(i)
+      for (Eigen::Index k = 0; k < n; ++k) m_permutation.indices()[order[k]] = static_cast<int>(k);
+      m_fill = common.lnz;
+      m_active = true;
+    }
+    if (factor) cholmod_free_factor(&factor, &common);
+    cholmod_finish(&common);
+    return ok;
+#else
+    return true;
+#endif
+  }
+
+  /// rows of the matrix of the last `compute()`
+  Eigen::Index size() const { return m_permutation.size(); }
+  /// the ordering is CHOLMOD's and not the identity
+  bool active() const { return m_active; }
+  /// the entries of the Cholesky factor under this ordering, as CHOLMOD counted them (0 without it)
+  double fill() const { return m_fill; }
+  const Permutation& permutation() const { return m_permutation; }
+
+  /// `permuted` = P A P^T in lower-triangle storage, for A given by its lower triangle; explicit zeros
+  /// stay, so a pattern fitted onto an analyzed one stays on it
+  void permute(const Sparse_matrix& lower, Sparse_matrix& permuted)
+  {
+    if (!m_active) {
+      permuted = lower;
+      return;
+    }
+    // the symmetric permutation leaves the rows of a column unsorted, which CHOLMOD's view of the
+    // matrix declares sorted; the transpose of the upper triangle sorts them
+    m_upper.resize(lower.rows(), lower.cols());
+    m_upper.selfadjointView<Eigen::Upper>() = lower.selfadjointView<Eigen::Lower>().twistedBy(m_permutation);
+    permuted = m_upper.transpose();
+  }
+
+private:
+  Permutation m_permutation;
+  double m_fill = 0.;
+  bool m_active = false;
+  Sparse_matrix m_upper;
+};
+
+} // namespace internal
+} // namespace Penner_parameterization
+} // namespace CGAL
+
+#endif // CGAL_PENNER_PARAMETERIZATION_SOLVER_INTERNAL_FILL_REDUCING_ORDERING_H
