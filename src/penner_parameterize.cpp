@@ -524,6 +524,7 @@ Json optimization_to_json(const PP::Feature_aligned_parameterization_result<Mesh
   j["regularized_steps"] = o.regularized_steps;
   j["factorizations"] = o.factorizations;
   j["reused_factorizations"] = o.reused_factorizations;
+  j["own_ordering_fallback"] = o.own_ordering_fallback;
   j["seconds_assembly"] = o.seconds_assembly;
   j["seconds_factorization"] = o.seconds_factorization;
   j["seconds_line_search"] = o.seconds_line_search;

@@ -7,6 +7,7 @@
 // with their seams, cones and features kept.
 
 #include "intrinsic_test_utilities.h"
+#include "sparse_test_matrices.h"
 
 #include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
 #include <CGAL/Penner_parameterization/compute_seamless_parameterization.h>
@@ -241,6 +242,58 @@ TEST(UvOptimization, ReusedFactorizationsStillConvergeToTheIsometry)
   EXPECT_LT(r.factorizations, std::size_t(steps));
   EXPECT_GE(r.factorizations + r.reused_factorizations, std::size_t(steps)); // every step has a direction
   for (std::size_t i = 1; i < r.energy_history.size(); ++i) EXPECT_LE(r.energy_history[i], r.energy_history[i - 1]);
+}
+
+TEST(UvOptimization, NewtonSolverFallsBackToItsOwnOrderingOnce)
+{
+  // The solver of the reduced system on a 100 x 100 grid Laplacian (the size from which it factors
+  // under the fill-reducing ordering), shifted so that its smallest eigenvalue is negative: the
+  // direction under either ordering solves the same system, and after use_own_ordering() the factor
+  // is Eigen's AMD-ordered LDL^T, bit for bit.
+  using Solver = CGAL::Penner_parameterization::internal::Uv_newton_solver;
+  using Ordering = CGAL::Penner_parameterization::internal::Fill_reducing_ordering;
+  const int side = 100, n = side * side;
+  ASSERT_GE(n, Ordering::min_rows);
+  // eigenvalues 0.00097 (a^2 + b^2) - 0.011 for small a, b >= 1: the nearest to 0 is 0.0013 away
+  Eigen::SparseMatrix<double> lower = sparse_test::grid_laplacian_lower(side, 4. - 0.011);
+  const Eigen::SparseMatrix<double> full = lower.selfadjointView<Eigen::Lower>();
+  const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(n, -1., 1.);
+
+  Solver solver;
+  EXPECT_FALSE(solver.use_own_ordering()) << "nothing to fall back from before the first factorization";
+  ASSERT_TRUE(solver.factor(lower));
+  Eigen::VectorXd x_permuted, x_own;
+  ASSERT_TRUE(solver.solve(rhs, x_permuted));
+  EXPECT_LT((full * x_permuted - rhs).norm(), 1e-10 * rhs.norm());
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+  EXPECT_TRUE(solver.permuted());
+  ASSERT_TRUE(solver.use_own_ordering());
+#endif
+  EXPECT_FALSE(solver.permuted());
+  EXPECT_FALSE(solver.use_own_ordering()) << "a second fallback";
+  ASSERT_TRUE(solver.factor(lower));
+  ASSERT_TRUE(solver.solve(rhs, x_own));
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> reference(lower);
+  ASSERT_EQ(reference.info(), Eigen::Success);
+  const Eigen::VectorXd x_reference = reference.solve(rhs);
+  EXPECT_EQ((x_own - x_reference).cwiseAbs().maxCoeff(), 0.);
+  const double difference = (x_permuted - x_own).norm() / x_own.norm();
+  std::cout << "grid " << side << " x " << side << ", indefinite: directions under the two orderings differ by "
+            << difference << " (relative)\n";
+  EXPECT_LT(difference, 1e-8);
+  // the next factorization (new values, same pattern) stays with the own ordering
+  for (int c = 0; c < n; ++c) lower.coeffRef(c, c) += 1.;
+  ASSERT_TRUE(solver.factor(lower));
+  ASSERT_TRUE(solver.solve(rhs, x_own));
+  reference.factorize(lower);
+  EXPECT_EQ((x_own - reference.solve(rhs)).cwiseAbs().maxCoeff(), 0.);
+
+  // below min_rows the solver has its own ordering from the start: no fallback
+  Solver small;
+  const Eigen::SparseMatrix<double> block = lower.topLeftCorner(900, 900);
+  ASSERT_TRUE(small.factor(block));
+  EXPECT_FALSE(small.permuted());
+  EXPECT_FALSE(small.use_own_ordering());
 }
 
 TEST(UvOptimization, LineSearchRefusesAFlippingStep)

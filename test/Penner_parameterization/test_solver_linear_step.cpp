@@ -4,6 +4,8 @@
 // The min-norm Newton step alone: it equals the dense pseudo-inverse step, reuses its symbolic analysis
 // for contained patterns, and reports dependent rows.
 
+#include "sparse_test_matrices.h"
+
 #include <CGAL/Penner_parameterization/solver/internal/Min_norm_step.h>
 
 #include <Eigen/Dense>
@@ -143,16 +145,11 @@ TEST(Solver_linear_step, OrderingPermutesSymmetricallyAndKeepsExplicitZeros)
   using Ordering = CGAL::Penner_parameterization::internal::Fill_reducing_ordering;
   const int side = 100, n = side * side;
   ASSERT_GE(n, Ordering::min_rows);
-  std::vector<Eigen::Triplet<double>> triplets;
-  for (int i = 0; i < side; ++i)
-    for (int j = 0; j < side; ++j) {
-      const int v = i * side + j;
-      triplets.emplace_back(v, v, 4.5 + 0.001 * v);
-      if (i + 1 < side) triplets.emplace_back(v + side, v, -1. - 0.0001 * v);
-      if (j + 1 < side) triplets.emplace_back(v + 1, v, v == 7 ? 0. : -1.);
-    }
-  Eigen::SparseMatrix<double> lower(n, n);
-  lower.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SparseMatrix<double> lower = sparse_test::grid_laplacian_lower(side, 4.5);
+  for (int j = 0; j < n; ++j) // distinct values, so that a misplaced entry shows
+    for (Eigen::SparseMatrix<double>::InnerIterator it(lower, j); it; ++it)
+      it.valueRef() += it.row() == j ? 0.001 * j : -0.0001 * j;
+  lower.coeffRef(8, 7) = 0.;
   Ordering ordering;
   ASSERT_TRUE(ordering.compute(lower));
   ASSERT_EQ(ordering.size(), n);

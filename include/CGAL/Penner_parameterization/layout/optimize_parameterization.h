@@ -25,6 +25,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -130,6 +131,9 @@ struct Uv_optimization_report
   std::size_t regularized_steps = 0; ///< Newton systems that needed a diagonal shift
   std::size_t factorizations = 0;    ///< Cholesky factorizations, shifted ones included
   std::size_t reused_factorizations = 0; ///< steps whose direction came from an earlier factorization
+  /// an unshifted factorization under the fill-reducing ordering did not give a descent direction, and
+  /// the Hessian was factored with Eigen's own AMD ordering from then on (manual, PennerOptimization)
+  bool own_ordering_fallback = false;
   std::size_t multiplier_updates = 0;
   /// eq. 18 with the first norm at the start, and with the final norm at the start and at the end
   double energy_start = 0., energy_start_final_norm = 0., energy_end = 0.;
@@ -308,6 +312,10 @@ Uv_constraint_rows uv_constraint_rows(const CGAL::Surface_mesh<P>& mesh, const C
 /// needs a second, shifted factorization. On the map of a 92,000-face noisy sphere (75,724 free
 /// variables) METIS halves the factor's operations, and Eigen factors in 0.35-0.45 s instead of
 /// 1.05-1.25 s with its own AMD ordering (manual, section PennerOptimization).
+/// The Hessian is semidefinite up to rounding, and the ordering decides where the rounding leaves
+/// negative pivots; on some maps the METIS order gives a direction that does not descend where AMD's
+/// gives one at almost every step, so a caller switches to AMD for good at the first such failure
+/// (`use_own_ordering()`).
 class Uv_newton_solver
 {
 public:
@@ -319,39 +327,58 @@ public:
       m_ordering.compute(lower);
       if (m_ordering.active()) {
         m_ordering.permute(lower, m_permuted);
-        m_permuted_solver.analyzePattern(m_permuted);
+        m_permuted_solver = std::make_unique<Permuted_solver>();
+        m_permuted_solver->analyzePattern(m_permuted);
       } else {
         m_solver.analyzePattern(lower);
       }
       m_analyzed = true;
     }
-    if (!m_ordering.active()) {
+    if (!permuted()) {
+      if (m_own_ordering_requested) {
+        m_solver.analyzePattern(lower);
+        m_own_ordering_requested = false;
+      }
       m_solver.factorize(lower);
       return m_solver.info() == Eigen::Success;
     }
     m_ordering.permute(lower, m_permuted);
-    m_permuted_solver.factorize(m_permuted);
-    return m_permuted_solver.info() == Eigen::Success;
+    m_permuted_solver->factorize(m_permuted);
+    return m_permuted_solver->info() == Eigen::Success;
   }
   bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x)
   {
-    if (!m_ordering.active()) {
+    if (!permuted()) {
       x = m_solver.solve(rhs);
       return m_solver.info() == Eigen::Success && x.allFinite();
     }
-    m_permuted_x = m_permuted_solver.solve(m_ordering.permutation() * rhs);
-    if (m_permuted_solver.info() != Eigen::Success || !m_permuted_x.allFinite()) return false;
+    m_permuted_x = m_permuted_solver->solve(m_ordering.permutation() * rhs);
+    if (m_permuted_solver->info() != Eigen::Success || !m_permuted_x.allFinite()) return false;
     x = m_ordering.permutation().transpose() * m_permuted_x;
     return true;
   }
 
+  /// from the next `factor()` on, factors with Eigen's own AMD ordering; false (and nothing changes)
+  /// when it already does (below `Fill_reducing_ordering::min_rows`, or after an earlier call) or
+  /// before the first `factor()`
+  bool use_own_ordering()
+  {
+    if (!permuted()) return false;
+    m_own_ordering = m_own_ordering_requested = true;
+    m_permuted_solver.reset(); // its factor is not needed any more
+    return true;
+  }
+  /// whether the factorizations are under the fill-reducing ordering (false before the first `factor()`)
+  bool permuted() const { return m_analyzed && m_ordering.active() && !m_own_ordering; }
+
 private:
   Eigen::SimplicialLDLT<Sparse_matrix> m_solver; // with its own AMD ordering
-  Eigen::SimplicialLDLT<Sparse_matrix, Eigen::Lower, Eigen::NaturalOrdering<int>> m_permuted_solver;
+  using Permuted_solver = Eigen::SimplicialLDLT<Sparse_matrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
+  std::unique_ptr<Permuted_solver> m_permuted_solver; // not copyable, and released at use_own_ordering()
   Fill_reducing_ordering m_ordering;
   Sparse_matrix m_permuted;
   Eigen::VectorXd m_permuted_x;
-  bool m_analyzed = false;
+  bool m_analyzed = false, m_own_ordering = false, m_own_ordering_requested = false;
 };
 
 } // namespace internal
@@ -741,6 +768,7 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
           applied = shift;
           ++report.factorizations;
           if (solver.factor(lower) && solver.solve(-gz, dz) && gz.dot(dz) < 0.) descent = true;
+          else if (shift == 0. && solver.use_own_ordering()) report.own_ordering_fallback = true; // same shift again
           else shift = shift == 0. ? 1e-9 * diagonal_mean : 10 * shift;
         }
         if (shift > 0.) ++report.regularized_steps;

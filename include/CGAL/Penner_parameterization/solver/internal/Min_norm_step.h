@@ -69,7 +69,7 @@ public:
     m_product_seconds = std::chrono::duration<double>(product_end - start).count();
     m_factorization_seconds = 0.;
     m_last_shift = 0.;
-    if (fit_analyzed_pattern()) m_ordering.permute(m_normal, m_permuted);
+    if (fit_analyzed_pattern()) update_factored_matrix();
     else if (!analyze()) return finish(start, false);
     if (solve_shifted(F, 0.)) {
       step = J.transpose() * m_mu;
@@ -134,21 +134,16 @@ private:
   bool analyze()
   {
     if (m_ordering.size() != m_normal.rows()) {
-      m_ordering.compute(m_normal);
+      m_ordering.compute(m_normal); // on failure the identity, and CHOLMOD's own ordering
       ++m_orderings;
     }
-    configure_solver();
-    m_ordering.permute(m_normal, m_permuted);
-    m_solver.analyzePattern(m_permuted);
-    if (m_solver.info() != Eigen::Success) return false;
+    if (!analyze_under_ordering()) return false;
 #ifdef CGAL_PENNER_HAS_CHOLMOD
     // flips moved the pattern far from the one the ordering was computed for
-    if (m_ordering.active() && m_solver.cholmod().lnz > 1.25 * m_ordering.fill() && m_ordering.compute(m_normal)) {
-      configure_solver();
-      m_ordering.permute(m_normal, m_permuted);
-      m_solver.analyzePattern(m_permuted);
-      if (m_solver.info() != Eigen::Success) return false;
+    if (m_ordering.active() && m_solver.cholmod().lnz > 1.25 * m_ordering.fill()) {
+      m_ordering.compute(m_normal);
       ++m_orderings;
+      if (!analyze_under_ordering()) return false;
     }
 #endif
     ++m_analyses;
@@ -157,13 +152,28 @@ private:
     return true;
   }
 
+  bool analyze_under_ordering()
+  {
+    configure_solver();
+    update_factored_matrix();
+    m_solver.analyzePattern(factored_matrix());
+    return m_solver.info() == Eigen::Success;
+  }
+
+  // the matrix the solver factors: P N P^T under an active ordering, N itself otherwise
+  const Sparse_matrix& factored_matrix() const { return m_ordering.active() ? m_permuted : m_normal; }
+  void update_factored_matrix()
+  {
+    if (m_ordering.active()) m_ordering.permute(m_normal, m_permuted);
+  }
+
   // factorizes N + shift I and solves for mu; checks the residual of the normal equations, since a
   // numerically singular matrix can factorize with tiny pivots and return a meaningless solution
   bool solve_shifted(const Eigen::VectorXd& F, double shift)
   {
     m_solver.setShift(shift);
     const auto factorization_start = std::chrono::steady_clock::now();
-    m_solver.factorize(m_permuted);
+    m_solver.factorize(factored_matrix());
     m_factorization_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - factorization_start).count();
     m_solver.setShift(0.);
     if (m_solver.info() != Eigen::Success) {
