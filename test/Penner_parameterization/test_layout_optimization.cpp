@@ -244,12 +244,12 @@ TEST(UvOptimization, ReusedFactorizationsStillConvergeToTheIsometry)
   for (std::size_t i = 1; i < r.energy_history.size(); ++i) EXPECT_LE(r.energy_history[i], r.energy_history[i - 1]);
 }
 
-TEST(UvOptimization, NewtonSolverFallsBackToItsOwnOrderingOnce)
+TEST(UvOptimization, NewtonSolverSwitchesBetweenTheOrderings)
 {
   // The solver of the reduced system on a 100 x 100 grid Laplacian (the size from which it factors
-  // under the fill-reducing ordering), shifted so that its smallest eigenvalue is negative: the
-  // direction under either ordering solves the same system, and after use_own_ordering() the factor
-  // is Eigen's AMD-ordered LDL^T, bit for bit.
+  // under the fill-reducing ordering), shifted so that it is indefinite: the direction under either
+  // ordering solves the same system; after use_own_ordering() the factor is Eigen's AMD-ordered
+  // LDL^T, and after use_fill_reducing_ordering() the first one again, both bit for bit.
   using Solver = CGAL::Penner_parameterization::internal::Uv_newton_solver;
   using Ordering = CGAL::Penner_parameterization::internal::Fill_reducing_ordering;
   const int side = 100, n = side * side;
@@ -258,42 +258,57 @@ TEST(UvOptimization, NewtonSolverFallsBackToItsOwnOrderingOnce)
   Eigen::SparseMatrix<double> lower = sparse_test::grid_laplacian_lower(side, 4. - 0.011);
   const Eigen::SparseMatrix<double> full = lower.selfadjointView<Eigen::Lower>();
   const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(n, -1., 1.);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> reference(lower);
+  ASSERT_EQ(reference.info(), Eigen::Success);
+  const Eigen::VectorXd x_reference = reference.solve(rhs);
 
   Solver solver;
-  EXPECT_FALSE(solver.use_own_ordering()) << "nothing to fall back from before the first factorization";
+  Eigen::VectorXd x;
+  EXPECT_FALSE(solver.solve(rhs, x)) << "no factorization yet";
+  EXPECT_FALSE(solver.use_own_ordering()) << "nothing to switch from before the first factorization";
+  EXPECT_FALSE(solver.use_fill_reducing_ordering());
   ASSERT_TRUE(solver.factor(lower));
-  Eigen::VectorXd x_permuted, x_own;
+  Eigen::VectorXd x_permuted, x_own, x_back;
   ASSERT_TRUE(solver.solve(rhs, x_permuted));
   EXPECT_LT((full * x_permuted - rhs).norm(), 1e-10 * rhs.norm());
 #ifdef CGAL_PENNER_HAS_CHOLMOD
   EXPECT_TRUE(solver.permuted());
   ASSERT_TRUE(solver.use_own_ordering());
-#endif
   EXPECT_FALSE(solver.permuted());
-  EXPECT_FALSE(solver.use_own_ordering()) << "a second fallback";
+  EXPECT_FALSE(solver.use_own_ordering()) << "a second switch to the same ordering";
   ASSERT_TRUE(solver.factor(lower));
   ASSERT_TRUE(solver.solve(rhs, x_own));
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> reference(lower);
-  ASSERT_EQ(reference.info(), Eigen::Success);
-  const Eigen::VectorXd x_reference = reference.solve(rhs);
   EXPECT_EQ((x_own - x_reference).cwiseAbs().maxCoeff(), 0.);
   const double difference = (x_permuted - x_own).norm() / x_own.norm();
   std::cout << "grid " << side << " x " << side << ", indefinite: directions under the two orderings differ by "
             << difference << " (relative)\n";
+  EXPECT_GT(difference, 0.) << "the two orderings round differently";
   EXPECT_LT(difference, 1e-8);
-  // the next factorization (new values, same pattern) stays with the own ordering
+  ASSERT_TRUE(solver.use_fill_reducing_ordering());
+  EXPECT_TRUE(solver.permuted());
+  EXPECT_FALSE(solver.use_fill_reducing_ordering());
+  ASSERT_TRUE(solver.factor(lower));
+  ASSERT_TRUE(solver.solve(rhs, x_back));
+  EXPECT_EQ((x_back - x_permuted).cwiseAbs().maxCoeff(), 0.);
+  ASSERT_TRUE(solver.use_own_ordering());
+#else
+  EXPECT_FALSE(solver.permuted()) << "without CHOLMOD, no fill-reducing ordering";
+  EXPECT_EQ((x_permuted - x_reference).cwiseAbs().maxCoeff(), 0.);
+#endif
+  // new values on the same pattern, under Eigen's ordering
   for (int c = 0; c < n; ++c) lower.coeffRef(c, c) += 1.;
   ASSERT_TRUE(solver.factor(lower));
   ASSERT_TRUE(solver.solve(rhs, x_own));
   reference.factorize(lower);
   EXPECT_EQ((x_own - reference.solve(rhs)).cwiseAbs().maxCoeff(), 0.);
 
-  // below min_rows the solver has its own ordering from the start: no fallback
+  // below min_rows the solver has its own ordering from the start: nothing to switch
   Solver small;
   const Eigen::SparseMatrix<double> block = lower.topLeftCorner(900, 900);
   ASSERT_TRUE(small.factor(block));
   EXPECT_FALSE(small.permuted());
   EXPECT_FALSE(small.use_own_ordering());
+  EXPECT_FALSE(small.use_fill_reducing_ordering());
 }
 
 TEST(UvOptimization, LineSearchRefusesAFlippingStep)

@@ -131,8 +131,9 @@ struct Uv_optimization_report
   std::size_t regularized_steps = 0; ///< Newton systems that needed a diagonal shift
   std::size_t factorizations = 0;    ///< Cholesky factorizations, shifted ones included
   std::size_t reused_factorizations = 0; ///< steps whose direction came from an earlier factorization
-  /// an unshifted factorization under the fill-reducing ordering did not give a descent direction, and
-  /// the Hessian was factored with Eigen's own AMD ordering from then on (manual, PennerOptimization)
+  /// an unshifted factorization under the fill-reducing ordering did not give a descent direction,
+  /// Eigen's own AMD ordering did, and the Hessian was factored with it from then on (manual,
+  /// PennerOptimization)
   bool own_ordering_fallback = false;
   std::size_t multiplier_updates = 0;
   /// eq. 18 with the first norm at the start, and with the final norm at the start and at the end
@@ -313,9 +314,10 @@ Uv_constraint_rows uv_constraint_rows(const CGAL::Surface_mesh<P>& mesh, const C
 /// variables) METIS halves the factor's operations, and Eigen factors in 0.35-0.45 s instead of
 /// 1.05-1.25 s with its own AMD ordering (manual, section PennerOptimization).
 /// The Hessian is semidefinite up to rounding, and the ordering decides where the rounding leaves
-/// negative pivots; on some maps the METIS order gives a direction that does not descend where AMD's
-/// gives one at almost every step, so a caller switches to AMD for good at the first such failure
-/// (`use_own_ordering()`).
+/// negative pivots: on some maps the METIS order gives a direction that does not descend where AMD's
+/// gives one, at almost every step. A caller may therefore switch to AMD (`use_own_ordering()`) and
+/// back (`use_fill_reducing_ordering()`); each switch costs a symbolic analysis and frees the other
+/// factor.
 class Uv_newton_solver
 {
 public:
@@ -325,33 +327,33 @@ public:
   {
     if (!m_analyzed) {
       m_ordering.compute(lower);
-      if (m_ordering.active()) {
-        m_ordering.permute(lower, m_permuted);
-        m_permuted_solver = std::make_unique<Permuted_solver>();
-        m_permuted_solver->analyzePattern(m_permuted);
-      } else {
-        m_solver.analyzePattern(lower);
-      }
       m_analyzed = true;
     }
-    if (!permuted()) {
-      if (m_own_ordering_requested) {
-        m_solver.analyzePattern(lower);
-        m_own_ordering_requested = false;
+    if (permuted()) {
+      m_ordering.permute(lower, m_permuted);
+      if (!m_permuted_solver) {
+        m_permuted_solver = std::make_unique<Permuted_solver>();
+        m_permuted_solver->analyzePattern(m_permuted);
       }
-      m_solver.factorize(lower);
-      return m_solver.info() == Eigen::Success;
+      m_permuted_solver->factorize(m_permuted);
+      return m_permuted_solver->info() == Eigen::Success;
     }
-    m_ordering.permute(lower, m_permuted);
-    m_permuted_solver->factorize(m_permuted);
-    return m_permuted_solver->info() == Eigen::Success;
+    if (!m_own_solver) {
+      m_own_solver = std::make_unique<Own_solver>();
+      m_own_solver->analyzePattern(lower);
+    }
+    m_own_solver->factorize(lower);
+    return m_own_solver->info() == Eigen::Success;
   }
+  /// solves with the last factorization; false if there is none or it failed
   bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x)
   {
     if (!permuted()) {
-      x = m_solver.solve(rhs);
-      return m_solver.info() == Eigen::Success && x.allFinite();
+      if (!m_own_solver) return false;
+      x = m_own_solver->solve(rhs);
+      return m_own_solver->info() == Eigen::Success && x.allFinite();
     }
+    if (!m_permuted_solver) return false;
     m_permuted_x = m_permuted_solver->solve(m_ordering.permutation() * rhs);
     if (m_permuted_solver->info() != Eigen::Success || !m_permuted_x.allFinite()) return false;
     x = m_ordering.permutation().transpose() * m_permuted_x;
@@ -364,21 +366,32 @@ public:
   bool use_own_ordering()
   {
     if (!permuted()) return false;
-    m_own_ordering = m_own_ordering_requested = true;
-    m_permuted_solver.reset(); // its factor is not needed any more
+    m_own_ordering = true;
+    m_permuted_solver.reset();
+    return true;
+  }
+  /// undoes `use_own_ordering()`; false (and nothing changes) when there is nothing to undo
+  bool use_fill_reducing_ordering()
+  {
+    if (!m_own_ordering) return false;
+    m_own_ordering = false;
+    m_own_solver.reset();
     return true;
   }
   /// whether the factorizations are under the fill-reducing ordering (false before the first `factor()`)
   bool permuted() const { return m_analyzed && m_ordering.active() && !m_own_ordering; }
 
 private:
-  Eigen::SimplicialLDLT<Sparse_matrix> m_solver; // with its own AMD ordering
+  using Own_solver = Eigen::SimplicialLDLT<Sparse_matrix>; // with Eigen's AMD ordering
   using Permuted_solver = Eigen::SimplicialLDLT<Sparse_matrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
-  std::unique_ptr<Permuted_solver> m_permuted_solver; // not copyable, and released at use_own_ordering()
+  // created at the first factorization under their ordering, released when the other one takes over
+  // (the solvers are not copyable)
+  std::unique_ptr<Own_solver> m_own_solver;
+  std::unique_ptr<Permuted_solver> m_permuted_solver;
   Fill_reducing_ordering m_ordering;
   Sparse_matrix m_permuted;
   Eigen::VectorXd m_permuted_x;
-  bool m_analyzed = false, m_own_ordering = false, m_own_ordering_requested = false;
+  bool m_analyzed = false, m_own_ordering = false;
 };
 
 } // namespace internal
@@ -704,6 +717,11 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
   x = x0;
   std::vector<double> trial;
   internal::Uv_newton_solver solver;
+  // The first unshifted direction that does not descend under the fill-reducing ordering is tried
+  // again under AMD, which is kept for the remaining steps if its direction descends (manual,
+  // PennerOptimization); otherwise the fill-reducing ordering comes back and the shift follows.
+  enum class Ordering_trial { untried, trying, decided };
+  Ordering_trial ordering_trial = Ordering_trial::untried;
   bool time_out = false, converged = false, stuck = false, budget_spent = false;
   weights.norm = options.first_norm;
   report.energy_start = energy_at(x0, weights);
@@ -767,9 +785,21 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
           for (std::size_t c = 0; c < m; ++c) lower.valuePtr()[assembly.diagonal_slot(c)] += shift - applied;
           applied = shift;
           ++report.factorizations;
-          if (solver.factor(lower) && solver.solve(-gz, dz) && gz.dot(dz) < 0.) descent = true;
-          else if (shift == 0. && solver.use_own_ordering()) report.own_ordering_fallback = true; // same shift again
-          else shift = shift == 0. ? 1e-9 * diagonal_mean : 10 * shift;
+          if (solver.factor(lower) && solver.solve(-gz, dz) && gz.dot(dz) < 0.) {
+            descent = true;
+            if (ordering_trial == Ordering_trial::trying) {
+              ordering_trial = Ordering_trial::decided;
+              report.own_ordering_fallback = true;
+            }
+          } else if (shift == 0. && ordering_trial == Ordering_trial::untried && solver.use_own_ordering()) {
+            ordering_trial = Ordering_trial::trying; // the same shift again
+          } else {
+            if (shift == 0. && ordering_trial == Ordering_trial::trying) { // AMD does not descend either
+              solver.use_fill_reducing_ordering();
+              ordering_trial = Ordering_trial::decided;
+            }
+            shift = shift == 0. ? 1e-9 * diagonal_mean : 10 * shift;
+          }
         }
         if (shift > 0.) ++report.regularized_steps;
         reuse_left = descent ? options.reuse_factorization : 0;
