@@ -171,7 +171,8 @@ Options parse_arguments(int argc, char** argv, bool& help)
     ->type_name("N")
     ->check(CLI::NonNegativeNumber);
   app.add_flag("--no-input-refinement", no_input_refinement,
-               wrap("when the map stays above p99 10 after the refinement rounds (or the optimization could not take a step): do not run again on the input with its faces "
+               wrap("when the map stays above p99 10 after the refinement rounds (or the optimization could not take a step; above p99 100 "
+                    "the rounds wait for this run, and run only if its map is not kept): do not run again on the input with its faces "
                     "refined (every input edge cut into pieces of at most 0.7 times the edge length of equilateral triangles of the input's area, "
                     "every face Delaunay-refined inside itself; the better valid map is written)"));
   app.add_flag("--repair", options.repair.repair,
