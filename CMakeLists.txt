@@ -48,7 +48,7 @@ if(CGAL_PENNER_WITH_QUADS)
   install(DIRECTORY include/CGAL/Penner_parameterization DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/CGAL)
 else() # only the headers that include LEMON stay out
   install(DIRECTORY include/CGAL/Penner_parameterization DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/CGAL
-          PATTERN quantize_tmesh* EXCLUDE)
+          PATTERN quantize_tmesh* EXCLUDE PATTERN write_quad_report_json.h EXCLUDE)
 endif()
 configure_package_config_file(cmake/CGAL_Penner_parameterizationConfig.cmake.in
   ${PROJECT_BINARY_DIR}/CGAL_Penner_parameterizationConfig.cmake

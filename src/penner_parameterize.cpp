@@ -3,11 +3,10 @@
 //
 // penner_parameterize: command-line front end of the Penner_parameterization package.
 
-#include "report_json.h"
-
 #include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
 #include <CGAL/Penner_parameterization/IO/write_file_atomically.h>
 #include <CGAL/Penner_parameterization/IO/write_parameterized_obj.h>
+#include <CGAL/Penner_parameterization/IO/write_report_json.h>
 #include <CGAL/Penner_parameterization/field/cross_field_file.h>
 #include <CGAL/Penner_parameterization/field/prescribed_cones.h>
 #include <CGAL/Penner_parameterization/input/Input_error.h>
@@ -16,6 +15,7 @@
 #include <CGAL/Penner_parameterization/input/remesh_input.h>
 #ifdef CGAL_PENNER_HAS_LEMON
 #include <CGAL/Penner_parameterization/quads/compute_integer_grid_map.h>
+#include <CGAL/Penner_parameterization/IO/write_quad_report_json.h>
 #include <CGAL/Penner_parameterization/quads/compute_quad_mesh.h>
 #endif
 #include <CGAL/Penner_parameterization/validation/measure_distortion.h>
@@ -40,7 +40,7 @@
 namespace PP = CGAL::Penner_parameterization;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using penner_tool::Json;
+using Json = PP::IO::Report_json;
 
 namespace {
 
@@ -282,328 +282,6 @@ double seconds_since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-Json repair_to_json(const PP::Input_notices::Repair& repair)
-{
-  Json j = Json::object();
-  j["merged_points"] = repair.merged_points;
-  j["removed_polygons"] = repair.removed_polygons;
-  j["removed_degenerate"] = repair.removed_degenerate;
-  j["reoriented_faces"] = repair.reoriented_faces;
-  j["duplicated_points"] = repair.duplicated_points;
-  j["duplicated_vertices"] = repair.duplicated_vertices;
-  j["removed_components"] = repair.removed_components;
-  return j;
-}
-
-Json statistics_to_json(const PP::Mesh_statistics& stats)
-{
-  Json j = Json::object();
-  j["vertices"] = stats.vertices;
-  j["faces"] = stats.faces;
-  j["edges"] = stats.edges;
-  j["components"] = stats.components.size();
-  Json genus = Json::array();
-  Json loops = Json::array();
-  for (const PP::Component_statistics& c : stats.components) {
-    genus.push_back(c.genus);
-    loops.push_back(c.boundary_loops);
-  }
-  j["genus"] = genus;
-  j["boundary_loops"] = loops;
-  return j;
-}
-
-// {"kpi/2": count} for a histogram of multiples of pi/2
-Json quarter_turn_histogram(const std::map<int, std::size_t>& h)
-{
-  Json j = Json::object();
-  for (const auto& entry : h) j[std::to_string(entry.first) + "pi/2"] = entry.second;
-  return j;
-}
-
-Json features_to_json(const PP::Feature_report& f)
-{
-  Json j = Json::object();
-  j["detected"] = f.detected;
-  j["after_cleanup"] = f.after_cleanup;
-  j["feature_edges"] = f.feature_edges;
-  j["hard"] = f.hard;
-  j["soft"] = f.soft;
-  j["feature_components"] = f.feature_components;
-  j["cut_components"] = f.cut_components;
-  j["sectors"] = f.sectors;
-  j["refinement_vertices_added"] = f.refinement_vertices_added;
-  return j;
-}
-
-Json field_to_json(const PP::Feature_aligned_parameterization_result<Mesh::Point>& result)
-{
-  const PP::Holonomy_signature& signature = result.signature;
-  const PP::Signature_corrections& corrections = result.corrections;
-  std::map<int, std::size_t> cones, sectors;
-  for (const PP::Angle_target& t : signature.targets) {
-    if (t.is_sector) ++sectors[t.quarter_turns];
-    else if (t.quarter_turns != 4) ++cones[t.quarter_turns];
-  }
-  std::size_t total_cones = 0, total_sectors = 0;
-  for (const auto& entry : cones) total_cones += entry.second;
-  for (const auto& entry : sectors) total_sectors += entry.second;
-  Json j = Json::object();
-  j["cones"] = total_cones;
-  j["cone_angles"] = quarter_turn_histogram(cones);
-  j["feature_sectors"] = total_sectors;
-  j["sector_angles"] = quarter_turn_histogram(sectors);
-  j["max_rounding_error"] = signature.max_rounding_error;
-  Json list = Json::array();
-  for (const std::string& m : signature.corrections) list.push_back(m);
-  for (const std::string& m : corrections.messages) list.push_back(m);
-  j["corrections"] = list;
-  j["path_corrections"] = signature.path_corrections;
-  // what became of the targets below their minimum (manual, section PennerUnresolvedTargets)
-  j["below_minimum"] = result.targets_below_minimum;
-  j["resolved_by_correction"] = result.targets_below_minimum - result.targets_left_by_corrections;
-  j["resolved_by_dropping"] = result.targets_left_by_corrections - std::min(result.targets_left_by_corrections, signature.unresolved);
-  j["unresolved"] = signature.unresolved;
-  Json dropped = Json::array();
-  for (const PP::Dropped_feature_edge& d : result.dropped_feature_edges) {
-    Json e = Json::object();
-    e["edge"] = {d.source, d.target};
-    e["vertex"] = d.vertex;
-    e["quarter_turns"] = d.quarter_turns;
-    e["minimum_quarter_turns"] = d.minimum_quarter_turns;
-    e["hard"] = d.was_hard;
-    e["reason"] = d.reason;
-    dropped.push_back(e);
-  }
-  j["dropped_feature_edges"] = dropped;
-  return j;
-}
-
-Json layout_to_json(const PP::Feature_aligned_parameterization_result<Mesh::Point>& r, const PP::Parameterization_validation& v)
-{
-  const PP::Layout_report& l = r.layout;
-  Json j = Json::object();
-  j["vertices"] = v.vertices;
-  j["faces"] = v.faces;
-  j["crossings"] = l.crossings;
-  j["flips"] = l.flips;
-  j["cut_edges"] = l.cut_edges;
-  j["inverted"] = v.inverted;
-  j["degenerate"] = v.degenerate;
-  j["max_seam_error"] = std::max(v.max_seam_angle_error, v.max_seam_length_error);
-  j["max_seam_angle_error"] = v.max_seam_angle_error;
-  j["max_seam_length_error"] = v.max_seam_length_error;
-  j["seam_edges"] = v.seam_edges;
-  j["max_cone_error"] = std::max(v.max_cone_error, r.max_sector_error);
-  j["max_sector_error"] = r.max_sector_error;
-  j["feature_edges"] = v.per_input_edge ? v.hard_feature_edges + v.soft_feature_edges : v.feature_edges;
-  j["max_feature_alignment_error"] = v.max_feature_alignment_error;
-  j["hard_edges"] = v.hard_feature_edges;
-  j["hard_max_error"] = v.max_hard_alignment_error;
-  j["soft_met"] = v.soft_met;
-  j["soft_misaligned"] = v.soft_misaligned;
-  j["soft_max_error"] = v.max_soft_alignment_error;
-  j["stitched_edges"] = r.stitching.stitched_edges;
-  j["stitch_insertions"] = r.stitching.insertions;
-  j["stitch_merged_points"] = r.stitching.merged_points;
-  j["charts_rotated"] = r.alignment.rotated;
-  j["charts_rotated_by_boundary"] = r.alignment.rotated_by_boundary;
-  j["snapped_lines"] = r.alignment.snapped_lines;
-  j["unsnapped_lines"] = r.alignment.unsnapped_lines;
-  j["nudged_vertices"] = r.alignment.nudged_vertices;
-  j["min_uv_angle"] = v.min_uv_angle;
-  j["overlay_vertices_inserted"] = l.inserted_before_simplification;
-  j["removed_by_simplification"] = l.removed_by_simplification + r.simplification.removed;
-  j["simplification_pass_limit"] = r.simplification.reached_pass_limit;
-  j["used_high_precision"] = l.used_high_precision;
-  if (l.used_high_precision) j["high_precision_reason"] = l.high_precision_reason;
-  return j;
-}
-
-// The loops actually built on the surface of the solve (the mesh, or the double cover of the
-// feature-cut mesh), with their targets: loops, component_loops, loop_rounding_error, loop_targets
-// (by multiple of pi/2) and component_angles (kappa^fc, by multiple of pi/2).
-void add_loops_to_json(Json& j, const PP::Metric_targets& targets)
-{
-  const double quarter = CGAL_PI / 2;
-  std::map<int, std::size_t> loop_targets, component_angles;
-  for (double kappa : targets.loop_holonomies) ++loop_targets[int(std::lround(kappa / quarter))];
-  for (double kappa : targets.component_angles) ++component_angles[int(std::lround(kappa / quarter))];
-  j["loops"] = targets.loops.size() - targets.component_loops;
-  j["component_loops"] = targets.component_loops;
-  j["dropped_torus_loops"] = targets.dropped_torus_loops;
-  j["loop_rounding_error"] = targets.max_loop_rounding_error;
-  j["loop_targets"] = quarter_turn_histogram(loop_targets);
-  j["component_angles"] = quarter_turn_histogram(component_angles);
-}
-
-Json quality_to_json(const PP::Distortion_statistics& d, double min_uv_angle)
-{
-  Json j;
-  j["symmetric_dirichlet_mean"] = d.symmetric_dirichlet_mean;
-  j["symmetric_dirichlet_p99"] = d.symmetric_dirichlet_p99;
-  j["symmetric_dirichlet_max"] = d.symmetric_dirichlet_max;
-  j["conformal_above_2_share"] = d.conformal_above_2_share;
-  j["conformal_max"] = d.conformal_max;
-  j["min_uv_angle_degrees"] = min_uv_angle * 180 / CGAL_PI;
-  j["uv_scale"] = d.uv_scale;
-  return j;
-}
-
-Json refinement_to_json(const PP::Feature_aligned_parameterization_result<Mesh::Point>& r)
-{
-  const auto& refinement = r.refinement;
-  Json j = Json::object();
-  j["rounds"] = refinement.rounds;
-  j["faces_before"] = refinement.faces_before;
-  j["faces_after"] = refinement.faces_after;
-  j["split_edges"] = refinement.split_edges;
-  j["p99"] = refinement.p99;
-  int factorizations = 0;
-  double seconds = 0.;
-  for (const PP::Uv_optimization_report& pass : refinement.optimizations) {
-    factorizations += pass.factorizations;
-    seconds += pass.seconds;
-  }
-  j["newton_steps"] = refinement.newton_steps();
-  j["factorizations"] = factorizations;
-  j["optimization_seconds"] = seconds;
-  if (!refinement.rejected.empty()) j["rejected"] = refinement.rejected;
-  return j;
-}
-
-Json input_refinement_to_json(const PP::Feature_aligned_parameterization_result<Mesh::Point>& r)
-{
-  const auto& i = r.input_refinement;
-  Json j = Json::object();
-  j["kept"] = i.kept;
-  j["target_edge_length"] = i.faces.target_edge_length;
-  j["faces_before"] = i.faces.faces_before;
-  j["faces_after"] = i.faces.faces_after;
-  j["vertices_added"] = i.faces.vertices_added;
-  j["edges_split"] = i.faces.edges_split;
-  j["capped_faces"] = i.faces.capped_faces;
-  j["min_angle_degrees_before"] = i.faces.min_angle_degrees_before;
-  j["min_angle_degrees_after"] = i.faces.min_angle_degrees_after;
-  j["p99_before"] = i.p99_before;
-  j["p99_after"] = i.p99_after;
-  j["first_rounds_deferred"] = i.first_rounds_deferred;
-  j["seconds"] = i.seconds;
-  if (!i.rejected.empty()) j["rejected"] = i.rejected;
-  return j;
-}
-
-Json optimization_to_json(const PP::Feature_aligned_parameterization_result<Mesh::Point>& r)
-{
-  const PP::Uv_optimization_report& o = r.optimization;
-  Json j = Json::object();
-  j["kept"] = r.optimized;
-  if (!r.optimization_rejected.empty()) j["rejected"] = r.optimization_rejected;
-  j["stop"] = PP::to_string(o.stop);
-  j["iterations_first_norm"] = o.iterations_first_norm;
-  j["iterations_fallback_norm"] = o.iterations_fallback_norm;
-  j["final_norm"] = o.final_norm;
-  j["energy_start"] = o.energy_start;
-  j["energy_start_final_norm"] = o.energy_start_final_norm;
-  j["energy_end"] = o.energy_end;
-  j["uv_values"] = o.uv_values;
-  j["free_variables"] = o.free_variables;
-  j["rank"] = o.rank;
-  j["dependent_rows"] = o.dependent_rows;
-  j["seam_rows"] = o.seam_rows;
-  j["feature_rows"] = o.feature_rows;
-  j["boundary_rows"] = o.boundary_rows;
-  j["soft_rows"] = o.soft_rows;
-  j["unaligned_boundary_edges"] = o.unaligned_boundary_edges;
-  j["max_constraint_residual_before"] = o.max_constraint_residual_before;
-  j["max_constraint_residual_after"] = o.max_constraint_residual_after;
-  j["sanitized"] = o.sanitized;
-  j["max_soft_residual_before"] = o.max_soft_residual_before;
-  j["max_soft_residual_after"] = o.max_soft_residual_after;
-  j["steps_limited_by_flips"] = o.steps_limited_by_flips;
-  j["refused_trials"] = o.refused_trials;
-  j["regularized_steps"] = o.regularized_steps;
-  j["factorizations"] = o.factorizations;
-  j["reused_factorizations"] = o.reused_factorizations;
-  j["own_ordering_fallback"] = o.own_ordering_fallback;
-  j["seconds_assembly"] = o.seconds_assembly;
-  j["seconds_factorization"] = o.seconds_factorization;
-  j["seconds_line_search"] = o.seconds_line_search;
-  return j;
-}
-
-Json solve_to_json(const PP::Metric_result& r)
-{
-  Json j = Json::object();
-  j["status"] = PP::to_string(r.status);
-  j["newton_iterations"] = r.newton_iterations;
-  j["linear_solves"] = r.linear_solves;
-  j["constraints"] = r.number_of_constraints;
-  j["loop_constraints"] = r.number_of_loop_constraints;
-  j["max_error"] = r.max_error;
-  j["max_vertex_error"] = r.max_vertex_error;
-  j["angle_error_sum"] = r.angle_error_sum;
-  j["extended_angle_error_sum"] = r.extended_angle_error_sum;
-  j["extended_max_error"] = r.extended_max_error;
-  j["min_angle"] = r.min_angle;
-  j["flips"] = r.flips;
-  j["seconds_per_solve"] = r.seconds_per_solve;
-  j["linear_solver"] = r.linear_solver;
-  return j;
-}
-
-Json feature_solve_to_json(const PP::Feature_aligned_metric<Mesh::Point>& m)
-{
-  const PP::Feature_metric_result& r = m.solve;
-  Json j = Json::object();
-  const bool feature_free = m.path == PP::Feature_solve_path::feature_free;
-  j["status"] = !m.has_metric() ? std::string("failed")
-                : feature_free ? std::string(PP::to_string(m.feature_free.status))
-                               : std::string(PP::to_string(r.status));
-  j["path"] = PP::to_string(m.path);
-  if (!feature_free && m.has_metric()) j["stop"] = PP::to_string(r.stop);
-  j["linear_solves"] = m.linear_solves;
-  j["warm_start_solves"] = r.warm_start_solves;
-  j["projection_solves"] = r.projection_solves;
-  j["outer_solves"] = r.outer_solves;
-  j["projections"] = r.projections;
-  j["outer_iterations"] = r.outer_iterations;
-  j["newton_iterations"] = feature_free ? m.feature_free.newton_iterations : r.newton_iterations;
-  j["regularized_solves"] = r.regularized_solves;
-  j["constraints_full"] = m.full_rows;
-  j["constraints_hard"] = m.hard_rows;
-  j["length_constraints"] = m.length_rows;
-  j["max_hard_error"] = feature_free ? m.feature_free.max_vertex_error : r.max_hard_error;
-  j["max_full_error"] = feature_free ? m.feature_free.max_vertex_error : r.max_full_error;
-  j["soft_edges"] = m.soft.soft_edges;
-  j["soft_edges_met"] = m.soft.met;
-  Json worst = Json::object();
-  worst["error"] = m.soft.worst_error;
-  worst["input_edge"] = m.soft.worst_edge;
-  worst["kind"] = PP::to_string(m.soft.worst_kind);
-  if (m.soft.soft_edges > 0) j["worst_soft_constraint"] = worst;
-  if (!feature_free && r.worst_full_row >= 0) {
-    const PP::Constraint_source source = PP::constraint_source(r.worst_full_constraint, m.constraints);
-    Json w = Json::object();
-    w["error"] = r.worst_full_row_error;
-    w["kind"] = PP::to_string(r.worst_full_constraint.kind);
-    w[PP::to_string(source.element)] = source.index;
-    j["worst_full_constraint"] = w;
-  }
-  j["hard_edges_dropped"] = m.hard_edges_dropped;
-  j["min_triangle_quality"] = r.max_circumradius_ratio > 0. ? 1. / r.max_circumradius_ratio : 0.;
-  j["multi_segment_paths"] = r.multi_segment_paths;
-  j["flips"] = feature_free ? m.feature_free.flips : r.flips;
-  const std::size_t solves = m.linear_solves;
-  const double solve_seconds = feature_free ? m.feature_free.seconds_per_solve * double(m.feature_free.linear_solves) : r.solve_seconds;
-  j["seconds_per_solve"] = solves ? solve_seconds / double(solves) : 0.;
-  j["linear_solver"] = PP::internal::Min_norm_step::solver_name;
-  Json messages = Json::array();
-  for (const std::string& message : m.messages) messages.push_back(message);
-  j["fallbacks"] = messages;
-  return j;
-}
-
 void print_signature(const PP::Holonomy_signature& signature, const PP::Signature_corrections& corrections)
 {
   std::map<int, std::size_t> cones;
@@ -619,130 +297,9 @@ void print_signature(const PP::Holonomy_signature& signature, const PP::Signatur
             << " correction(s)\n";
 }
 
-void write_report(const std::string& path, const Json& report)
-{
-  PP::IO::write_file_atomically(path, [&](std::ostream& out) {
-    penner_tool::write_json(out, report);
-    out << "\n";
-  });
-}
-
 } // namespace
 
 #ifdef CGAL_PENNER_HAS_LEMON
-// the report's sections of --integer-grid: one per stage (manual, section PennerIntegerGridMap)
-void add_integer_grid_map_to_json(Json& report, const PP::Integer_grid_map_result& r)
-{
-  const PP::Seam_sanitization_report& s = r.sanitization;
-  Json& sanitization = report["sanitization"];
-  sanitization["ok"] = s.ok;
-  sanitization["r_length"] = s.r_length;
-  sanitization["r_angle"] = s.r_angle;
-  sanitization["max_length_error"] = s.max_length_error;
-  sanitization["max_angle_error"] = s.max_angle_error;
-  sanitization["grid_exponent"] = s.grid_exponent;
-  sanitization["max_displacement"] = s.max_displacement;
-  sanitization["moved_values"] = s.moved_values;
-  sanitization["seconds"] = r.seconds_sanitization;
-  const PP::Tmesh_report& t = r.tmesh;
-  Json& tmesh = report["tmesh"];
-  tmesh["ok"] = t.ok;
-  tmesh["cones"] = t.cones;
-  tmesh["wall_corners"] = t.wall_corners;
-  tmesh["traces"] = t.traces;
-  tmesh["retraces"] = t.retraces;
-  tmesh["nodes"] = t.nodes;
-  tmesh["arcs"] = t.arcs;
-  tmesh["wall_arcs"] = t.wall_arcs;
-  tmesh["patches"] = t.patches;
-  tmesh["refined_vertices"] = t.refined_vertices;
-  tmesh["refined_faces"] = t.refined_faces;
-  tmesh["seconds"] = r.seconds_tmesh;
-  Json& quantization = report["quantization"];
-  quantization["scale"] = r.scale;
-  quantization["quad_size"] = r.quad_size;
-  quantization["quads"] = r.quads;
-  quantization["cost"] = r.quantization_cost;
-  quantization["total_deviation"] = r.total_deviation;
-  quantization["zero_arcs"] = r.zero_arcs;
-  quantization["arcs_below_half"] = r.arcs_below_half;
-  quantization["exact"] = r.quantization_exact;
-  quantization["orientable"] = r.quantization_orientable;
-  quantization["lower_bound"] = r.quantization_lower_bound;
-  quantization["branch_nodes"] = r.quantization_branch_nodes;
-  quantization["seconds"] = r.seconds_quantization;
-  Json& map = report["integer_grid_map"];
-  map["status"] = PP::to_string(r.status);
-  if (!r.message.empty()) map["error"] = r.message;
-  map["start_inverted"] = r.start_inverted;
-  map["uniform_weights"] = r.uniform_weights;
-  map["optimized"] = r.optimized;
-  if (!r.optimization_rejected.empty()) map["optimization_rejected"] = r.optimization_rejected;
-  const PP::Integer_grid_validation& v = r.validation;
-  map["valid"] = v.is_valid();
-  map["faces"] = v.faces;
-  map["inverted"] = v.inverted;
-  map["degenerate"] = v.degenerate;
-  map["inexact_transitions"] = v.inexact_transitions;
-  map["non_integer_translations"] = v.non_integer_translations;
-  map["cones"] = v.cones;
-  map["cones_off_grid"] = v.cones_off_grid;
-  map["misaligned_walls"] = v.misaligned_walls;
-  map["wall_sides_off_grid"] = v.wall_sides_off_grid;
-  map["symmetric_dirichlet_p99"] = r.quality.symmetric_dirichlet_p99;
-  map["symmetric_dirichlet_max"] = r.quality.symmetric_dirichlet_max;
-  map["seconds_start"] = r.seconds_start;
-  map["seconds_optimization"] = r.seconds_optimization;
-  map["optimization_stop"] = PP::to_string(r.optimization.stop);
-  map["optimization_iterations"] = r.optimization.iterations_first_norm + r.optimization.iterations_fallback_norm;
-  map["optimization_factorizations"] = r.optimization.factorizations;
-  map["seconds"] = r.seconds;
-}
-
-// the report's section of --quads (manual, section PennerQuadMesh)
-void add_quad_mesh_to_json(Json& report, const PP::Quad_mesh_report& q)
-{
-  Json& quads = report["quads"];
-  quads["ok"] = q.ok;
-  quads["valid"] = q.is_valid();
-  if (!q.message.empty()) quads["error"] = q.message;
-  quads["quads"] = q.quads;
-  quads["vertices"] = q.vertices;
-  quads["edges"] = q.edges;
-  quads["feature_edges"] = q.feature_edges;
-  quads["hard_edges"] = q.hard_edges;
-  quads["irregular"] = q.irregular;
-  Json& by_valence = quads["irregular_by_valence"];
-  by_valence = Json::object();
-  for (std::size_t k = 0; k < q.irregular_by_valence.size(); ++k)
-    if (q.irregular_by_valence[k] > 0) by_valence[std::to_string(k)] = q.irregular_by_valence[k];
-  quads["irregular_off_singularities"] = q.irregular_off_singularities;
-  quads["wrong_valence"] = q.wrong_valence;
-  quads["not_quads"] = q.not_quads;
-  quads["integer_area"] = q.integer_area;
-  quads["valid_polygon_mesh"] = q.valid_polygon_mesh;
-  quads["euler_input"] = q.euler_input;
-  quads["euler_quads"] = q.euler_quads;
-  quads["components_input"] = q.components_input;
-  quads["components_quads"] = q.components_quads;
-  quads["boundary_loops_input"] = q.boundary_loops_input;
-  quads["boundary_loops_quads"] = q.boundary_loops_quads;
-  quads["hard_edges_uncovered"] = q.hard_edges_uncovered;
-  quads["pinned_nodes_moved"] = q.pinned_nodes_moved;
-  quads["max_location_error"] = q.max_location_error;
-  quads["located_in_map"] = q.located_in_map;
-  quads["located_in_start_map"] = q.located_in_start_map;
-  quads["min_angle_degrees"] = q.min_angle_degrees;
-  quads["max_angle_degrees"] = q.max_angle_degrees;
-  quads["angles_below_1"] = q.angles_below_1;
-  quads["angles_above_179"] = q.angles_above_179;
-  quads["aspect_ratio_p99"] = q.aspect_ratio_p99;
-  quads["hausdorff_over_diagonal"] = q.hausdorff_over_diagonal;
-  quads["quad_size"] = q.quad_size;
-  quads["halvings"] = q.halvings;
-  quads["seconds"] = q.seconds;
-}
-
 void print_quad_mesh(std::ostream& out, const PP::Quad_mesh_report& q)
 {
   out << "quad mesh: " << (q.is_valid() ? "valid" : "INVALID") << (q.message.empty() ? "" : " (" + q.message + ")") << ", " << q.quads
@@ -805,14 +362,7 @@ int main(int argc, char** argv)
     Json remesh_json;
     if (options.remesh) {
       const PP::Remeshing_report r = PP::remesh_input(mesh, options.remesh_length, options.feature_angle);
-      Json& j = remesh_json;
-      j["target_edge_length"] = r.target_edge_length;
-      j["faces_before"] = r.faces_before;
-      j["faces_after"] = r.faces_after;
-      j["protected_edges"] = r.protected_edges_before;
-      j["fixed_vertices"] = r.fixed_vertices;
-      j["min_angle_degrees_before"] = r.min_angle_degrees_before;
-      j["min_angle_degrees_after"] = r.min_angle_degrees_after;
+      remesh_json = PP::IO::remeshing_to_json(r);
       if (!options.quiet)
         std::cout << "remesh: edge length " << r.target_edge_length << ", " << r.faces_before << " -> " << r.faces_after
                   << " faces, smallest angle " << r.min_angle_degrees_before << " -> " << r.min_angle_degrees_after
@@ -821,8 +371,8 @@ int main(int argc, char** argv)
     }
     const PP::Mesh_statistics stats = PP::compute_mesh_statistics(mesh);
     timings["input"] = seconds_since(stage_start);
-    report["input"] = statistics_to_json(stats);
-    if (notices.repair.ran) report["input"]["repair"] = repair_to_json(notices.repair);
+    report["input"] = PP::IO::statistics_to_json(stats);
+    if (notices.repair.ran) report["input"]["repair"] = PP::IO::repair_to_json(notices.repair);
     if (options.remesh) report["input"]["remesh"] = remesh_json;
     if (!options.quiet) {
       std::cout << "input: " << options.input << ": " << stats.vertices << " vertices, " << stats.faces << " faces, "
@@ -901,16 +451,18 @@ int main(int argc, char** argv)
     Mesh refined;
     const PP::Feature_aligned_parameterization_result<Mesh::Point> result =
       PP::compute_feature_aligned_parameterization(mesh, refined, pipeline, visitor);
+    using Status = PP::Feature_aligned_parameterization_result<Mesh::Point>::Status;
+    const bool has_layout = result.status != Status::solve_failed && result.status != Status::cancelled && result.status != Status::layout_failed;
+    const PP::Distortion_statistics quality = has_layout ? PP::measure_distortion(refined, PP::halfedge_uv_map(refined)) : PP::Distortion_statistics();
+    PP::IO::add_parameterization_report(report, result, quality);
 
     timings["features"] = result.seconds.features;
-    report["features"] = features_to_json(result.features);
     if (!options.quiet)
       std::cout << "features: " << result.features.feature_edges << " feature edges (" << result.features.hard << " hard, "
                 << result.features.soft << " soft) in " << result.features.feature_components << " curve component(s); "
                 << result.features.cut_components << " region(s); " << result.features.refinement_vertices_added
                 << " vertices added by refinement\n";
     timings["field"] = result.seconds.field;
-    report["field"] = field_to_json(result);
     if (!options.quiet) {
       print_signature(result.signature, result.corrections);
       for (const PP::Dropped_feature_edge& d : result.dropped_feature_edges) std::cout << "  " << d.reason << "\n";
@@ -918,11 +470,9 @@ int main(int argc, char** argv)
     if (!options.write_field.empty() && options.cones.empty())
       PP::IO::write_file_atomically(options.write_field,
                                     [&](std::ostream& out) { PP::write_cross_field(out, result.feature_mesh, result.field); });
-    if (!result.targets.vertex_angles.empty()) add_loops_to_json(report["field"], result.targets);
     timings["solve"] = result.seconds.solve;
     if (result.has_features) {
       const PP::Feature_aligned_metric<Mesh::Point>& metric = result.metric;
-      report["solve"] = feature_solve_to_json(metric);
       if (!options.quiet) {
         for (const std::string& message : metric.messages) std::cout << "  fallback: " << message << "\n";
         std::cout << "solve: " << (metric.has_metric() ? "metric found" : "failed") << " (path "
@@ -935,13 +485,11 @@ int main(int argc, char** argv)
       }
     } else {
       const PP::Metric_result& solve = result.seamless_solve;
-      report["solve"] = solve_to_json(solve);
       if (!options.quiet && solve.newton_iterations + solve.linear_solves > 0)
         std::cout << "solve: " << PP::to_string(solve.status) << " after " << solve.newton_iterations
                   << " Newton steps, max error " << solve.max_error << ", " << solve.number_of_constraints
                   << " constraints (" << solve.number_of_loop_constraints << " loops)\n";
     }
-    using Status = PP::Feature_aligned_parameterization_result<Mesh::Point>::Status;
     auto throw_time_limit = [&]() {
       std::ostringstream m;
       m << "time limit of " << options.time_limit << " s reached in stage " << stage_name << " after "
@@ -958,19 +506,9 @@ int main(int argc, char** argv)
     timings["validation"] = result.seconds.validation;
     if (result.status == Status::layout_failed) throw std::runtime_error("layout: " + result.message);
     const PP::Parameterization_validation& check = result.validation;
-    report["layout"] = layout_to_json(result, check);
-    const PP::Distortion_statistics quality = PP::measure_distortion(refined, PP::halfedge_uv_map(refined));
-    report["quality"] = quality_to_json(quality, check.min_uv_angle);
     const bool optimization_ran = result.optimization.stop != PP::Uv_optimization_report::Stop::not_run ||
                                   !result.optimization_rejected.empty();
-    if (optimization_ran) {
-      timings["optimization"] = result.seconds.optimization;
-      report["optimization"] = optimization_to_json(result);
-      report["quality"]["before_optimization"] =
-        quality_to_json(result.optimization.quality_before, result.unoptimized_validation.min_uv_angle);
-      report["refinement"] = refinement_to_json(result);
-      if (result.input_refinement.ran) report["input_refinement"] = input_refinement_to_json(result);
-    }
+    if (optimization_ran) timings["optimization"] = result.seconds.optimization;
     if (!options.quiet) {
       std::cout << "layout: " << check.faces << " faces, " << num_vertices(refined) << " vertices ("
                 << result.layout.crossings << " crossings, " << result.layout.removed_by_simplification + result.simplification.removed
@@ -1041,12 +579,12 @@ int main(int argc, char** argv)
         igm_result = PP::compute_integer_grid_map(refined, PP::halfedge_uv_map(refined), igm, igm_options);
       }
       timings["integer_grid_map"] = igm_result.seconds;
-      add_integer_grid_map_to_json(report, igm_result);
+      PP::IO::add_integer_grid_map_report(report, igm_result);
       if (!options.quiet) print_integer_grid_map(std::cout, igm_result);
       if (!igm_result.ok()) throw std::runtime_error("the integer-grid map: " + igm_result.message);
       if (options.quads) {
         timings["quads"] = quad_report.seconds;
-        add_quad_mesh_to_json(report, quad_report);
+        PP::IO::add_quad_mesh_report(report, quad_report);
         if (!options.quiet) print_quad_mesh(std::cout, quad_report);
         if (!quad_report.is_valid())
           throw std::runtime_error(quad_report.ok ? "the quad mesh fails its checks" : "the quad mesh: " + quad_report.message);
@@ -1113,7 +651,7 @@ int main(int argc, char** argv)
   report["timings"] = timings;
   if (!options.report.empty()) {
     try {
-      write_report(options.report, report);
+      PP::IO::write_report_json_file(options.report, report);
     } catch (const std::exception& e) {
       std::cerr << "penner_parameterize: error: " << e.what() << "\n";
       if (status == exit_ok) status = exit_failure;

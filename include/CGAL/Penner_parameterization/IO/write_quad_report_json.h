@@ -1,0 +1,140 @@
+// Copyright (c) 2026 The CGAL Penner_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PENNER_PARAMETERIZATION_IO_WRITE_QUAD_REPORT_JSON_H
+#define CGAL_PENNER_PARAMETERIZATION_IO_WRITE_QUAD_REPORT_JSON_H
+
+// The report's sections of the quad stage (manual, sections PennerIntegerGridMap and PennerQuadMesh),
+// as the tool writes them with --integer-grid and --quads.
+
+#include <CGAL/Penner_parameterization/IO/write_report_json.h>
+#include <CGAL/Penner_parameterization/quads/compute_integer_grid_map.h>
+#include <CGAL/Penner_parameterization/quads/extract_quad_mesh.h>
+
+#include <string>
+
+namespace CGAL {
+namespace Penner_parameterization {
+namespace IO {
+
+/// \ingroup PkgPennerParameterizationIO
+/// adds to `report` the sections `sanitization`, `tmesh`, `quantization` and `integer_grid_map` of
+/// `compute_integer_grid_map()`'s result, one per stage (manual, section PennerIntegerGridMap)
+inline void add_integer_grid_map_report(Report_json& report, const Integer_grid_map_result& r)
+{
+  const Seam_sanitization_report& s = r.sanitization;
+  Report_json& sanitization = report["sanitization"];
+  sanitization["ok"] = s.ok;
+  sanitization["r_length"] = s.r_length;
+  sanitization["r_angle"] = s.r_angle;
+  sanitization["max_length_error"] = s.max_length_error;
+  sanitization["max_angle_error"] = s.max_angle_error;
+  sanitization["grid_exponent"] = s.grid_exponent;
+  sanitization["max_displacement"] = s.max_displacement;
+  sanitization["moved_values"] = s.moved_values;
+  sanitization["seconds"] = r.seconds_sanitization;
+  const Tmesh_report& t = r.tmesh;
+  Report_json& tmesh = report["tmesh"];
+  tmesh["ok"] = t.ok;
+  tmesh["cones"] = t.cones;
+  tmesh["wall_corners"] = t.wall_corners;
+  tmesh["traces"] = t.traces;
+  tmesh["retraces"] = t.retraces;
+  tmesh["nodes"] = t.nodes;
+  tmesh["arcs"] = t.arcs;
+  tmesh["wall_arcs"] = t.wall_arcs;
+  tmesh["patches"] = t.patches;
+  tmesh["refined_vertices"] = t.refined_vertices;
+  tmesh["refined_faces"] = t.refined_faces;
+  tmesh["seconds"] = r.seconds_tmesh;
+  Report_json& quantization = report["quantization"];
+  quantization["scale"] = r.scale;
+  quantization["quad_size"] = r.quad_size;
+  quantization["quads"] = r.quads;
+  quantization["cost"] = r.quantization_cost;
+  quantization["total_deviation"] = r.total_deviation;
+  quantization["zero_arcs"] = r.zero_arcs;
+  quantization["arcs_below_half"] = r.arcs_below_half;
+  quantization["exact"] = r.quantization_exact;
+  quantization["orientable"] = r.quantization_orientable;
+  quantization["lower_bound"] = r.quantization_lower_bound;
+  quantization["branch_nodes"] = r.quantization_branch_nodes;
+  quantization["seconds"] = r.seconds_quantization;
+  Report_json& map = report["integer_grid_map"];
+  map["status"] = to_string(r.status);
+  if (!r.message.empty()) map["error"] = r.message;
+  map["start_inverted"] = r.start_inverted;
+  map["uniform_weights"] = r.uniform_weights;
+  map["optimized"] = r.optimized;
+  if (!r.optimization_rejected.empty()) map["optimization_rejected"] = r.optimization_rejected;
+  const Integer_grid_validation& v = r.validation;
+  map["valid"] = v.is_valid();
+  map["faces"] = v.faces;
+  map["inverted"] = v.inverted;
+  map["degenerate"] = v.degenerate;
+  map["inexact_transitions"] = v.inexact_transitions;
+  map["non_integer_translations"] = v.non_integer_translations;
+  map["cones"] = v.cones;
+  map["cones_off_grid"] = v.cones_off_grid;
+  map["misaligned_walls"] = v.misaligned_walls;
+  map["wall_sides_off_grid"] = v.wall_sides_off_grid;
+  map["symmetric_dirichlet_p99"] = r.quality.symmetric_dirichlet_p99;
+  map["symmetric_dirichlet_max"] = r.quality.symmetric_dirichlet_max;
+  map["seconds_start"] = r.seconds_start;
+  map["seconds_optimization"] = r.seconds_optimization;
+  map["optimization_stop"] = to_string(r.optimization.stop);
+  map["optimization_iterations"] = r.optimization.iterations_first_norm + r.optimization.iterations_fallback_norm;
+  map["optimization_factorizations"] = r.optimization.factorizations;
+  map["seconds"] = r.seconds;
+}
+
+/// \ingroup PkgPennerParameterizationIO
+/// adds to `report` the section `quads` of `extract_quad_mesh()`'s report (manual, section PennerQuadMesh)
+inline void add_quad_mesh_report(Report_json& report, const Quad_mesh_report& q)
+{
+  Report_json& quads = report["quads"];
+  quads["ok"] = q.ok;
+  quads["valid"] = q.is_valid();
+  if (!q.message.empty()) quads["error"] = q.message;
+  quads["quads"] = q.quads;
+  quads["vertices"] = q.vertices;
+  quads["edges"] = q.edges;
+  quads["feature_edges"] = q.feature_edges;
+  quads["hard_edges"] = q.hard_edges;
+  quads["irregular"] = q.irregular;
+  Report_json& by_valence = quads["irregular_by_valence"];
+  by_valence = Report_json::object();
+  for (std::size_t k = 0; k < q.irregular_by_valence.size(); ++k)
+    if (q.irregular_by_valence[k] > 0) by_valence[std::to_string(k)] = q.irregular_by_valence[k];
+  quads["irregular_off_singularities"] = q.irregular_off_singularities;
+  quads["wrong_valence"] = q.wrong_valence;
+  quads["not_quads"] = q.not_quads;
+  quads["integer_area"] = q.integer_area;
+  quads["valid_polygon_mesh"] = q.valid_polygon_mesh;
+  quads["euler_input"] = q.euler_input;
+  quads["euler_quads"] = q.euler_quads;
+  quads["components_input"] = q.components_input;
+  quads["components_quads"] = q.components_quads;
+  quads["boundary_loops_input"] = q.boundary_loops_input;
+  quads["boundary_loops_quads"] = q.boundary_loops_quads;
+  quads["hard_edges_uncovered"] = q.hard_edges_uncovered;
+  quads["pinned_nodes_moved"] = q.pinned_nodes_moved;
+  quads["max_location_error"] = q.max_location_error;
+  quads["located_in_map"] = q.located_in_map;
+  quads["located_in_start_map"] = q.located_in_start_map;
+  quads["min_angle_degrees"] = q.min_angle_degrees;
+  quads["max_angle_degrees"] = q.max_angle_degrees;
+  quads["angles_below_1"] = q.angles_below_1;
+  quads["angles_above_179"] = q.angles_above_179;
+  quads["aspect_ratio_p99"] = q.aspect_ratio_p99;
+  quads["hausdorff_over_diagonal"] = q.hausdorff_over_diagonal;
+  quads["quad_size"] = q.quad_size;
+  quads["halvings"] = q.halvings;
+  quads["seconds"] = q.seconds;
+}
+
+} // namespace IO
+} // namespace Penner_parameterization
+} // namespace CGAL
+
+#endif // CGAL_PENNER_PARAMETERIZATION_IO_WRITE_QUAD_REPORT_JSON_H
