@@ -361,30 +361,20 @@ std::vector<CGAL::Epick::Vector_3> refined_face_field_directions(const CGAL::Sur
 }
 
 // the cone targets of the stitched mesh: at an input vertex the sum of the targets of its sectors
-// (cut-mesh vertices, halved on the symmetry line where the double cover counts both sheets)
+// (cut-mesh vertices, halved on the symmetry line where the double cover counts both sheets), at an
+// inserted vertex those of refined_cone_targets()
 template <typename P>
 std::vector<double> stitched_cone_targets(const CGAL::Surface_mesh<P>& stitched, const CGAL::Surface_mesh<P>& feature_mesh,
                                           const Feature_cut_mesh<P>& cut, const Penner_triangulation& tri,
                                           const std::vector<double>& vertex_angles)
 {
-  using Mesh = CGAL::Surface_mesh<P>;
-  const double two_pi = 2 * CGAL_PI;
   std::vector<double> per_input(feature_mesh.num_vertices(), 0.);
   const auto ancestor = cut.vertex_ancestor_map();
   for (auto c : cut.mesh.vertices()) {
     const int t = static_cast<int>(std::size_t(c));
     per_input[std::size_t(get(ancestor, c))] += one_sheet_target(tri, vertex_angles, t);
   }
-  bool found = false;
-  const auto input_vertex = internal::find_refined_mesh_property<typename Mesh::Vertex_index, std::size_t>(
-    stitched, Refined_mesh_property_names::input_vertex, found);
-  std::vector<double> out(stitched.num_vertices(), two_pi);
-  for (auto v : stitched.vertices()) {
-    const std::size_t s = get(input_vertex, v);
-    if (s == Refined_mesh_property_names::no_index) out[std::size_t(v)] = stitched.is_border(v, true) ? CGAL_PI : two_pi;
-    else out[std::size_t(v)] = per_input[s];
-  }
-  return out;
+  return targets_by_source_vertex(stitched, per_input, "stitched_cone_targets");
 }
 
 // The largest sector-angle error of the laid-out feature-cut charts against the rows the metric was

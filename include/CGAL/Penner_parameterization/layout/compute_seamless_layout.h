@@ -462,6 +462,31 @@ inline double one_sheet_target(const Penner_triangulation& tri, const std::vecto
 }
 } // namespace internal
 
+namespace internal {
+/// the one-sided target angle at every vertex of a refined mesh from the targets of the vertices it
+/// comes from (its input-vertex property): `per_source[s]` at a vertex of source vertex s, 2 pi at an
+/// inserted vertex inside and pi on the boundary; `caller` names the function in the error thrown
+/// when the mesh has no input-vertex property
+template <typename P>
+std::vector<double> targets_by_source_vertex(const CGAL::Surface_mesh<P>& refined, const std::vector<double>& per_source,
+                                             const char* caller)
+{
+  using Mesh = CGAL::Surface_mesh<P>;
+  const double two_pi = 6.283185307179586476925286766559;
+  bool found = false;
+  const auto input_vertex = internal::find_refined_mesh_property<typename Mesh::Vertex_index, std::size_t>(
+    refined, Refined_mesh_property_names::input_vertex, found);
+  if (!found) throw std::invalid_argument(std::string(caller) + ": the mesh has no input-vertex property");
+  std::vector<double> out(refined.num_vertices(), two_pi);
+  for (typename Mesh::Vertex_index v : refined.vertices()) {
+    const std::size_t s = get(input_vertex, v);
+    if (s == Refined_mesh_property_names::no_index) out[v.idx()] = refined.is_border(v, true) ? two_pi / 2 : two_pi;
+    else out[v.idx()] = per_source[s];
+  }
+  return out;
+}
+} // namespace internal
+
 /// \ingroup PkgPennerParameterizationLayout
 /// the one-sided target angle at every vertex of a refined mesh, for `validate_parameterization()`:
 /// an input vertex gets its target from `vertex_angles` (indexed by the vertices of `tri`, where a
@@ -471,23 +496,11 @@ template <typename P>
 std::vector<double> refined_cone_targets(const CGAL::Surface_mesh<P>& refined, const Penner_triangulation& tri,
                                          const std::vector<double>& vertex_angles)
 {
-  using Mesh = CGAL::Surface_mesh<P>;
-  const double two_pi = 6.283185307179586476925286766559;
-  bool found = false;
-  const auto input_vertex = internal::find_refined_mesh_property<typename Mesh::Vertex_index, std::size_t>(
-    refined, Refined_mesh_property_names::input_vertex, found);
-  if (!found) throw std::invalid_argument("refined_cone_targets: the mesh has no input-vertex property");
-  std::vector<double> out(refined.num_vertices(), two_pi);
-  for (typename Mesh::Vertex_index v : refined.vertices()) {
-    const std::size_t s = get(input_vertex, v);
-    if (s == Refined_mesh_property_names::no_index) {
-      out[v.idx()] = refined.is_border(v, true) ? two_pi / 2 : two_pi;
-    } else {
-      const int t = static_cast<int>(s); // source vertex s is vertex s of the triangulation
-      out[v.idx()] = internal::one_sheet_target(tri, vertex_angles, t);
-    }
-  }
-  return out;
+  // source vertex s is vertex s of the triangulation
+  std::vector<double> per_source(vertex_angles.size());
+  for (std::size_t t = 0; t < per_source.size(); ++t)
+    per_source[t] = internal::one_sheet_target(tri, vertex_angles, static_cast<int>(t));
+  return internal::targets_by_source_vertex(refined, per_source, "refined_cone_targets");
 }
 
 } // namespace Penner_parameterization

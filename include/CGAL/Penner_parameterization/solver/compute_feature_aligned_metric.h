@@ -258,6 +258,18 @@ Feature_aligned_metric<Point> compute_feature_aligned_metric(CGAL::Surface_mesh<
 
   Metric_targets targets;
   Feature_constraints constraints;
+  // an attempt that throws is a failed one, with the exception's message
+  auto attempt_or_failure = [&](const std::vector<bool>& hard, const Eigen::VectorXd& start, const Feature_solve_options& solve,
+                                bool warm_start) {
+    try {
+      return attempt(hard, start, solve, warm_start, targets, constraints);
+    } catch (const std::exception& e) {
+      Feature_metric_result failed;
+      failed.status = Feature_metric_result::Status::failed;
+      failed.message = e.what();
+      return failed;
+    }
+  };
   Feature_metric_result r;
   bool has_features = false;
   {
@@ -270,13 +282,7 @@ Feature_aligned_metric<Point> compute_feature_aligned_metric(CGAL::Surface_mesh<
     r.status = Feature_metric_result::Status::failed;
     r.message = "the mesh has no feature edges";
   } else {
-    try {
-      r = attempt(forest, Eigen::VectorXd(), options.solve, true, targets, constraints);
-    } catch (const std::exception& e) {
-      r = Feature_metric_result();
-      r.status = Feature_metric_result::Status::failed;
-      r.message = e.what();
-    }
+    r = attempt_or_failure(forest, Eigen::VectorXd(), options.solve, true);
   }
   result.linear_solves += r.linear_solves();
   if (r.has_metric()) {
@@ -292,14 +298,7 @@ Feature_aligned_metric<Point> compute_feature_aligned_metric(CGAL::Surface_mesh<
       std::size_t dropped = 0;
       for (std::size_t e = 0; e < reduced.size(); ++e) dropped += (forest[e] && !reduced[e]) ? 1 : 0;
       result.hard_edges_dropped = dropped;
-      try {
-        r = attempt(reduced, Eigen::VectorXd::Zero(triangulation->number_of_coordinates()), options.fallback_solve, false,
-                    targets, constraints);
-      } catch (const std::exception& e) {
-        r = Feature_metric_result();
-        r.status = Feature_metric_result::Status::failed;
-        r.message = e.what();
-      }
+      r = attempt_or_failure(reduced, Eigen::VectorXd::Zero(triangulation->number_of_coordinates()), options.fallback_solve, false);
       result.linear_solves += r.linear_solves();
       if (r.has_metric()) {
         result.path = Feature_solve_path::reduced_hard_set;

@@ -327,32 +327,29 @@ inline Feature_metric_result solve_feature_aligned_metric(Metric_constraint_syst
   projection_options.error_tolerance = options.hard_tolerance;
   projection_options.max_iterations = options.projection_iterations;
   projection_options.max_circumradius_ratio = 0.;
-  auto project = [&](const Eigen::VectorXd& from, Metric_result& p) {
+  // one projection from `from` with the Newton options `o`, counted in the result
+  auto project = [&](const Eigen::VectorXd& from, const Newton_options& o) {
     const auto projection_start = Clock::now();
     system.use_rows(Row_set::hard);
-    p = internal::newton_solve(system, projection_options, newton_visitor(Phase::projection), from, &hard_step);
+    Metric_result p = internal::newton_solve(system, o, newton_visitor(Phase::projection), from, &hard_step);
     result.projection_seconds += seconds_since(projection_start);
     ++result.projections;
     result.projection_solves += p.linear_solves;
     result.newton_iterations += p.newton_iterations;
     result.solve_seconds += p.seconds_per_solve * double(p.linear_solves);
+    return p;
+  };
+  auto meets_hard_constraints = [&](const Metric_result& p) {
     return p.status == Metric_result::Status::converged && p.max_error <= options.hard_tolerance;
   };
 
   // 2. initial projection, from the warm start
   {
-    const auto projection_start = Clock::now();
     Newton_options first = projection_options;
     first.max_circumradius_ratio = options.newton.max_circumradius_ratio; // the start may be regularized
-    system.use_rows(Row_set::hard);
-    const Metric_result p = internal::newton_solve(system, first, newton_visitor(Phase::projection), lambda, &hard_step);
-    result.projection_seconds += seconds_since(projection_start);
-    ++result.projections;
-    result.projection_solves += p.linear_solves;
-    result.newton_iterations += p.newton_iterations;
-    result.solve_seconds += p.seconds_per_solve * double(p.linear_solves);
+    const Metric_result p = project(lambda, first);
     if (aborted) return finish(Status::aborted_by_visitor);
-    if (!(p.status == Metric_result::Status::converged && p.max_error <= options.hard_tolerance)) {
+    if (!meets_hard_constraints(p)) {
       result.lambda = p.lambda;
       result.max_hard_error = p.max_error;
       result.message = std::string("the projection onto the hard constraints ended ") + to_string(p.status) +
@@ -406,7 +403,8 @@ inline Feature_metric_result solve_feature_aligned_metric(Metric_constraint_syst
     Metric_result p;
     while (beta >= options.min_step_size) {
       lambda_trial = lambda + beta * d;
-      if (project(lambda_trial, p)) {
+      p = project(lambda_trial, projection_options);
+      if (meets_hard_constraints(p)) {
         system.values(Row_set::full, Fa);
         if (Fa.allFinite() && Fa.squaredNorm() <= norm_squared) { accepted = true; break; }
       }
