@@ -471,157 +471,185 @@ bool passes_what_the_first_map_passed(bool first_ok, const Feature_aligned_param
   return first_ok ? later.ok() : later.has_map();
 }
 
-// one run of the pipeline on `mesh`, without the run on the refined input
+// One run of the pipeline on `mesh`, without the run on the refined input, as a sequence of named
+// stages (manual, section PennerPipeline): features, field, metric, map (layout, alignment,
+// stitching, simplification, validation, the MPFR reruns), optimization with its refinement rounds;
+// each stage reads what the ones before it left in `result` (and in `triangulation`, `lambda` and
+// `stitch`), and returns false when the run ends there.
 template <typename P>
-Feature_aligned_parameterization_result<P>
-compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh, CGAL::Surface_mesh<P>& refined,
-                                              const Feature_aligned_parameterization_options<P>& options,
-                                              const Parameterization_visitor& visitor,
-                                              double defer_rounds_above = std::numeric_limits<double>::infinity())
+class Pipeline_run
 {
+public:
   using Mesh = CGAL::Surface_mesh<P>;
   using Result = Feature_aligned_parameterization_result<P>;
   using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  Result result;
-  refined.clear();
-  for (auto f : mesh.faces())
-    if (mesh.degree(f) != 3)
-      throw std::invalid_argument("compute_feature_aligned_parameterization: face " + std::to_string(std::size_t(f)) +
-                                  " is not a triangle");
-  if (mesh.has_garbage())
-    throw std::invalid_argument("compute_feature_aligned_parameterization: the mesh has garbage (call collect_garbage())");
-  if (!options.cone_angles.empty() && options.features.source != Feature_source::none)
-    throw std::invalid_argument("compute_feature_aligned_parameterization: prescribed cone angles need features off");
-  auto enter = [&](Pipeline_stage s) {
+  using Uv_map = typename Refined_mesh_maps<P>::Halfedge_uv_map;
+
+  Pipeline_run(const Mesh& mesh, Mesh& refined, const Feature_aligned_parameterization_options<P>& options,
+               const Parameterization_visitor& visitor, double defer_rounds_above)
+    : mesh(mesh), refined(refined), options(options), visitor(visitor), defer_rounds_above(defer_rounds_above)
+  {
+  }
+  Pipeline_run(const Pipeline_run&) = delete;
+  Pipeline_run& operator=(const Pipeline_run&) = delete;
+
+  Result run()
+  {
+    check_input();
+    if (compute_features() && compute_field() && compute_metric() && make_first_map() && optimize_map()) map_faces_to_input();
+    result.seconds.total = internal::seconds_since(start);
+    return std::move(result);
+  }
+
+private:
+  void check_input()
+  {
+    refined.clear();
+    for (auto f : mesh.faces())
+      if (mesh.degree(f) != 3)
+        throw std::invalid_argument("compute_feature_aligned_parameterization: face " + std::to_string(std::size_t(f)) +
+                                    " is not a triangle");
+    if (mesh.has_garbage())
+      throw std::invalid_argument("compute_feature_aligned_parameterization: the mesh has garbage (call collect_garbage())");
+    if (!options.cone_angles.empty() && options.features.source != Feature_source::none)
+      throw std::invalid_argument("compute_feature_aligned_parameterization: prescribed cone angles need features off");
+  }
+
+  bool enter(Pipeline_stage s)
+  {
     if (visitor.stage_started && !visitor.stage_started(s)) {
       result.status = Result::Status::cancelled;
       result.message = std::string("cancelled before stage ") + to_string(s);
       return false;
     }
     return true;
-  };
-  auto finish = [&]() {
-    result.seconds.total = internal::seconds_since(start);
-    return result;
-  };
+  }
 
-  // Features: the working mesh carries the feature structure in its property maps.
-  if (!enter(Pipeline_stage::features)) return finish();
-  auto stage = Clock::now();
-  Mesh& work = result.feature_mesh;
-  work = mesh;
+  bool compute_features()
   {
-    auto original = work.template add_property_map<SM_Face_index, std::size_t>(internal::original_face_property_name).first;
-    for (auto f : work.faces()) put(original, f, std::size_t(f));
-  }
-  result.features = compute_feature_structure(work, options.features);
-  result.has_features = result.features.feature_edges > 0;
-  result.seconds.features = internal::seconds_since(stage);
-
-  // Field and signature.
-  if (!enter(Pipeline_stage::field)) return finish();
-  stage = Clock::now();
-  const auto is_feature = edge_is_feature_map(work);
-  auto compute_field_and_signature = [&]() {
-    if (options.cross_field) {
-      result.field = options.cross_field(work);
-    } else {
-      Cross_field_options field_options;
-      if (options.curvature_alignment) field_options.soft_directions = salient_curvature_directions(work, is_feature);
-      result.field = compute_cross_field(work, is_feature, field_options);
+    // Features: the working mesh carries the feature structure in its property maps.
+    if (!enter(Pipeline_stage::features)) return false;
+    stage = Clock::now();
+    work = mesh;
+    {
+      auto original = work.template add_property_map<SM_Face_index, std::size_t>(internal::original_face_property_name).first;
+      for (auto f : work.faces()) put(original, f, std::size_t(f));
     }
-    result.signature = compute_holonomy_signature(work, is_feature, result.field);
-    result.corrections = correct_infeasible_signatures(work, is_feature, result.field, result.signature);
-  };
-  if (!options.cone_angles.empty()) result.signature = prescribed_signature(work, options.cone_angles);
-  else compute_field_and_signature();
-  result.targets_below_minimum = result.signature.below_minimum;
-  result.targets_left_by_corrections = result.signature.unresolved;
-  // A target no correction can lift to its minimum merges with its neighbour: one of its feature
-  // edges leaves the feature set, and the features, field and signature are computed again (the
-  // manual's section PennerUnresolvedTargets); each round drops at least one edge.
-  for (int round = 0; result.signature.unresolved > 0 && options.cone_angles.empty() && round < 64; ++round) {
-    const std::vector<Dropped_feature_edge> dropped =
-      drop_features_of_unresolved_targets(work, is_feature, edge_is_hard_map(work), result.signature);
-    if (dropped.empty()) break;
-    result.dropped_feature_edges.insert(result.dropped_feature_edges.end(), dropped.begin(), dropped.end());
-    Feature_options again = options.features;
-    again.source = Feature_source::given;
-    again.hard_edges_given = options.features.hard_edges_given; // else the forest is chosen again
-    const Feature_report first = result.features;
-    result.features = compute_feature_structure(work, again);
-    result.features.detected = first.detected;
-    result.features.after_cleanup = first.after_cleanup;
-    result.features.refinement_vertices_added = work.number_of_vertices() - mesh.number_of_vertices();
+    result.features = compute_feature_structure(work, options.features);
     result.has_features = result.features.feature_edges > 0;
-    compute_field_and_signature();
-  }
-  for (const Angle_target& a : result.signature.targets) result.cones += (!a.is_sector && a.quarter_turns != 4);
-  result.seconds.field = internal::seconds_since(stage);
-  if (result.signature.unresolved > 0) {
-    result.message = std::to_string(result.signature.unresolved) + " cone or sector targets stay below their minimum angle" +
-                     (result.dropped_feature_edges.empty() ? std::string()
-                                                           : " after dropping " + std::to_string(result.dropped_feature_edges.size()) +
-                                                               " feature edges");
-    return finish();
+    result.seconds.features = internal::seconds_since(stage);
+    return true;
   }
 
-  // The metric.
-  if (!enter(Pipeline_stage::solve)) return finish();
-  stage = Clock::now();
-  std::shared_ptr<Penner_triangulation> triangulation;
-  Eigen::VectorXd lambda;
-  bool stitch = false;
-  if (result.has_features) {
-    result.metric = compute_feature_aligned_metric(work, result.field, result.signature, &result.corrections,
-                                                   options.solve, visitor.feature_solve);
-    result.seconds.solve = internal::seconds_since(stage);
-    if (!result.metric.has_metric()) {
-      result.status = result.metric.solve.status == Feature_metric_result::Status::aborted_by_visitor
-                        ? Result::Status::cancelled : Result::Status::solve_failed;
-      result.message = "no metric: the feature-aligned solve and its fallbacks failed" +
-                       (result.metric.messages.empty() ? std::string() : " (" + result.metric.messages.back() + ")");
-      return finish();
+  bool compute_field()
+  {
+    // Field and signature.
+    if (!enter(Pipeline_stage::field)) return false;
+    stage = Clock::now();
+    const auto is_feature = edge_is_feature_map(work);
+    auto compute_field_and_signature = [&]() {
+      if (options.cross_field) {
+        result.field = options.cross_field(work);
+      } else {
+        Cross_field_options field_options;
+        if (options.curvature_alignment) field_options.soft_directions = salient_curvature_directions(work, is_feature);
+        result.field = compute_cross_field(work, is_feature, field_options);
+      }
+      result.signature = compute_holonomy_signature(work, is_feature, result.field);
+      result.corrections = correct_infeasible_signatures(work, is_feature, result.field, result.signature);
+    };
+    if (!options.cone_angles.empty()) result.signature = prescribed_signature(work, options.cone_angles);
+    else compute_field_and_signature();
+    result.targets_below_minimum = result.signature.below_minimum;
+    result.targets_left_by_corrections = result.signature.unresolved;
+    // A target no correction can lift to its minimum merges with its neighbour: one of its feature
+    // edges leaves the feature set, and the features, field and signature are computed again (the
+    // manual's section PennerUnresolvedTargets); each round drops at least one edge.
+    for (int round = 0; result.signature.unresolved > 0 && options.cone_angles.empty() && round < 64; ++round) {
+      const std::vector<Dropped_feature_edge> dropped =
+        drop_features_of_unresolved_targets(work, is_feature, edge_is_hard_map(work), result.signature);
+      if (dropped.empty()) break;
+      result.dropped_feature_edges.insert(result.dropped_feature_edges.end(), dropped.begin(), dropped.end());
+      Feature_options again = options.features;
+      again.source = Feature_source::given;
+      again.hard_edges_given = options.features.hard_edges_given; // else the forest is chosen again
+      const Feature_report first = result.features;
+      result.features = compute_feature_structure(work, again);
+      result.features.detected = first.detected;
+      result.features.after_cleanup = first.after_cleanup;
+      result.features.refinement_vertices_added = work.number_of_vertices() - mesh.number_of_vertices();
+      result.has_features = result.features.feature_edges > 0;
+      compute_field_and_signature();
     }
-    if (result.metric.path != Feature_solve_path::feature_free && !(result.metric.solve.max_hard_error <= options.tolerance)) {
-      std::ostringstream m;
-      m << "the feature-aligned metric misses its hard constraints: max |F^h| " << result.metric.solve.max_hard_error
-        << " (tolerance " << options.tolerance << ")";
-      result.message = m.str();
-      return finish();
+    for (const Angle_target& a : result.signature.targets) result.cones += (!a.is_sector && a.quarter_turns != 4);
+    result.seconds.field = internal::seconds_since(stage);
+    if (result.signature.unresolved > 0) {
+      result.message = std::to_string(result.signature.unresolved) + " cone or sector targets stay below their minimum angle" +
+                       (result.dropped_feature_edges.empty() ? std::string()
+                                                             : " after dropping " + std::to_string(result.dropped_feature_edges.size()) +
+                                                                 " feature edges");
+      return false;
     }
-    triangulation = result.metric.triangulation;
-    lambda = result.metric.lambda;
-    result.targets = result.metric.targets;
-    stitch = result.metric.path != Feature_solve_path::feature_free;
-  } else {
-    triangulation = std::make_shared<Penner_triangulation>(work);
-    result.targets = compute_metric_targets(*triangulation, work, result.signature,
-                                            options.cone_angles.empty() ? &result.field : nullptr, &result.corrections);
-    result.seamless_solve = solve_seamless_metric(*triangulation, result.targets, options.solve.feature_free_solve, visitor.newton);
-    result.seconds.solve = internal::seconds_since(stage);
-    if (!result.seamless_solve.ok()) {
-      result.status = result.seamless_solve.status == Metric_result::Status::aborted_by_visitor ? Result::Status::cancelled
-                                                                                                 : Result::Status::solve_failed;
-      std::ostringstream m;
-      m << "the seamless metric solve did not converge (" << to_string(result.seamless_solve.status)
-        << "): max error " << result.seamless_solve.max_error;
-      result.message = m.str();
-      return finish();
-    }
-    lambda = result.seamless_solve.lambda;
+    return true;
   }
 
-  // Layout, alignment, stitching, simplification, validation. With `Precision::automatic` a map that
-  // fails its checks in double is made again with MPFR: the layout's own rerun test sees the charts
-  // only, whose sector angles and hard alignment it does not know (CGAL's blade needs it).
-  const std::vector<double> no_correction;
-  const std::vector<double>& solver_correction =
-    stitch ? result.metric.solve.lambda_correction
-           : result.has_features ? result.metric.feature_free.lambda_correction : result.seamless_solve.lambda_correction;
+  bool compute_metric()
+  {
+    // The metric.
+    if (!enter(Pipeline_stage::solve)) return false;
+    stage = Clock::now();
+    if (result.has_features) {
+      result.metric = compute_feature_aligned_metric(work, result.field, result.signature, &result.corrections,
+                                                     options.solve, visitor.feature_solve);
+      result.seconds.solve = internal::seconds_since(stage);
+      if (!result.metric.has_metric()) {
+        result.status = result.metric.solve.status == Feature_metric_result::Status::aborted_by_visitor
+                          ? Result::Status::cancelled : Result::Status::solve_failed;
+        result.message = "no metric: the feature-aligned solve and its fallbacks failed" +
+                         (result.metric.messages.empty() ? std::string() : " (" + result.metric.messages.back() + ")");
+        return false;
+      }
+      if (result.metric.path != Feature_solve_path::feature_free && !(result.metric.solve.max_hard_error <= options.tolerance)) {
+        std::ostringstream m;
+        m << "the feature-aligned metric misses its hard constraints: max |F^h| " << result.metric.solve.max_hard_error
+          << " (tolerance " << options.tolerance << ")";
+        result.message = m.str();
+        return false;
+      }
+      triangulation = result.metric.triangulation;
+      lambda = result.metric.lambda;
+      result.targets = result.metric.targets;
+      stitch = result.metric.path != Feature_solve_path::feature_free;
+    } else {
+      triangulation = std::make_shared<Penner_triangulation>(work);
+      result.targets = compute_metric_targets(*triangulation, work, result.signature,
+                                              options.cone_angles.empty() ? &result.field : nullptr, &result.corrections);
+      result.seamless_solve = solve_seamless_metric(*triangulation, result.targets, options.solve.feature_free_solve, visitor.newton);
+      result.seconds.solve = internal::seconds_since(stage);
+      if (!result.seamless_solve.ok()) {
+        result.status = result.seamless_solve.status == Metric_result::Status::aborted_by_visitor ? Result::Status::cancelled
+                                                                                                   : Result::Status::solve_failed;
+        std::ostringstream m;
+        m << "the seamless metric solve did not converge (" << to_string(result.seamless_solve.status)
+          << "): max error " << result.seamless_solve.max_error;
+        result.message = m.str();
+        return false;
+      }
+      lambda = result.seamless_solve.lambda;
+    }
+    return true;
+  }
+
+  // the solver's extended-precision correction of the metric's edge coordinates
+  const std::vector<double>& solver_correction() const
+  {
+    return stitch ? result.metric.solve.lambda_correction
+                  : result.has_features ? result.metric.feature_free.lambda_correction : result.seamless_solve.lambda_correction;
+  }
+
   // validation of the map in `refined`: sets result.validation, status and message
-  auto validate = [&]() {
+  void validate()
+  {
     Validation_options<P> check;
     check.tolerance = options.tolerance;
     check.target_cone_angles =
@@ -647,8 +675,12 @@ compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh,
         << ", hard alignment error " << result.validation.max_hard_alignment_error << " (tolerance " << options.tolerance << ")";
       result.message = m.str();
     }
-  };
-  auto make_map = [&](const Layout_options& layout_options, const std::vector<double>& correction) -> bool {
+  }
+
+  // the map of the metric with `layout_options` and the solver's `correction`, validated; false when
+  // the layout failed (status layout_failed) or the visitor cancelled
+  bool make_map(const Layout_options& layout_options, const std::vector<double>& correction)
+  {
     Mesh charts; // the laid-out feature-cut mesh (with features)
     try {
       if (stitch) {
@@ -691,32 +723,148 @@ compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh,
     validate();
     result.seconds.validation = internal::seconds_since(stage);
     return true;
-  };
-  if (!enter(Pipeline_stage::layout)) return finish();
-  if (!make_map(options.layout, solver_correction)) return finish();
-  Layout_options high = options.layout;
-  high.precision = Layout_options::Precision::high;
-  if (!result.ok() && options.layout.precision == Layout_options::Precision::automatic && !result.layout.used_high_precision) {
-    const std::string reason = result.message;
-    if (!make_map(high, solver_correction)) return finish();
-    result.layout.high_precision_reason = "the double map: " + reason;
   }
-  // The solver's extended-precision correction moves the final edge coordinates by about 1e-12 at
-  // most; where a chart has a triangle that thin (CGAL's cheese), that can flip it, and the MPFR map
-  // of the uncorrected metric is the other candidate.
-  if (!result.ok() && !solver_correction.empty() && result.layout.used_high_precision &&
-      options.layout.precision != Layout_options::Precision::double_only) {
-    const std::string reason = result.message, first = result.layout.high_precision_reason;
-    if (!make_map(high, no_correction)) return finish();
-    result.layout.high_precision_reason = first + "; the MPFR map of the extended-precision metric: " + reason +
-                                          "; laid out without its correction";
+
+  bool make_first_map()
+  {
+    // Layout, alignment, stitching, simplification, validation. With `Precision::automatic` a map that
+    // fails its checks in double is made again with MPFR: the layout's own rerun test sees the charts
+    // only, whose sector angles and hard alignment it does not know (CGAL's blade needs it).
+    if (!enter(Pipeline_stage::layout)) return false;
+    const std::vector<double> no_correction;
+    const std::vector<double>& correction = solver_correction();
+    if (!make_map(options.layout, correction)) return false;
+    Layout_options high = options.layout;
+    high.precision = Layout_options::Precision::high;
+    if (!result.ok() && options.layout.precision == Layout_options::Precision::automatic && !result.layout.used_high_precision) {
+      const std::string reason = result.message;
+      if (!make_map(high, correction)) return false;
+      result.layout.high_precision_reason = "the double map: " + reason;
+    }
+    // The solver's extended-precision correction moves the final edge coordinates by about 1e-12 at
+    // most; where a chart has a triangle that thin (CGAL's cheese), that can flip it, and the MPFR map
+    // of the uncorrected metric is the other candidate.
+    if (!result.ok() && !correction.empty() && result.layout.used_high_precision &&
+        options.layout.precision != Layout_options::Precision::double_only) {
+      const std::string reason = result.message, first = result.layout.high_precision_reason;
+      if (!make_map(high, no_correction)) return false;
+      result.layout.high_precision_reason = first + "; the MPFR map of the extended-precision metric: " + reason +
+                                            "; laid out without its correction";
+    }
+    return true;
   }
-  // The post-optimization (appendix D) of a valid map. Its constraints keep seams, cones and aligned
-  // features to rounding, and its line search every triangle positive; the optimized map is checked
-  // again all the same, and the first one is kept unless the second passes what the first passed.
-  result.unoptimized_validation = result.validation;
-  if (options.optimize && result.has_map()) {
-    if (!enter(Pipeline_stage::optimization)) return finish();
+
+  // what the validation found, for a map that is not kept
+  std::string failed_checks() const
+  {
+    std::ostringstream m;
+    m << result.validation.inverted << " inverted, " << result.validation.degenerate << " degenerate, seam error "
+      << (std::max)(result.validation.max_seam_angle_error, result.validation.max_seam_length_error) << ", cone error "
+      << result.validation.max_cone_error << ", hard alignment error " << result.validation.max_hard_alignment_error;
+    return m.str();
+  }
+
+  // Refinement rounds where the optimized (and checked) map stays too distorted. Every round's map
+  // is checked again: halving edges makes uv edges short, and a seam's angle error is its rounding
+  // (about 1e-16 times the uv coordinates) over the edge's length (CGAL's anchor after an earlier
+  // remeshing to 0.07: 1.1e-9 after its first round). A round that fails a check, or whose
+  // optimization throws, is undone, so the mesh always holds a map that passed.
+  void refine_where_distorted(const Uv_optimization_options<P>& first_optimization, Uv_map& uv, bool first_ok)
+  {
+    Uv_optimization_options<P> round_optimization = first_optimization;
+    if (options.refinement_iterations > 0) round_optimization.max_total_iterations = options.refinement_iterations;
+    std::vector<double> energy;
+    double p99 = internal::measure_distortion(refined, uv, energy).symmetric_dirichlet_p99;
+    result.refinement.faces_before = result.refinement.faces_after = refined.number_of_faces();
+    result.refinement.p99.push_back(p99);
+    // The rounds are for the p99, and a round can raise it (its optimization spends the steps on
+    // the largest energies; CGAL's mpi: 139, 58, then 202) while a later one lowers it again (eight
+    // towards a target of 5): every round runs, and the map of the round with the lowest p99 is kept.
+    Mesh best; // the map of round best_round, copied once a round has run
+    double best_p99 = p99;
+    int ran = 0, best_round = 0;
+    std::size_t split_edges = 0, best_split_edges = 0;
+    while (ran < options.refinement_rounds && p99 > options.quality_target &&
+           double(refined.number_of_faces()) <= options.refinement_growth * double(result.refinement.faces_before) &&
+           !(round_optimization.time_limit > 0. && internal::seconds_since(stage) > round_optimization.time_limit)) {
+      // the faces above the target and those around their vertices: a corner or a cone needs its
+      // whole fan refined (CGAL's hand: p99 12.7 after three rounds on the faces above the target
+      // alone, 9.4 with their vertices' fans)
+      std::vector<char> distorted_vertex(refined.num_vertices(), 0), selected(refined.num_faces(), 0);
+      for (auto f : refined.faces())
+        if (energy[std::size_t(f)] > options.quality_target)
+          for (auto v : CGAL::vertices_around_face(refined.halfedge(f), refined)) distorted_vertex[std::size_t(v)] = 1;
+      for (auto f : refined.faces())
+        for (auto v : CGAL::vertices_around_face(refined.halfedge(f), refined))
+          if (distorted_vertex[std::size_t(v)]) selected[std::size_t(f)] = 1;
+      Mesh previous = refined;
+      if (ran == 0) best = previous;
+      const Face_refinement_report split =
+        refine_distorted_faces(refined, [&](typename Mesh::Face_index f) { return bool(selected[std::size_t(f)]); });
+      if (split.split_edges == 0) break;
+      if (!round_optimization.face_directions.empty()) {
+        std::vector<typename Uv_optimization_options<P>::Vector_3> directions(split.parent_face.size());
+        for (std::size_t f = 0; f < directions.size(); ++f)
+          if (split.parent_face[f] < round_optimization.face_directions.size())
+            directions[f] = round_optimization.face_directions[split.parent_face[f]];
+        round_optimization.face_directions.swap(directions);
+      }
+      uv = halfedge_uv_map(refined);
+      std::string failure;
+      try {
+        result.refinement.optimizations.push_back(optimize_parameterization(refined, uv, round_optimization));
+        validate();
+        if (!passes_what_the_first_map_passed(first_ok, result)) failure = "failed a check the first map passed: " + failed_checks();
+      } catch (const std::exception& e) {
+        result.refinement.optimizations.emplace_back();
+        result.refinement.optimizations.back().message = e.what();
+        failure = std::string("threw: ") + e.what();
+      }
+      ++ran;
+      if (!failure.empty()) {
+        result.refinement.rejected = "round " + std::to_string(ran) + " " + failure + "; the map of the round before is kept";
+        refined = previous;
+        uv = halfedge_uv_map(refined);
+        validate();
+        break;
+      }
+      split_edges += split.split_edges;
+      p99 = internal::measure_distortion(refined, uv, energy).symmetric_dirichlet_p99;
+      result.refinement.p99.push_back(p99);
+      if (p99 < best_p99) {
+        best = refined;
+        best_p99 = p99;
+        best_round = ran;
+        best_split_edges = split_edges;
+      }
+    }
+    if (int(result.refinement.p99.size()) - 1 > best_round) {
+      // the last map is not the best one
+      std::ostringstream m;
+      m << "round" << (int(result.refinement.p99.size()) - 1 > best_round + 1 ? "s " : " ") << best_round + 1;
+      if (int(result.refinement.p99.size()) - 1 > best_round + 1) m << " to " << result.refinement.p99.size() - 1;
+      m << " did not lower the p99 below " << best_p99 << "; the map of ";
+      if (best_round == 0) m << "the optimization before the rounds is kept";
+      else m << "round " << best_round << " is kept";
+      if (!result.refinement.rejected.empty()) m << " (" << result.refinement.rejected << ")";
+      result.refinement.rejected = m.str();
+      refined = best;
+      uv = halfedge_uv_map(refined);
+      validate();
+    }
+    result.refinement.rounds = best_round;
+    result.refinement.split_edges = best_split_edges;
+    result.refinement.faces_after = refined.number_of_faces();
+  }
+
+  bool optimize_map()
+  {
+    // The post-optimization (appendix D) of a valid map. Its constraints keep seams, cones and aligned
+    // features to rounding, and its line search every triangle positive; the optimized map is checked
+    // again all the same, and the first one is kept unless the second passes what the first passed.
+    result.unoptimized_validation = result.validation;
+    if (!options.optimize || !result.has_map()) return true;
+    if (!enter(Pipeline_stage::optimization)) return false;
     stage = Clock::now();
     auto uv = halfedge_uv_map(refined);
     std::vector<CGAL::Epick::Point_2> first_uv(refined.num_halfedges());
@@ -736,105 +884,6 @@ compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh,
     } catch (const std::exception& e) {
       result.optimization.message = e.what();
     }
-    // what the validation found, for a map that is not kept
-    auto failed_checks = [&]() {
-      std::ostringstream m;
-      m << result.validation.inverted << " inverted, " << result.validation.degenerate << " degenerate, seam error "
-        << (std::max)(result.validation.max_seam_angle_error, result.validation.max_seam_length_error) << ", cone error "
-        << result.validation.max_cone_error << ", hard alignment error " << result.validation.max_hard_alignment_error;
-      return m.str();
-    };
-    // Refinement rounds where the optimized (and checked) map stays too distorted. Every round's map
-    // is checked again: halving edges makes uv edges short, and a seam's angle error is its rounding
-    // (about 1e-16 times the uv coordinates) over the edge's length (CGAL's anchor after an earlier
-    // remeshing to 0.07: 1.1e-9 after its first round). A round that fails a check, or whose
-    // optimization throws, is undone, so the mesh always holds a map that passed.
-    auto refine_where_distorted = [&](const Uv_optimization_options<P>& first_optimization) {
-      Uv_optimization_options<P> round_optimization = first_optimization;
-      if (options.refinement_iterations > 0) round_optimization.max_total_iterations = options.refinement_iterations;
-      std::vector<double> energy;
-      double p99 = internal::measure_distortion(refined, uv, energy).symmetric_dirichlet_p99;
-      result.refinement.faces_before = result.refinement.faces_after = refined.number_of_faces();
-      result.refinement.p99.push_back(p99);
-      // The rounds are for the p99, and a round can raise it (its optimization spends the steps on
-      // the largest energies; CGAL's mpi: 139, 58, then 202) while a later one lowers it again (eight
-      // towards a target of 5): every round runs, and the map of the round with the lowest p99 is kept.
-      Mesh best; // the map of round best_round, copied once a round has run
-      double best_p99 = p99;
-      int ran = 0, best_round = 0;
-      std::size_t split_edges = 0, best_split_edges = 0;
-      while (ran < options.refinement_rounds && p99 > options.quality_target &&
-             double(refined.number_of_faces()) <= options.refinement_growth * double(result.refinement.faces_before) &&
-             !(round_optimization.time_limit > 0. && internal::seconds_since(stage) > round_optimization.time_limit)) {
-        // the faces above the target and those around their vertices: a corner or a cone needs its
-        // whole fan refined (CGAL's hand: p99 12.7 after three rounds on the faces above the target
-        // alone, 9.4 with their vertices' fans)
-        std::vector<char> distorted_vertex(refined.num_vertices(), 0), selected(refined.num_faces(), 0);
-        for (auto f : refined.faces())
-          if (energy[std::size_t(f)] > options.quality_target)
-            for (auto v : CGAL::vertices_around_face(refined.halfedge(f), refined)) distorted_vertex[std::size_t(v)] = 1;
-        for (auto f : refined.faces())
-          for (auto v : CGAL::vertices_around_face(refined.halfedge(f), refined))
-            if (distorted_vertex[std::size_t(v)]) selected[std::size_t(f)] = 1;
-        Mesh previous = refined;
-        if (ran == 0) best = previous;
-        const Face_refinement_report split =
-          refine_distorted_faces(refined, [&](typename Mesh::Face_index f) { return bool(selected[std::size_t(f)]); });
-        if (split.split_edges == 0) break;
-        if (!round_optimization.face_directions.empty()) {
-          std::vector<typename Uv_optimization_options<P>::Vector_3> directions(split.parent_face.size());
-          for (std::size_t f = 0; f < directions.size(); ++f)
-            if (split.parent_face[f] < round_optimization.face_directions.size())
-              directions[f] = round_optimization.face_directions[split.parent_face[f]];
-          round_optimization.face_directions.swap(directions);
-        }
-        uv = halfedge_uv_map(refined);
-        std::string failure;
-        try {
-          result.refinement.optimizations.push_back(optimize_parameterization(refined, uv, round_optimization));
-          validate();
-          if (!passes_what_the_first_map_passed(first_ok, result)) failure = "failed a check the first map passed: " + failed_checks();
-        } catch (const std::exception& e) {
-          result.refinement.optimizations.emplace_back();
-          result.refinement.optimizations.back().message = e.what();
-          failure = std::string("threw: ") + e.what();
-        }
-        ++ran;
-        if (!failure.empty()) {
-          result.refinement.rejected = "round " + std::to_string(ran) + " " + failure + "; the map of the round before is kept";
-          refined = previous;
-          uv = halfedge_uv_map(refined);
-          validate();
-          break;
-        }
-        split_edges += split.split_edges;
-        p99 = internal::measure_distortion(refined, uv, energy).symmetric_dirichlet_p99;
-        result.refinement.p99.push_back(p99);
-        if (p99 < best_p99) {
-          best = refined;
-          best_p99 = p99;
-          best_round = ran;
-          best_split_edges = split_edges;
-        }
-      }
-      if (int(result.refinement.p99.size()) - 1 > best_round) {
-        // the last map is not the best one
-        std::ostringstream m;
-        m << "round" << (int(result.refinement.p99.size()) - 1 > best_round + 1 ? "s " : " ") << best_round + 1;
-        if (int(result.refinement.p99.size()) - 1 > best_round + 1) m << " to " << result.refinement.p99.size() - 1;
-        m << " did not lower the p99 below " << best_p99 << "; the map of ";
-        if (best_round == 0) m << "the optimization before the rounds is kept";
-        else m << "round " << best_round << " is kept";
-        if (!result.refinement.rejected.empty()) m << " (" << result.refinement.rejected << ")";
-        result.refinement.rejected = m.str();
-        refined = best;
-        uv = halfedge_uv_map(refined);
-        validate();
-      }
-      result.refinement.rounds = best_round;
-      result.refinement.split_edges = best_split_edges;
-      result.refinement.faces_after = refined.number_of_faces();
-    };
     if (result.optimization.changed) {
       validate();
       // Eq. 18 with p = 2 spends the steps on the largest face energies, which can raise the p99 of
@@ -859,21 +908,47 @@ compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh,
         if (options.refinement_rounds > 0 && p99_after > options.quality_target && p99_after > defer_rounds_above)
           result.refinement.deferred = true;
         else if (options.refinement_rounds > 0)
-          refine_where_distorted(optimization);
+          refine_where_distorted(optimization, uv, first_ok);
       }
     } else if (!result.optimization.message.empty()) {
       result.optimization_rejected = "the optimization did not run: " + result.optimization.message;
     }
     result.seconds.optimization = internal::seconds_since(stage);
+    return true;
   }
-  // faces of the input mesh itself, through the feature refinement
+
+  void map_faces_to_input()
   {
+    // faces of the input mesh itself, through the feature refinement
     auto input_face = face_input_face_map(refined);
     const auto original = work.template property_map<SM_Face_index, std::size_t>(internal::original_face_property_name).first;
     for (auto f : refined.faces())
       put(input_face, f, get(original, SM_Face_index(static_cast<typename Mesh::size_type>(get(input_face, f)))));
   }
-  return finish();
+
+  const Mesh& mesh;
+  Mesh& refined;
+  const Feature_aligned_parameterization_options<P>& options;
+  const Parameterization_visitor& visitor;
+  const double defer_rounds_above;
+  const Clock::time_point start = Clock::now();
+  Clock::time_point stage = start;
+  Result result;
+  Mesh& work = result.feature_mesh; // the working mesh: the input with its feature structure
+  std::shared_ptr<Penner_triangulation> triangulation;
+  Eigen::VectorXd lambda;
+  bool stitch = false; // the map is made of feature-cut charts and stitched
+};
+
+// one run of the pipeline on `mesh`, without the run on the refined input
+template <typename P>
+Feature_aligned_parameterization_result<P>
+compute_feature_aligned_parameterization_once(const CGAL::Surface_mesh<P>& mesh, CGAL::Surface_mesh<P>& refined,
+                                              const Feature_aligned_parameterization_options<P>& options,
+                                              const Parameterization_visitor& visitor,
+                                              double defer_rounds_above = std::numeric_limits<double>::infinity())
+{
+  return Pipeline_run<P>(mesh, refined, options, visitor, defer_rounds_above).run();
 }
 
 } // namespace internal
