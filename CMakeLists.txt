@@ -52,7 +52,7 @@ else() # only the headers that include LEMON stay out
 endif()
 configure_package_config_file(cmake/CGAL_Penner_parameterizationConfig.cmake.in
   ${PROJECT_BINARY_DIR}/CGAL_Penner_parameterizationConfig.cmake
-  INSTALL_DESTINATION ${penner_config_dir} PATH_VARS CMAKE_INSTALL_INCLUDEDIR)
+  INSTALL_DESTINATION ${penner_config_dir} PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_LIBDIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/CGAL_Penner_parameterizationConfigVersion.cmake
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${PROJECT_BINARY_DIR}/CGAL_Penner_parameterizationConfig.cmake
@@ -68,6 +68,29 @@ if(CGAL_PENNER_SANITIZE)
   target_compile_options(Penner_parameterization_warnings INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(Penner_parameterization_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# The common case compiled once: the package's entry points for CGAL::Surface_mesh<Epick::Point_3>
+# (include/CGAL/Penner_parameterization/internal/compiled_library.h) in a static library that the
+# tool, the tests, the examples and the benchmarks link, so that each of them does not compile the
+# pipeline again; the headers stay header-only for everyone else (manual, section PennerBuild)
+option(CGAL_PENNER_COMPILED_LIBRARY "Compile the entry points for Surface_mesh<Epick::Point_3> once, in CGAL::Penner_parameterization_compiled" ON)
+if(CGAL_PENNER_COMPILED_LIBRARY)
+  set(penner_compiled_sources src/library/input.cpp src/library/pipeline.cpp src/library/optimize_parameterization.cpp
+                              src/library/validate_parameterization.cpp src/library/layout.cpp
+                              src/library/feature_aligned_metric.cpp)
+  if(CGAL_PENNER_WITH_QUADS)
+    list(APPEND penner_compiled_sources src/library/compute_integer_grid_map.cpp src/library/extract_quad_mesh.cpp
+                                        src/library/tmesh.cpp)
+  endif()
+  add_library(Penner_parameterization_compiled STATIC ${penner_compiled_sources})
+  add_library(CGAL::Penner_parameterization_compiled ALIAS Penner_parameterization_compiled)
+  target_link_libraries(Penner_parameterization_compiled PUBLIC Penner_parameterization PRIVATE Penner_parameterization_warnings)
+  target_compile_definitions(Penner_parameterization_compiled PUBLIC CGAL_PENNER_PARAMETERIZATION_COMPILED)
+  install(TARGETS Penner_parameterization_compiled ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  set(PENNER_LIBRARY CGAL::Penner_parameterization_compiled) # what the package's own programs link
+else()
+  set(PENNER_LIBRARY CGAL::Penner_parameterization)
 endif()
 
 add_subdirectory(src)

@@ -3,6 +3,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 add_executable(penner_parameterize penner_parameterize.cpp)
-target_link_libraries(penner_parameterize PRIVATE CGAL::Penner_parameterization Penner_parameterization_warnings
+target_link_libraries(penner_parameterize PRIVATE ${PENNER_LIBRARY} Penner_parameterization_warnings
                       nlohmann_json::nlohmann_json CLI11::CLI11)
 install(TARGETS penner_parameterize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,5 +3,5 @@ file(GLOB penner_benchmark_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 foreach(source ${penner_benchmark_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE CGAL::Penner_parameterization Penner_parameterization_warnings)
+  target_link_libraries(${name} PRIVATE ${PENNER_LIBRARY} Penner_parameterization_warnings)
 endforeach()

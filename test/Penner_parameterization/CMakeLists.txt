@@ -18,7 +18,7 @@ foreach(stage ${penner_test_stages})
   set(name test_${stage})
   add_executable(${name} ${sources})
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-  target_link_libraries(${name} PRIVATE CGAL::Penner_parameterization Penner_parameterization_warnings
+  target_link_libraries(${name} PRIVATE ${PENNER_LIBRARY} Penner_parameterization_warnings
                         GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
   if(stage STREQUAL "tool" OR stage STREQUAL "large")
     # these run the tool; the others do not wait for it to build (the Makefile generator would hold

@@ -1,6 +1,8 @@
 # A downstream project, as a CGAL user writes one: it finds the installed package and builds the
 # C++ example of the package's README (its first ```cpp block, extracted here so that the README
-# cannot go stale). Driven by run_downstream.cmake (ctest Package.Downstream).
+# cannot go stale) twice: linked with the compiled library CGAL::Penner_parameterization_compiled,
+# and header-only with CGAL::Penner_parameterization. Driven by run_downstream.cmake (ctest
+# Package.Downstream).
 cmake_minimum_required(VERSION 3.16)
 project(Penner_parameterization_downstream LANGUAGES CXX)
 
@@ -20,5 +22,10 @@ string(FIND "${rest}" "```" end)
 string(SUBSTRING "${rest}" 0 ${end} example)
 file(WRITE ${PROJECT_BINARY_DIR}/readme_example.cpp "${example}")
 
+add_executable(readme_example_header_only ${PROJECT_BINARY_DIR}/readme_example.cpp)
+target_link_libraries(readme_example_header_only PRIVATE CGAL::Penner_parameterization)
+if(NOT TARGET CGAL::Penner_parameterization_compiled)
+  message(FATAL_ERROR "the installed package has no CGAL::Penner_parameterization_compiled")
+endif()
 add_executable(readme_example ${PROJECT_BINARY_DIR}/readme_example.cpp)
-target_link_libraries(readme_example PRIVATE CGAL::Penner_parameterization)
+target_link_libraries(readme_example PRIVATE CGAL::Penner_parameterization_compiled)

@@ -1,6 +1,7 @@
 # ctest Package.Downstream: cmake --install of the build tree into a fresh prefix, then the downstream
 # project of this folder configured against that prefix alone, built, and its README example run on
-# CGAL's fandisk; the installed tool runs too.
+# CGAL's fandisk, linked with the compiled library and header-only (the same OBJ from both); the
+# installed tool runs too.
 # Usage: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DDATA_DIR=... -P run_downstream.cmake
 foreach(variable BUILD_DIR SOURCE_DIR WORK_DIR DATA_DIR)
   if(NOT ${variable})
@@ -45,4 +46,8 @@ if(texture_count LESS 1000)
   message(FATAL_ERROR "downstream: the README example wrote ${texture_count} vt lines")
 endif()
 message(STATUS "downstream: README example: ${last_output}")
+# the header-only build computes the same map, byte for byte
+file(RENAME ${WORK_DIR}/fandisk_uv.obj ${WORK_DIR}/fandisk_uv_compiled.obj)
+run("README example, header-only" ${CMAKE_COMMAND} -E env CGAL_DATA_DIR=${DATA_DIR} ${WORK_DIR}/build/readme_example_header_only)
+run("same map header-only" ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/fandisk_uv.obj ${WORK_DIR}/fandisk_uv_compiled.obj)
 run("installed tool" ${prefix}/bin/penner_parameterize --help)

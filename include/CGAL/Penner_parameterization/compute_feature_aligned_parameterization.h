@@ -15,6 +15,7 @@
 #include <CGAL/Penner_parameterization/field/salient_curvature_directions.h>
 #include <CGAL/Penner_parameterization/input/mesh_statistics.h>
 #include <CGAL/Penner_parameterization/input/refine_input_faces.h>
+#include <CGAL/Penner_parameterization/internal/compiled_library.h>
 #include <CGAL/Penner_parameterization/internal/features/mesh_splits.h>
 #include <CGAL/Penner_parameterization/intrinsic/Penner_triangulation.h>
 #include <CGAL/Penner_parameterization/layout/align_to_hard_features.h>
@@ -87,40 +88,6 @@ struct Parameterization_visitor
   Feature_solve_visitor feature_solve; ///< every step of the feature-aligned solve (Algorithm 1)
   Newton_visitor newton;               ///< every step of the feature-free solve
 };
-
-namespace internal {
-template <typename P>
-Uv_optimization_options<P> pipeline_optimization_options()
-{
-  Uv_optimization_options<P> options;
-  options.max_total_iterations = 12;
-  // Within a budget of a few steps p = 2 is the norm that improves the bulk: Newton on e^p moves a
-  // nearly degenerate face's smaller singular value by a factor of about 1 + 2 / (2p + 1) per step,
-  // so with p = 6 the worst faces take every step (measured on CGAL's bull: p99 23.0 unchanged after
-  // 20 steps with p = 6, 7.1 after 6 steps with p = 2; manual, section PennerOptimization)
-  options.first_norm = 2;
-  options.fallback_norm = 2;
-  // Stop once a step's Newton decrement (twice the decrease the quadratic model predicts) is below
-  // 1e-3 of the energy and the worst face's energy has stopped falling (`worst_face_progress`): the
-  // 99th percentile and the maximum have settled by then while the energy creeps on (CGAL's
-  // elephant: 9 steps instead of 12, p99 5.920 and maximum 16.3 both ways; manual, section
-  // PennerOptimization)
-  options.decrement_tolerance = 1e-3;
-  // w_orient = 0.1 instead of eq. 18's 1. The orientation targets are the start map's own rotations
-  // (`optimization_follows_field` is off), so the term only holds each face to its rotation; with
-  // the weight of 1 it outweighs the distortion within the budget. Swept over CGAL's data set (both
-  // feature modes, 278 maps): the p99 fell on 150 and rose on 39 (by at most 8%, oblong 8.8 -> 9.5),
-  // the maps at p99 <= 10 went from 134 to 138 with features and 135 to 139 without (three_peaks
-  // 12.1 -> 9.9, boeing 13.4 -> 9.98, mask_cone 11.0 -> 9.25), and the sweep took 813 s instead of
-  // 1106 (fewer refinement rounds; manual, section PennerOptimization)
-  options.orientation_weight = 0.1;
-  // A factorization at every step: reusing each for two more full steps (`reuse_factorization` = 2)
-  // saves a third of the time on smooth meshes (CGAL's bunny00: 4.5 s instead of 6.6 s, p99 5.67
-  // instead of 5.60) but costs the hard ones their 99th percentile (part: 131 instead of 82 after 12
-  // steps, camel 10.7 instead of 9.9; manual, section PennerOptimization)
-  return options;
-}
-} // namespace internal
 
 /// \ingroup PkgPennerParameterizationRef
 /// Options of `compute_feature_aligned_parameterization()`; the named parameters set some of them.
@@ -1076,6 +1043,14 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
     choose_parameter(get_parameter(np, CGAL::internal_np::visitor), Parameterization_visitor());
   return compute_feature_aligned_parameterization(input, refined, options, visitor);
 }
+
+#ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED
+// compiled in CGAL::Penner_parameterization_compiled (internal/compiled_library.h)
+extern template Feature_aligned_parameterization_result<internal::compiled::Point>
+compute_feature_aligned_parameterization<internal::compiled::Point>(
+  const internal::compiled::Mesh&, internal::compiled::Mesh&,
+  const Feature_aligned_parameterization_options<internal::compiled::Point>&, const Parameterization_visitor&);
+#endif
 
 } // namespace Penner_parameterization
 } // namespace CGAL

@@ -11,6 +11,7 @@
 #include <CGAL/Penner_parameterization/features/read_feature_edges.h>
 #include <CGAL/Penner_parameterization/features/refine_feature_mesh.h>
 #include <CGAL/Penner_parameterization/input/Input_error.h>
+#include <CGAL/Penner_parameterization/internal/compiled_library.h>
 #include <CGAL/Penner_parameterization/internal/features/feature_graph.h>
 #include <CGAL/Penner_parameterization/named_parameters.h>
 
@@ -197,6 +198,11 @@ Feature_report compute_feature_structure(CGAL::Surface_mesh<P>& mesh,
   internal::apply_feature_parameters(mesh, np, options);
   return compute_feature_structure(mesh, options);
 }
+
+#ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED
+// compiled in CGAL::Penner_parameterization_compiled (internal/compiled_library.h)
+extern template Feature_report compute_feature_structure<internal::compiled::Point>(internal::compiled::Mesh&, const Feature_options&);
+#endif
 
 } // namespace Penner_parameterization
 } // namespace CGAL

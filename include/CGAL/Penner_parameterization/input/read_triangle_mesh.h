@@ -6,6 +6,7 @@
 
 #include <CGAL/Penner_parameterization/input/Input_error.h>
 #include <CGAL/Penner_parameterization/input/mesh_statistics.h>
+#include <CGAL/Penner_parameterization/internal/compiled_library.h>
 #include <CGAL/Penner_parameterization/internal/input/diagnose_text_mesh.h>
 #include <CGAL/Penner_parameterization/internal/input/read_text_off.h>
 
@@ -364,6 +365,12 @@ Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Poi
   }
   return notices;
 }
+
+#ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED
+// compiled in CGAL::Penner_parameterization_compiled (internal/compiled_library.h)
+extern template Input_notices read_triangle_mesh<internal::compiled::Point>(const std::string&, internal::compiled::Mesh&,
+                                                                     const Input_repair_options&);
+#endif
 
 } // namespace Penner_parameterization
 } // namespace CGAL

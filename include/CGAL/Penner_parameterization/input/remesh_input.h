@@ -4,6 +4,8 @@
 #ifndef CGAL_PENNER_PARAMETERIZATION_INPUT_REMESH_INPUT_H
 #define CGAL_PENNER_PARAMETERIZATION_INPUT_REMESH_INPUT_H
 
+#include <CGAL/Penner_parameterization/internal/compiled_library.h>
+
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
@@ -115,6 +117,11 @@ Remeshing_report remesh_input(CGAL::Surface_mesh<P>& mesh, double target_edge_le
   report.min_angle_degrees_after = internal::smallest_triangle_angle_degrees(mesh);
   return report;
 }
+
+#ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED
+// compiled in CGAL::Penner_parameterization_compiled (internal/compiled_library.h)
+extern template Remeshing_report remesh_input<internal::compiled::Point>(internal::compiled::Mesh&, double, double, unsigned int);
+#endif
 
 } // namespace Penner_parameterization
 } // namespace CGAL

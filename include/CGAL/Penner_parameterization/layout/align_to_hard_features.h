@@ -6,6 +6,7 @@
 
 #include <CGAL/Penner_parameterization/features/Feature_cut_mesh.h>
 #include <CGAL/Penner_parameterization/features/feature_property_maps.h>
+#include <CGAL/Penner_parameterization/internal/compiled_library.h>
 #include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -494,6 +495,12 @@ Chart_alignment_report align_to_hard_features(const CGAL::Surface_mesh<P>& input
   }
   return report;
 }
+
+#ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED
+// compiled in CGAL::Penner_parameterization_compiled (internal/compiled_library.h)
+extern template Chart_alignment_report align_to_hard_features<internal::compiled::Point>(const internal::compiled::Mesh&, const Feature_cut_mesh<internal::compiled::Point>&,
+                                                                           internal::compiled::Mesh&, double);
+#endif
 
 } // namespace Penner_parameterization
 } // namespace CGAL

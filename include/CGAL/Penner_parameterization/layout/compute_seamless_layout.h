@@ -4,6 +4,7 @@
 #ifndef CGAL_PENNER_PARAMETERIZATION_LAYOUT_COMPUTE_SEAMLESS_LAYOUT_H
 #define CGAL_PENNER_PARAMETERIZATION_LAYOUT_COMPUTE_SEAMLESS_LAYOUT_H
 
+#include <CGAL/Penner_parameterization/internal/compiled_library.h>
 #include <CGAL/Penner_parameterization/intrinsic/Penner_triangulation.h>
 #include <CGAL/Penner_parameterization/layout/internal/Overlay_tracker.h>
 #include <CGAL/Penner_parameterization/layout/internal/build_overlay_mesh.h>
@@ -502,6 +503,12 @@ std::vector<double> refined_cone_targets(const CGAL::Surface_mesh<P>& refined, c
     per_source[t] = internal::one_sheet_target(tri, vertex_angles, static_cast<int>(t));
   return internal::targets_by_source_vertex(refined, per_source, "refined_cone_targets");
 }
+
+#ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED
+// compiled in CGAL::Penner_parameterization_compiled (internal/compiled_library.h)
+extern template Layout_report compute_seamless_layout<internal::compiled::Point>(const internal::compiled::Mesh&, Penner_triangulation&, const Eigen::VectorXd&,
+                                                                  internal::compiled::Mesh&, const Layout_options&, const std::vector<double>&);
+#endif
 
 } // namespace Penner_parameterization
 } // namespace CGAL

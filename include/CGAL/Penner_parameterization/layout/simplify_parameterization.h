@@ -4,6 +4,7 @@
 #ifndef CGAL_PENNER_PARAMETERIZATION_LAYOUT_SIMPLIFY_PARAMETERIZATION_H
 #define CGAL_PENNER_PARAMETERIZATION_LAYOUT_SIMPLIFY_PARAMETERIZATION_H
 
+#include <CGAL/Penner_parameterization/internal/compiled_library.h>
 #include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -435,6 +436,11 @@ Simplification_report simplify_parameterization(CGAL::Surface_mesh<P>& refined,
   if (options.collect_garbage) refined.collect_garbage();
   return report;
 }
+
+#ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED
+// compiled in CGAL::Penner_parameterization_compiled (internal/compiled_library.h)
+extern template Simplification_report simplify_parameterization<internal::compiled::Point>(internal::compiled::Mesh&, const Simplification_options&);
+#endif
 
 } // namespace Penner_parameterization
 } // namespace CGAL

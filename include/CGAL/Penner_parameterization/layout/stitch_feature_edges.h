@@ -6,6 +6,7 @@
 
 #include <CGAL/Penner_parameterization/features/Feature_cut_mesh.h>
 #include <CGAL/Penner_parameterization/features/feature_property_maps.h>
+#include <CGAL/Penner_parameterization/internal/compiled_library.h>
 #include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
 
 #include <CGAL/Surface_mesh.h>
@@ -359,6 +360,12 @@ Stitching_report stitch_feature_edges(const CGAL::Surface_mesh<P>& input, const 
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }
+
+#ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED
+// compiled in CGAL::Penner_parameterization_compiled (internal/compiled_library.h)
+extern template Stitching_report stitch_feature_edges<internal::compiled::Point>(const internal::compiled::Mesh&, const Feature_cut_mesh<internal::compiled::Point>&,
+                                                                 const internal::compiled::Mesh&, internal::compiled::Mesh&, const Stitching_options&);
+#endif
 
 } // namespace Penner_parameterization
 } // namespace CGAL

@@ -4,8 +4,8 @@
 #ifndef CGAL_PENNER_PARAMETERIZATION_QUADS_COMPUTE_INTEGER_GRID_MAP_H
 #define CGAL_PENNER_PARAMETERIZATION_QUADS_COMPUTE_INTEGER_GRID_MAP_H
 
-#include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
 #include <CGAL/Penner_parameterization/features/feature_property_maps.h>
+#include <CGAL/Penner_parameterization/internal/compiled_library.h>
 #include <CGAL/Penner_parameterization/layout/optimize_parameterization.h>
 #include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
 #include <CGAL/Penner_parameterization/named_parameters.h>
@@ -696,6 +696,13 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
   options.optimize = choose_parameter(get_parameter(np, own::optimize), options.optimize);
   return compute_integer_grid_map(refined, uv, igm, options);
 }
+
+#ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED
+// compiled in CGAL::Penner_parameterization_compiled (internal/compiled_library.h)
+extern template Integer_grid_map_result compute_integer_grid_map<internal::compiled::Point, internal::compiled::Uv_map>(
+  const internal::compiled::Mesh&, internal::compiled::Uv_map, internal::compiled::Mesh&,
+  const Integer_grid_map_options<internal::compiled::Point>&, internal::Integer_grid_layout<internal::compiled::Point>*);
+#endif
 
 } // namespace Penner_parameterization
 } // namespace CGAL

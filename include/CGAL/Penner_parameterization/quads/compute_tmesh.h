@@ -4,6 +4,7 @@
 #ifndef CGAL_PENNER_PARAMETERIZATION_QUADS_COMPUTE_TMESH_H
 #define CGAL_PENNER_PARAMETERIZATION_QUADS_COMPUTE_TMESH_H
 
+#include <CGAL/Penner_parameterization/internal/compiled_library.h>
 #include <CGAL/Penner_parameterization/quads/internal/exact_charts.h>
 #include <CGAL/Penner_parameterization/quads/internal/refine_along_traces.h>
 #include <CGAL/Penner_parameterization/quads/internal/trace_isolines.h>
@@ -658,6 +659,12 @@ Tmesh_report compute_tmesh(const CGAL::Surface_mesh<P>& mesh, UVMap uv, Tmesh<P>
   report.seconds = seconds_since(start);
   return report;
 }
+
+#ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED
+// compiled in CGAL::Penner_parameterization_compiled (internal/compiled_library.h)
+extern template Tmesh_report compute_tmesh<internal::compiled::Point, internal::compiled::Uv_map>(const internal::compiled::Mesh&, internal::compiled::Uv_map, Tmesh<internal::compiled::Point>&,
+                                                                   const Tmesh_options<internal::compiled::Point>&);
+#endif
 
 } // namespace Penner_parameterization
 } // namespace CGAL

@@ -5,6 +5,7 @@
 #define CGAL_PENNER_PARAMETERIZATION_QUADS_EXTRACT_QUAD_MESH_H
 
 #include <CGAL/Penner_parameterization/features/feature_property_maps.h>
+#include <CGAL/Penner_parameterization/internal/compiled_library.h>
 #include <CGAL/Penner_parameterization/layout/internal/uv_constraint_elimination.h>
 #include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
 #include <CGAL/Penner_parameterization/quads/compute_integer_grid_map.h>
@@ -751,6 +752,13 @@ Quad_mesh_report extract_quad_mesh(CGAL::Surface_mesh<P>& igm, const internal::I
   report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return report;
 }
+
+#ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED
+// compiled in CGAL::Penner_parameterization_compiled (internal/compiled_library.h)
+extern template Quad_mesh_report extract_quad_mesh<internal::compiled::Point>(
+  internal::compiled::Mesh&, const internal::Integer_grid_layout<internal::compiled::Point>&, internal::compiled::Mesh&,
+  const internal::compiled::Mesh*);
+#endif
 
 } // namespace Penner_parameterization
 } // namespace CGAL

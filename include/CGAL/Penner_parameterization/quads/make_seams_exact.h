@@ -5,9 +5,10 @@
 #define CGAL_PENNER_PARAMETERIZATION_QUADS_MAKE_SEAMS_EXACT_H
 
 #include <CGAL/Penner_parameterization/features/feature_property_maps.h>
+#include <CGAL/Penner_parameterization/internal/compiled_library.h>
 #include <CGAL/Penner_parameterization/layout/internal/uv_constraint_elimination.h>
-#include <CGAL/Penner_parameterization/quads/internal/exact_grid.h>
 #include <CGAL/Penner_parameterization/layout/optimize_parameterization.h>
+#include <CGAL/Penner_parameterization/quads/internal/exact_grid.h>
 #include <CGAL/Penner_parameterization/validation/validate_parameterization.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -323,6 +324,12 @@ Seam_sanitization_report make_seams_exact(const CGAL::Surface_mesh<P>& mesh, UVM
   report.ok = true;
   return finish("");
 }
+
+#ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED
+// compiled in CGAL::Penner_parameterization_compiled (internal/compiled_library.h)
+extern template Seam_sanitization_report make_seams_exact<internal::compiled::Point, internal::compiled::Uv_map>(const internal::compiled::Mesh&, internal::compiled::Uv_map,
+                                                                                   const Seam_sanitization_options<internal::compiled::Point>&);
+#endif
 
 } // namespace Penner_parameterization
 } // namespace CGAL

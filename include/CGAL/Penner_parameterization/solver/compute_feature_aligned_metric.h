@@ -9,6 +9,7 @@
 #include <CGAL/Penner_parameterization/field/compute_cross_field.h>
 #include <CGAL/Penner_parameterization/field/compute_holonomy_signature.h>
 #include <CGAL/Penner_parameterization/field/correct_infeasible_signature.h>
+#include <CGAL/Penner_parameterization/internal/compiled_library.h>
 #include <CGAL/Penner_parameterization/intrinsic/Penner_triangulation.h>
 #include <CGAL/Penner_parameterization/solver/Feature_constraints.h>
 #include <CGAL/Penner_parameterization/solver/Metric_constraint_system.h>
@@ -357,6 +358,13 @@ Feature_aligned_metric<Point> compute_feature_aligned_metric(CGAL::Surface_mesh<
   result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
 }
+
+#ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED
+// compiled in CGAL::Penner_parameterization_compiled (internal/compiled_library.h)
+extern template Feature_aligned_metric<internal::compiled::Point> compute_feature_aligned_metric<internal::compiled::Point>(
+  internal::compiled::Mesh&, const Cross_field<internal::compiled::Point>&, const Holonomy_signature&, const Signature_corrections*,
+  const Feature_aligned_metric_options&, const Feature_solve_visitor&);
+#endif
 
 } // namespace Penner_parameterization
 } // namespace CGAL

@@ -5,6 +5,7 @@
 #define CGAL_PENNER_PARAMETERIZATION_VALIDATION_VALIDATE_PARAMETERIZATION_H
 
 #include <CGAL/Penner_parameterization/features/feature_property_maps.h>
+#include <CGAL/Penner_parameterization/internal/compiled_library.h>
 #include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
 #include <CGAL/Penner_parameterization/named_parameters.h>
 
@@ -445,6 +446,12 @@ Parameterization_validation validate_parameterization(const CGAL::Surface_mesh<P
   options.tolerance = choose_parameter(get_parameter(np, CGAL::internal_np::accuracy), options.tolerance);
   return validate_parameterization(mesh, uv, options);
 }
+
+#ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED
+// compiled in CGAL::Penner_parameterization_compiled (internal/compiled_library.h)
+extern template Parameterization_validation validate_parameterization<internal::compiled::Point, internal::compiled::Uv_map>(
+  const internal::compiled::Mesh&, internal::compiled::Uv_map, const Validation_options<internal::compiled::Point>&);
+#endif
 
 } // namespace Penner_parameterization
 } // namespace CGAL
