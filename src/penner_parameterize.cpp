@@ -452,7 +452,7 @@ int main(int argc, char** argv)
     const PP::Feature_aligned_parameterization_result<Mesh::Point> result =
       PP::compute_feature_aligned_parameterization(mesh, refined, pipeline, visitor);
     using Status = PP::Feature_aligned_parameterization_result<Mesh::Point>::Status;
-    const bool has_layout = result.status != Status::solve_failed && result.status != Status::cancelled && result.status != Status::layout_failed;
+    const bool has_layout = result.has_layout();
     const PP::Distortion_statistics quality = has_layout ? PP::measure_distortion(refined, PP::halfedge_uv_map(refined)) : PP::Distortion_statistics();
     PP::IO::add_parameterization_report(report, result, quality);
 
@@ -506,8 +506,7 @@ int main(int argc, char** argv)
     timings["validation"] = result.seconds.validation;
     if (result.status == Status::layout_failed) throw std::runtime_error("layout: " + result.message);
     const PP::Parameterization_validation& check = result.validation;
-    const bool optimization_ran = result.optimization.stop != PP::Uv_optimization_report::Stop::not_run ||
-                                  !result.optimization_rejected.empty();
+    const bool optimization_ran = result.optimization_ran();
     if (optimization_ran) timings["optimization"] = result.seconds.optimization;
     if (!options.quiet) {
       std::cout << "layout: " << check.faces << " faces, " << num_vertices(refined) << " vertices ("

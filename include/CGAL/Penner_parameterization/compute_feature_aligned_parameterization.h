@@ -284,6 +284,13 @@ struct Feature_aligned_parameterization_result
   bool ok() const { return status == Status::success; }
   /// whether `refined` holds a valid map: `ok()`, or valid with errors above the tolerance
   bool has_map() const { return status == Status::success || status == Status::above_tolerance; }
+  /// whether `refined` holds a layout, valid or not: the run got past the solve and the layout
+  bool has_layout() const { return status != Status::solve_failed && status != Status::cancelled && status != Status::layout_failed; }
+  /// whether the post-optimization ran, its map kept or rejected
+  bool optimization_ran() const
+  {
+    return optimization.stop != Uv_optimization_report::Stop::not_run || !optimization_rejected.empty();
+  }
 };
 
 namespace internal {

@@ -83,7 +83,6 @@ inline void write_report_json(std::ostream& out, const Report_json& j, int inden
   }
 }
 
-
 /// \ingroup PkgPennerParameterizationIO
 /// writes `report` to the file `path` as `write_report_json()` does, with a final newline; the file
 /// appears whole or not at all (`write_file_atomically()`)
@@ -438,7 +437,6 @@ Report_json feature_solve_to_json(const Feature_aligned_metric<P>& m)
   return j;
 }
 
-
 /// \ingroup PkgPennerParameterizationIO
 /// adds to `report` the sections of `compute_feature_aligned_parameterization()`'s `result`, as the
 /// tool writes them: `features`, `field`, `solve`, and when the run made a layout, `layout`, `quality`
@@ -449,16 +447,14 @@ template <typename P>
 void add_parameterization_report(Report_json& report, const Feature_aligned_parameterization_result<P>& result,
                                  const Distortion_statistics& quality)
 {
-  using Status = typename Feature_aligned_parameterization_result<P>::Status;
   report["features"] = features_to_json(result.features);
   report["field"] = field_to_json(result);
   if (!result.targets.vertex_angles.empty()) add_loops_to_json(report["field"], result.targets);
   report["solve"] = result.has_features ? feature_solve_to_json(result.metric) : solve_to_json(result.seamless_solve);
-  if (result.status == Status::solve_failed || result.status == Status::cancelled || result.status == Status::layout_failed) return;
+  if (!result.has_layout()) return;
   report["layout"] = layout_to_json(result, result.validation);
   report["quality"] = quality_to_json(quality, result.validation.min_uv_angle);
-  const bool optimization_ran = result.optimization.stop != Uv_optimization_report::Stop::not_run || !result.optimization_rejected.empty();
-  if (!optimization_ran) return;
+  if (!result.optimization_ran()) return;
   report["optimization"] = optimization_to_json(result);
   report["quality"]["before_optimization"] = quality_to_json(result.optimization.quality_before, result.unoptimized_validation.min_uv_angle);
   report["refinement"] = refinement_to_json(result);
