@@ -14,6 +14,8 @@ option(CGAL_PENNER_BUILD_BENCHMARK "Build the benchmarks" OFF)
 option(CGAL_PENNER_WITH_MPFR "Use MPFR for the high-precision layout fallback" ON)
 option(CGAL_PENNER_WITH_CHOLMOD "Use SuiteSparse CHOLMOD for the Newton systems" ON)
 option(CGAL_PENNER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# before configure_package_config_file() below, which writes its value into the package configuration
+option(CGAL_PENNER_COMPILED_LIBRARY "Compile the entry points for Surface_mesh<Epick::Point_3> once, in CGAL::Penner_parameterization_compiled" ON)
 option(CGAL_PENNER_LIBFUZZER "Build the libFuzzer targets of test/fuzz (needs clang)" OFF)
 
 # CGAL's data set (Debian's libcgal-demo) is unpacked into data/ by scripts/setup.sh.
@@ -74,7 +76,6 @@ endif()
 # (include/CGAL/Penner_parameterization/internal/compiled_library.h) in a static library that the
 # tool, the tests, the examples and the benchmarks link, so that each of them does not compile the
 # pipeline again; the headers stay header-only for everyone else (manual, section PennerBuild)
-option(CGAL_PENNER_COMPILED_LIBRARY "Compile the entry points for Surface_mesh<Epick::Point_3> once, in CGAL::Penner_parameterization_compiled" ON)
 if(CGAL_PENNER_COMPILED_LIBRARY)
   set(penner_compiled_sources src/library/input.cpp src/library/pipeline.cpp src/library/optimize_parameterization.cpp
                               src/library/validate_parameterization.cpp src/library/layout.cpp
