@@ -18,6 +18,26 @@ option(CGAL_PENNER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSa
 option(CGAL_PENNER_COMPILED_LIBRARY "Compile the entry points for Surface_mesh<Epick::Point_3> once, in CGAL::Penner_parameterization_compiled" ON)
 option(CGAL_PENNER_LIBFUZZER "Build the libFuzzer targets of test/fuzz (needs clang)" OFF)
 
+# Debian's python3-numpy, python3-matplotlib and python3-pytest import in /usr/bin/python3, which may
+# not be the python3 first on PATH (a pyenv one, say): the scripts' tests and the Python module use it
+find_program(PENNER_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT PENNER_PYTHON3)
+  find_program(PENNER_PYTHON3 python3)
+endif()
+# The Python module (python/; Debian's pybind11-dev), on when pybind11 is found. Not under the
+# sanitizers: an instrumented module cannot be loaded into Debian's uninstrumented interpreter.
+if(PENNER_PYTHON3 AND NOT CGAL_PENNER_SANITIZE)
+  set(PYTHON_EXECUTABLE ${PENNER_PYTHON3} CACHE FILEPATH "the Python the module is built for")
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(pybind11_FOUND)
+  set(penner_python_default ON)
+else()
+  set(penner_python_default OFF)
+endif()
+option(CGAL_PENNER_PYTHON "Build the Python module penner_parameterization (needs pybind11, Debian's pybind11-dev)"
+       ${penner_python_default})
+
 # CGAL's data set (Debian's libcgal-demo) is unpacked into data/ by scripts/setup.sh.
 # CGAL only guesses CGAL_DATA_DIR when it is unset, and the guess is empty on Debian,
 # so it must be set before find_package(CGAL).
@@ -88,6 +108,8 @@ if(CGAL_PENNER_COMPILED_LIBRARY)
   add_library(CGAL::Penner_parameterization_compiled ALIAS Penner_parameterization_compiled)
   target_link_libraries(Penner_parameterization_compiled PUBLIC Penner_parameterization PRIVATE Penner_parameterization_warnings)
   target_compile_definitions(Penner_parameterization_compiled PUBLIC CGAL_PENNER_PARAMETERIZATION_COMPILED)
+  # the Python module, a shared object, links it too
+  set_target_properties(Penner_parameterization_compiled PROPERTIES POSITION_INDEPENDENT_CODE ON)
   install(TARGETS Penner_parameterization_compiled ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   set(PENNER_LIBRARY CGAL::Penner_parameterization_compiled) # what the package's own programs link
 else()
@@ -95,6 +117,9 @@ else()
 endif()
 
 add_subdirectory(src)
+if(CGAL_PENNER_PYTHON)
+  add_subdirectory(python)
+endif()
 if(CGAL_PENNER_BUILD_EXAMPLES)
   add_subdirectory(examples/Penner_parameterization)
 endif()
@@ -103,6 +128,9 @@ if(CGAL_PENNER_BUILD_TESTS)
   add_subdirectory(test/Penner_parameterization)
   add_subdirectory(test/fuzz)
   add_subdirectory(test/scripts)
+  if(CGAL_PENNER_PYTHON)
+    add_subdirectory(test/python)
+  endif()
 endif()
 if(CGAL_PENNER_BUILD_BENCHMARK)
   add_subdirectory(benchmark/Penner_parameterization)

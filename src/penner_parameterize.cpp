@@ -455,14 +455,13 @@ int main(int argc, char** argv)
     const bool has_layout = result.has_layout();
     const PP::Distortion_statistics quality = has_layout ? PP::measure_distortion(refined, PP::halfedge_uv_map(refined)) : PP::Distortion_statistics();
     PP::IO::add_parameterization_report(report, result, quality);
+    PP::IO::add_pipeline_timings(timings, result);
 
-    timings["features"] = result.seconds.features;
     if (!options.quiet)
       std::cout << "features: " << result.features.feature_edges << " feature edges (" << result.features.hard << " hard, "
                 << result.features.soft << " soft) in " << result.features.feature_components << " curve component(s); "
                 << result.features.cut_components << " region(s); " << result.features.refinement_vertices_added
                 << " vertices added by refinement\n";
-    timings["field"] = result.seconds.field;
     if (!options.quiet) {
       print_signature(result.signature, result.corrections);
       for (const PP::Dropped_feature_edge& d : result.dropped_feature_edges) std::cout << "  " << d.reason << "\n";
@@ -470,7 +469,6 @@ int main(int argc, char** argv)
     if (!options.write_field.empty() && options.cones.empty())
       PP::IO::write_file_atomically(options.write_field,
                                     [&](std::ostream& out) { PP::write_cross_field(out, result.feature_mesh, result.field); });
-    timings["solve"] = result.seconds.solve;
     if (result.has_features) {
       const PP::Feature_aligned_metric<Mesh::Point>& metric = result.metric;
       if (!options.quiet) {
@@ -499,15 +497,9 @@ int main(int argc, char** argv)
     };
     if (timed_out) throw_time_limit();
     if (result.status == Status::solve_failed || result.status == Status::cancelled) throw std::runtime_error(result.message);
-    timings["overlay"] = result.seconds.overlay;
-    timings["layout"] = result.seconds.layout;
-    timings["stitching"] = result.seconds.stitching;
-    timings["simplification"] = result.seconds.simplification;
-    timings["validation"] = result.seconds.validation;
     if (result.status == Status::layout_failed) throw std::runtime_error("layout: " + result.message);
     const PP::Parameterization_validation& check = result.validation;
     const bool optimization_ran = result.optimization_ran();
-    if (optimization_ran) timings["optimization"] = result.seconds.optimization;
     if (!options.quiet) {
       std::cout << "layout: " << check.faces << " faces, " << num_vertices(refined) << " vertices ("
                 << result.layout.crossings << " crossings, " << result.layout.removed_by_simplification + result.simplification.removed
@@ -562,31 +554,16 @@ int main(int argc, char** argv)
     }
 #ifdef CGAL_PENNER_HAS_LEMON
     if (options.integer_grid) {
-      PP::Integer_grid_map_options<Kernel::Point_3> igm_options;
-      igm_options.quad_size = options.quad_size;
-      igm_options.target_quads = double(mesh.number_of_faces()) / 2.;
       Mesh igm, quads;
       PP::Integer_grid_map_result igm_result;
       PP::Quad_mesh_report quad_report;
-      if (options.quads) {
-        if (PP::internal::integer_grid_quad_mesh(refined, PP::halfedge_uv_map(refined), &mesh, igm_options, igm, quads, igm_result,
-                                                 quad_report, visitor.stage_started) == PP::internal::Integer_grid_quad_outcome::cancelled)
-          throw_time_limit();
-      } else {
-        if (!visitor.stage_started(PP::Pipeline_stage::integer_grid_map))
-          throw_time_limit();
-        igm_result = PP::compute_integer_grid_map(refined, PP::halfedge_uv_map(refined), igm, igm_options);
-      }
-      timings["integer_grid_map"] = igm_result.seconds;
-      PP::IO::add_integer_grid_map_report(report, igm_result);
+      const PP::IO::Integer_grid_stages_outcome outcome = PP::IO::run_integer_grid_stages(
+        mesh, refined, options.quad_size, options.quads, visitor.stage_started, igm, quads, igm_result, quad_report, report, timings);
+      if (outcome.cancelled) throw_time_limit();
       if (!options.quiet) print_integer_grid_map(std::cout, igm_result);
-      if (!igm_result.ok()) throw std::runtime_error("the integer-grid map: " + igm_result.message);
+      if (options.quads && igm_result.ok() && !options.quiet) print_quad_mesh(std::cout, quad_report);
+      if (!outcome.failure.empty()) throw std::runtime_error(outcome.failure);
       if (options.quads) {
-        timings["quads"] = quad_report.seconds;
-        PP::IO::add_quad_mesh_report(report, quad_report);
-        if (!options.quiet) print_quad_mesh(std::cout, quad_report);
-        if (!quad_report.is_valid())
-          throw std::runtime_error(quad_report.ok ? "the quad mesh fails its checks" : "the quad mesh: " + quad_report.message);
         const auto quad_uv = quads.property_map<Mesh::Halfedge_index, CGAL::Epick::Point_2>(PP::Quad_mesh_property_names::uv).first;
         PP::IO::write_file_atomically(options.output, [&](std::ostream& out) { PP::IO::write_parameterized_obj(out, quads, quad_uv); });
         if (!options.face_map.empty())

@@ -13,6 +13,10 @@ namespace Penner_parameterization {
 
 template Input_notices read_triangle_mesh<internal::compiled::Point>(const std::string&, internal::compiled::Mesh&,
                                                                      const Input_repair_options&);
+template Input_notices make_triangle_mesh<internal::compiled::Point>(std::vector<internal::compiled::Point>,
+                                                                     std::vector<std::vector<std::size_t>>, internal::compiled::Mesh&,
+                                                                     const Input_repair_options&, const std::string&,
+                                                                     std::vector<std::size_t>*);
 template Remeshing_report remesh_input<internal::compiled::Point>(internal::compiled::Mesh&, double, double, unsigned int);
 
 } // namespace Penner_parameterization

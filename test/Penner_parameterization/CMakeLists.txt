@@ -41,9 +41,13 @@ endforeach()
 # The installed package used by a downstream project (test/downstream); a whole-pipeline build and
 # run, so in the Release suite only (label large)
 if(NOT CGAL_PENNER_SANITIZE)
+  set(penner_downstream_python)
+  if(CGAL_PENNER_PYTHON)
+    set(penner_downstream_python -DPYTHON=${PYTHON_EXECUTABLE} -DPYTHON_SITE=${CGAL_PENNER_PYTHON_INSTALL_DIR})
+  endif()
   add_test(NAME Package.Downstream
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                   -DWORK_DIR=${PROJECT_BINARY_DIR}/downstream -DDATA_DIR=${CGAL_DATA_DIR}
+                   -DWORK_DIR=${PROJECT_BINARY_DIR}/downstream -DDATA_DIR=${CGAL_DATA_DIR} ${penner_downstream_python}
                    -P ${PROJECT_SOURCE_DIR}/test/downstream/run_downstream.cmake)
   set_tests_properties(Package.Downstream PROPERTIES TIMEOUT 900 LABELS large)
 endif()

@@ -511,3 +511,42 @@ TEST(Input_refine_faces, InputVerticesEdgesAndFacesKept)
   EXPECT_EQ(outside, 0u) << "refined vertices off their input face";
   for (std::size_t f = 0; f < covered.size(); ++f) EXPECT_NEAR(covered[f], 1., 1e-9) << "input face " << f;
 }
+
+// make_triangle_mesh(), the checks of a file on arrays (the Python module's input): the same
+// messages, and the vertex of each point with the isolated ones dropped
+TEST(Input, ArraysAreCheckedAsAFileIs)
+{
+  using Point = CGAL::Epick::Point_3;
+  const std::vector<Point> points = {Point(0, 0, 0), Point(9, 9, 9), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1)};
+  const std::vector<std::vector<std::size_t>> tetrahedron = {{0, 3, 2}, {0, 2, 4}, {0, 4, 3}, {2, 3, 4}};
+  Mesh mesh;
+  std::vector<std::size_t> vertex_index;
+  const PP::Input_notices notices = PP::make_triangle_mesh(points, tetrahedron, mesh, PP::Input_repair_options(), "the arrays", &vertex_index);
+  EXPECT_EQ(mesh.number_of_vertices(), 4u);
+  EXPECT_EQ(mesh.number_of_faces(), 4u);
+  EXPECT_EQ(notices.isolated_vertices_removed, 1u);
+  ASSERT_EQ(vertex_index.size(), points.size());
+  EXPECT_EQ(vertex_index[1], std::size_t(-1)); // the isolated point
+  for (std::size_t p : {0u, 2u, 3u, 4u}) {
+    ASSERT_LT(vertex_index[p], mesh.number_of_vertices());
+    EXPECT_EQ(mesh.point(Mesh::Vertex_index(Mesh::size_type(vertex_index[p]))), points[p]) << "point " << p;
+  }
+  auto message = [&](std::vector<Point> p, std::vector<std::vector<std::size_t>> f) {
+    Mesh m;
+    try {
+      PP::make_triangle_mesh(std::move(p), std::move(f), m, PP::Input_repair_options(), "the arrays");
+    } catch (const PP::Input_error& e) {
+      EXPECT_TRUE(m.is_empty());
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(points, {}), "the arrays contains no faces");
+  EXPECT_EQ(message(points, {{0, 3, 7}}), "face 0 uses vertex index 7 out of range [0, 5)");
+  std::vector<Point> nan_points = points;
+  nan_points[4] = Point(0, std::nan(""), 1);
+  EXPECT_EQ(message(nan_points, tetrahedron), "vertex 4 has a non-finite coordinate");
+  EXPECT_EQ(message(points, {{0, 3, 2}, {0, 2, 4}, {0, 4, 3}, {2, 3, 4}, {0, 3, 4}}).rfind("non-manifold edge", 0), 0u);
+  // a file's messages name the file the same way
+  expect_input_error(write_temp("nofaces_named.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), "nofaces_named.off' contains no faces");
+}

@@ -1,8 +1,10 @@
 # ctest Package.Downstream: cmake --install of the build tree into a fresh prefix, then the downstream
 # project of this folder configured against that prefix alone, built, and its README example run on
 # CGAL's fandisk, linked with the compiled library and header-only (the same OBJ from both); the
-# installed tool runs too.
-# Usage: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DDATA_DIR=... -P run_downstream.cmake
+# installed tool runs too; with -DPYTHON=... -DPYTHON_SITE=... (the Python module built), the installed
+# module imports from the prefix's site-packages.
+# Usage: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DDATA_DIR=... [-DPYTHON=... -DPYTHON_SITE=...]
+#        -P run_downstream.cmake
 foreach(variable BUILD_DIR SOURCE_DIR WORK_DIR DATA_DIR)
   if(NOT ${variable})
     message(FATAL_ERROR "run_downstream.cmake: ${variable} is not set")
@@ -51,3 +53,19 @@ file(RENAME ${WORK_DIR}/fandisk_uv.obj ${WORK_DIR}/fandisk_uv_compiled.obj)
 run("README example, header-only" ${CMAKE_COMMAND} -E env CGAL_DATA_DIR=${DATA_DIR} ${WORK_DIR}/build/readme_example_header_only)
 run("same map header-only" ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/fandisk_uv.obj ${WORK_DIR}/fandisk_uv_compiled.obj)
 run("installed tool" ${prefix}/bin/penner_parameterize --help)
+if(PYTHON)
+  file(GLOB module ${prefix}/${PYTHON_SITE}/penner_parameterization*.so)
+  if(NOT module)
+    message(FATAL_ERROR "downstream: the install has no Python module in ${prefix}/${PYTHON_SITE}")
+  endif()
+  # (a script: CMake would split a -c program at its semicolons)
+  file(WRITE ${WORK_DIR}/import_module.py "import penner_parameterization as pp\n"
+       "V, F = pp.read_mesh(pp.data_file_path('meshes/cube.off'))\n"
+       "print(pp.__file__, len(V), 'vertices', len(F), 'faces')\n")
+  run("installed Python module" ${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${PYTHON_SITE} CGAL_DATA_DIR=${DATA_DIR}
+      ${PYTHON} ${WORK_DIR}/import_module.py)
+  if(NOT last_output MATCHES "${prefix}/${PYTHON_SITE}/penner_parameterization.* faces")
+    message(FATAL_ERROR "downstream: the installed module printed:\n${last_output}")
+  endif()
+  message(STATUS "downstream: ${last_output}")
+endif()

@@ -9,8 +9,12 @@
 
 #include <CGAL/Penner_parameterization/IO/write_report_json.h>
 #include <CGAL/Penner_parameterization/quads/compute_integer_grid_map.h>
+#include <CGAL/Penner_parameterization/quads/compute_quad_mesh.h>
 #include <CGAL/Penner_parameterization/quads/extract_quad_mesh.h>
 
+#include <CGAL/Surface_mesh.h>
+
+#include <functional>
 #include <string>
 
 namespace CGAL {
@@ -131,6 +135,63 @@ inline void add_quad_mesh_report(Report_json& report, const Quad_mesh_report& q)
   quads["quad_size"] = q.quad_size;
   quads["halvings"] = q.halvings;
   quads["seconds"] = q.seconds;
+}
+
+/// \ingroup PkgPennerParameterizationIO
+/// How `run_integer_grid_stages()` ended: stopped by `stage_started`, or the failure's message
+/// (empty when the map, and the quads when asked, passed their checks).
+struct Integer_grid_stages_outcome
+{
+  bool cancelled = false;
+  std::string failure;
+};
+
+/// \ingroup PkgPennerParameterizationIO
+/// The tool's `--integer-grid` and `--quads` after the pipeline, shared with the Python module: the
+/// integer-grid map of the map in `halfedge_uv_map(refined)` into `igm` (edge length `quad_size`; 0:
+/// about half as many quads as `input` has faces) and, with `with_quads`, its quad mesh into `quads`
+/// (`internal::integer_grid_quad_mesh()`: the size halved where the extraction needs it); their
+/// sections added to `report` and their seconds to `timings`. `stage_started`, when given, hears of
+/// each stage and may stop the run.
+template <typename P>
+Integer_grid_stages_outcome run_integer_grid_stages(const CGAL::Surface_mesh<P>& input, const CGAL::Surface_mesh<P>& refined,
+                                                    double quad_size, bool with_quads,
+                                                    const std::function<bool(Pipeline_stage)>& stage_started,
+                                                    CGAL::Surface_mesh<P>& igm, CGAL::Surface_mesh<P>& quads,
+                                                    Integer_grid_map_result& igm_result, Quad_mesh_report& quad_report,
+                                                    Report_json& report, Report_json& timings)
+{
+  Integer_grid_stages_outcome outcome;
+  bool found = false;
+  const auto uv = internal::find_refined_mesh_property<typename CGAL::Surface_mesh<P>::Halfedge_index, CGAL::Epick::Point_2>(
+    refined, Refined_mesh_property_names::uv, found);
+  if (!found) {
+    outcome.failure = "the integer-grid map: the mesh has no seamless map (no halfedge_uv_map)";
+    return outcome;
+  }
+  Integer_grid_map_options<P> options;
+  options.quad_size = quad_size;
+  options.target_quads = double(input.number_of_faces()) / 2.;
+  if (with_quads) {
+    outcome.cancelled = internal::integer_grid_quad_mesh(refined, uv, &input, options, igm, quads, igm_result,
+                                                         quad_report, stage_started) == internal::Integer_grid_quad_outcome::cancelled;
+  } else {
+    outcome.cancelled = stage_started && !stage_started(Pipeline_stage::integer_grid_map);
+    if (!outcome.cancelled) igm_result = compute_integer_grid_map(refined, uv, igm, options);
+  }
+  if (outcome.cancelled) return outcome;
+  timings["integer_grid_map"] = igm_result.seconds;
+  add_integer_grid_map_report(report, igm_result);
+  if (!igm_result.ok()) {
+    outcome.failure = "the integer-grid map: " + igm_result.message;
+    return outcome;
+  }
+  if (!with_quads) return outcome;
+  timings["quads"] = quad_report.seconds;
+  add_quad_mesh_report(report, quad_report);
+  if (!quad_report.is_valid())
+    outcome.failure = quad_report.ok ? "the quad mesh fails its checks" : "the quad mesh: " + quad_report.message;
+  return outcome;
 }
 
 } // namespace IO

@@ -462,6 +462,26 @@ void add_parameterization_report(Report_json& report, const Feature_aligned_para
 }
 
 /// \ingroup PkgPennerParameterizationIO
+/// adds to `timings` the seconds of the pipeline's stages that ran, as the tool's report has them:
+/// `features`, `field`, `solve`, and when the solve found a metric `overlay`, `layout`, `stitching`,
+/// `simplification`, `validation`, and `optimization` when the post-optimization ran.
+template <typename P>
+void add_pipeline_timings(Report_json& timings, const Feature_aligned_parameterization_result<P>& result)
+{
+  using Status = typename Feature_aligned_parameterization_result<P>::Status;
+  timings["features"] = result.seconds.features;
+  timings["field"] = result.seconds.field;
+  timings["solve"] = result.seconds.solve;
+  if (result.status == Status::solve_failed || result.status == Status::cancelled) return;
+  timings["overlay"] = result.seconds.overlay;
+  timings["layout"] = result.seconds.layout;
+  timings["stitching"] = result.seconds.stitching;
+  timings["simplification"] = result.seconds.simplification;
+  timings["validation"] = result.seconds.validation;
+  if (result.optimization_ran()) timings["optimization"] = result.seconds.optimization;
+}
+
+/// \ingroup PkgPennerParameterizationIO
 /// `add_parameterization_report()` with the quality measured on `refined`, the mesh the run wrote
 /// its map to (`halfedge_uv_map()`; none when it has no map)
 template <typename P>

@@ -21,15 +21,14 @@ namespace CGAL {
 namespace Penner_parameterization {
 
 /// \ingroup PkgPennerParameterizationField
-/// reads target cone angles, one per vertex in the vertex order of the input (radians; blank lines and
-/// `#` comments are skipped). Vertices past the end of the file (added by refinement) are flat: 2π
-/// inside, π on the boundary.
+/// reads target cone angles from `in`, one per vertex in the vertex order of the input (radians; blank
+/// lines and `#` comments are skipped); `source_name` names the input in the messages. Vertices past
+/// the end (added by refinement) are flat: 2π inside, π on the boundary.
 /// \throws Input_error on an unreadable line, a value that is not a positive multiple of π/2 (to 1e-6),
 /// more values than vertices, fewer values than `number_of_input_vertices`.
-inline std::vector<double> read_cone_angles(const std::string& path, std::size_t number_of_input_vertices)
+inline std::vector<double> parse_cone_angles(std::istream& in, const std::string& source_name,
+                                             std::size_t number_of_input_vertices)
 {
-  std::ifstream in(path);
-  if (!in) throw Input_error("cannot open cone file '" + path + "'");
   std::vector<double> angles;
   std::string line;
   std::size_t line_number = 0;
@@ -42,18 +41,26 @@ inline std::vector<double> read_cone_angles(const std::string& path, std::size_t
     if (!(words >> token)) continue;
     double value = 0.;
     if (!internal::parse_finite_double(token, value) || (words >> extra))
-      throw Input_error("cone file '" + path + "', line " + std::to_string(line_number) + ": expected one angle, got '" +
-                        line + "'");
+      throw Input_error(source_name + ", line " + std::to_string(line_number) + ": expected one angle, got '" + line + "'");
     const double quarters = value / (CGAL_PI / 2);
     if (std::abs(quarters - std::round(quarters)) > 1e-6 || std::round(quarters) < 1)
-      throw Input_error("cone file '" + path + "', line " + std::to_string(line_number) + ": " + token +
-                        " is not a positive multiple of pi/2");
+      throw Input_error(source_name + ", line " + std::to_string(line_number) + ": " + token + " is not a positive multiple of pi/2");
     angles.push_back(value);
   }
   if (angles.size() != number_of_input_vertices)
-    throw Input_error("cone file '" + path + "' has " + std::to_string(angles.size()) + " angles for " +
+    throw Input_error(source_name + " has " + std::to_string(angles.size()) + " angles for " +
                       std::to_string(number_of_input_vertices) + " vertices");
   return angles;
+}
+
+/// \ingroup PkgPennerParameterizationField
+/// `parse_cone_angles()` of the file `path`.
+/// \throws Input_error when the file cannot be opened, and as `parse_cone_angles()`.
+inline std::vector<double> read_cone_angles(const std::string& path, std::size_t number_of_input_vertices)
+{
+  std::ifstream in(path);
+  if (!in) throw Input_error("cannot open cone file '" + path + "'");
+  return parse_cone_angles(in, "cone file '" + path + "'", number_of_input_vertices);
 }
 
 /// \ingroup PkgPennerParameterizationField

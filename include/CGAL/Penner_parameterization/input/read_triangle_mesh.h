@@ -166,63 +166,27 @@ void check_manifold_soup(std::vector<Point>& points, std::vector<std::vector<std
 } // namespace internal
 
 /// \ingroup PkgPennerParameterizationInput
-/// reads a mesh file (OFF, OBJ, PLY or STL, through `CGAL::IO`) into `mesh` and validates it for the
-/// parameterization: finite coordinates, face indices in range, a 2-manifold oriented surface, no
-/// degenerate (zero-area, tested with exact predicates) face. Polygonal faces are triangulated and
-/// isolated vertices are dropped; both are reported in the returned notices. Several connected
-/// components and boundaries are accepted.
+/// builds `mesh` from a polygon soup (`points`, and `polygons` as indices into it) with the checks and
+/// the optional repair of `read_triangle_mesh()`, which reads a file and calls it; a program that has
+/// its mesh as arrays (the Python module, say) gets the same validation and the same messages.
+/// `source` names the input in the messages (`read_triangle_mesh()` gives the file name in quotes).
+/// Without the repair, `vertex_index`, when given, gets for each point its vertex in `mesh` (isolated
+/// points are dropped: `std::size_t(-1)`); with it, the repair merges and duplicates points and
+/// `vertex_index` is left empty.
 ///
 /// \throws Input_error with a one-line message naming the problem and the first offending element.
 /// On error `mesh` is left empty.
-/// With `options.repair`, the soup is repaired first (see `Input_repair_options`): non-manifold edges
-/// and vertices, inconsistent orientation, duplicate points and faces and zero-area faces no longer
-/// fail but are mended and reported.
 template <class Point>
-Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Point>& mesh,
-                                 const Input_repair_options& options = Input_repair_options())
+Input_notices make_triangle_mesh(std::vector<Point> points, std::vector<std::vector<std::size_t>> polygons,
+                                 CGAL::Surface_mesh<Point>& mesh, const Input_repair_options& options = Input_repair_options(),
+                                 const std::string& source = "the mesh", std::vector<std::size_t>* vertex_index = nullptr)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
   using Kernel = typename CGAL::Kernel_traits<Point>::Kernel;
   mesh.clear();
+  if (vertex_index) vertex_index->clear();
   Input_notices notices;
-
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) throw Input_error("cannot open '" + path + "' (missing or unreadable file)");
-    if (probe.peek() == std::ifstream::traits_type::eof()) throw Input_error("'" + path + "' is empty");
-  }
-  const std::string ext = internal::lower_extension(path);
-  if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
-    throw Input_error("'" + path + "': unsupported file extension '" + ext + "' (expected .off, .obj, .ply or .stl)");
-
-  // what CGAL's readers would meet with undefined behaviour is rejected before they run
-  if (ext == "ply") {
-    const std::string problem = internal::describe_ply_header_problem(path);
-    if (!problem.empty()) throw Input_error("cannot read '" + path + "': " + problem);
-  }
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> polygons;
-  internal::Text_off_result off = internal::Text_off_result::not_text_off;
-  if (ext == "off") {
-    std::string problem;
-    off = internal::read_text_off(path, points, polygons, problem);
-    if (off == internal::Text_off_result::failed) throw Input_error("cannot read '" + path + "': " + problem);
-  }
-  if (off == internal::Text_off_result::not_text_off) {
-    bool read_ok = false;
-    {
-      // CGAL's readers print their own diagnostics to std::cerr; keep them out of our one-line error.
-      std::ostringstream silenced;
-      std::streambuf* saved = std::cerr.rdbuf(silenced.rdbuf());
-      read_ok = CGAL::IO::read_polygon_soup(path, points, polygons);
-      std::cerr.rdbuf(saved);
-    }
-    if (!read_ok)
-      throw Input_error("cannot read '" + path + "': " +
-                        (ext == "obj" ? internal::describe_obj_problem(path) : std::string("malformed or truncated file")));
-  }
-
-  if (polygons.empty()) throw Input_error("'" + path + "' contains no faces");
+  if (polygons.empty()) throw Input_error(source + " contains no faces");
   for (std::size_t v = 0; v < points.size(); ++v)
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(CGAL::to_double(points[v][k])))
@@ -239,7 +203,7 @@ Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Poi
     // (the count includes isolated points, which repair_polygon_soup drops too)
     notices.repair.merged_points = points_before - points.size();
     notices.repair.removed_polygons = polygons_before - polygons.size();
-    if (polygons.empty()) throw Input_error("'" + path + "' has no valid face left after the repair");
+    if (polygons.empty()) throw Input_error(source + " has no valid face left after the repair");
   }
   for (std::size_t f = 0; f < polygons.size(); ++f) {
     if (polygons[f].size() < 3)
@@ -296,7 +260,7 @@ Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Poi
   }
   triangles.resize(kept);
   source_face.resize(kept);
-  if (triangles.empty()) throw Input_error("'" + path + "' has no valid face left after the repair");
+  if (triangles.empty()) throw Input_error(source + " has no valid face left after the repair");
 
   if (options.repair) {
     const std::size_t before = points.size();
@@ -328,6 +292,7 @@ Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Poi
       new_index[v] = used_points.size();
       used_points.push_back(points[v]);
     }
+  if (vertex_index) *vertex_index = options.repair ? std::vector<std::size_t>() : new_index;
   notices.isolated_vertices_removed = points.size() - used_points.size();
   if (notices.isolated_vertices_removed > 0) {
     for (auto& t : triangles)
@@ -339,14 +304,14 @@ Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Poi
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(used_points, triangles, mesh);
   if (mesh.number_of_faces() != triangles.size() || !CGAL::is_valid_polygon_mesh(mesh)) {
     mesh.clear();
-    throw Input_error("'" + path + "' could not be turned into a valid halfedge mesh");
+    throw Input_error(source + " could not be turned into a valid halfedge mesh");
   }
   if (options.repair) {
     notices.repair.duplicated_vertices = PMP::duplicate_non_manifold_vertices(mesh);
     if (options.min_component_faces > 0) {
       notices.repair.removed_components = PMP::keep_large_connected_components(mesh, options.min_component_faces);
       mesh.collect_garbage();
-      if (mesh.is_empty()) throw Input_error("'" + path + "': every component has fewer than " +
+      if (mesh.is_empty()) throw Input_error(source + ": every component has fewer than " +
                                              std::to_string(options.min_component_faces) + " faces");
     }
     const Input_notices::Repair& r = notices.repair;
@@ -366,10 +331,70 @@ Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Poi
   return notices;
 }
 
+/// \ingroup PkgPennerParameterizationInput
+/// reads a mesh file (OFF, OBJ, PLY or STL, through `CGAL::IO`) into `mesh` and validates it for the
+/// parameterization: finite coordinates, face indices in range, a 2-manifold oriented surface, no
+/// degenerate (zero-area, tested with exact predicates) face. Polygonal faces are triangulated and
+/// isolated vertices are dropped; both are reported in the returned notices. Several connected
+/// components and boundaries are accepted.
+///
+/// \throws Input_error with a one-line message naming the problem and the first offending element.
+/// On error `mesh` is left empty.
+/// With `options.repair`, the soup is repaired first (see `Input_repair_options`): non-manifold edges
+/// and vertices, inconsistent orientation, duplicate points and faces and zero-area faces no longer
+/// fail but are mended and reported.
+template <class Point>
+Input_notices read_triangle_mesh(const std::string& path, CGAL::Surface_mesh<Point>& mesh,
+                                 const Input_repair_options& options = Input_repair_options())
+{
+  mesh.clear();
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw Input_error("cannot open '" + path + "' (missing or unreadable file)");
+    if (probe.peek() == std::ifstream::traits_type::eof()) throw Input_error("'" + path + "' is empty");
+  }
+  const std::string ext = internal::lower_extension(path);
+  if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
+    throw Input_error("'" + path + "': unsupported file extension '" + ext + "' (expected .off, .obj, .ply or .stl)");
+
+  // what CGAL's readers would meet with undefined behaviour is rejected before they run
+  if (ext == "ply") {
+    const std::string problem = internal::describe_ply_header_problem(path);
+    if (!problem.empty()) throw Input_error("cannot read '" + path + "': " + problem);
+  }
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  internal::Text_off_result off = internal::Text_off_result::not_text_off;
+  if (ext == "off") {
+    std::string problem;
+    off = internal::read_text_off(path, points, polygons, problem);
+    if (off == internal::Text_off_result::failed) throw Input_error("cannot read '" + path + "': " + problem);
+  }
+  if (off == internal::Text_off_result::not_text_off) {
+    bool read_ok = false;
+    {
+      // CGAL's readers print their own diagnostics to std::cerr; keep them out of our one-line error.
+      std::ostringstream silenced;
+      std::streambuf* saved = std::cerr.rdbuf(silenced.rdbuf());
+      read_ok = CGAL::IO::read_polygon_soup(path, points, polygons);
+      std::cerr.rdbuf(saved);
+    }
+    if (!read_ok)
+      throw Input_error("cannot read '" + path + "': " +
+                        (ext == "obj" ? internal::describe_obj_problem(path) : std::string("malformed or truncated file")));
+  }
+
+  return make_triangle_mesh(std::move(points), std::move(polygons), mesh, options, "'" + path + "'");
+}
+
 #ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED
 // compiled in CGAL::Penner_parameterization_compiled (internal/compiled_library.h)
 extern template Input_notices read_triangle_mesh<internal::compiled::Point>(const std::string&, internal::compiled::Mesh&,
                                                                      const Input_repair_options&);
+extern template Input_notices make_triangle_mesh<internal::compiled::Point>(std::vector<internal::compiled::Point>,
+                                                                     std::vector<std::vector<std::size_t>>, internal::compiled::Mesh&,
+                                                                     const Input_repair_options&, const std::string&,
+                                                                     std::vector<std::size_t>*);
 #endif
 
 } // namespace Penner_parameterization
