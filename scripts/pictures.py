@@ -11,7 +11,8 @@ aligned features, hard ones after '# hard feature edges', met soft ones after '#
       edges in red and the irregular vertices as dots (valence 3 blue, 5 orange, other purple).
   scripts/pictures.py checker MAP.obj OUT.png [--squares N] [--azimuth DEG] [--elevation DEG] [--size PX]
       the surface from a fixed view, textured with a checkerboard through the uv map and shaded,
-      with the aligned features drawn on it (numpy and matplotlib, for the PNG only; headless).
+      with the seams (light blue: the squares jump there by the seam's translation and quarter
+      turns) and the aligned features drawn on it (numpy and matplotlib, for the PNG only; headless).
 
 numpy and matplotlib are Debian's python3-numpy and python3-matplotlib, which import in
 /usr/bin/python3: the script re-runs itself there when the Python that started it lacks them.
@@ -264,10 +265,12 @@ class _OrthographicView:
         self.X = (P[:, 0] - P[:, 0].min()) * pixel + 10
         self.Y = (P[:, 1].max() - P[:, 1]) * pixel + 10
         self.Z = P[:, 2]
-        self.size = size
+        # the frame is the view's bounding box with its margin: `size` pixels along its longer side
+        # (a frame `size` wide left a model taller than wide in its left part)
+        self.width = int(math.ceil(self.X.max() + 10))
         self.height = int(math.ceil(self.Y.max() + 10))
-        self.depth = np.full((self.height, size), -np.inf)
-        self.colour = np.ones((self.height, size, 3))
+        self.depth = np.full((self.height, self.width), -np.inf)
+        self.colour = np.ones((self.height, self.width, 3))
 
     def shade(self, i):
         """0.35 to 1 by how much triangle i (three point indices) faces the viewer."""
@@ -281,7 +284,7 @@ class _OrthographicView:
         barycentric weights w0, w1, w2), or None."""
         np, X, Y, Z = self.np, self.X, self.Y, self.Z
         xs, ys = X[i], Y[i]
-        xmin, xmax = int(max(0, math.floor(xs.min()))), int(min(self.size - 1, math.ceil(xs.max())))
+        xmin, xmax = int(max(0, math.floor(xs.min()))), int(min(self.width - 1, math.ceil(xs.max())))
         ymin, ymax = int(max(0, math.floor(ys.min()))), int(min(self.height - 1, math.ceil(ys.max())))
         if xmax < xmin or ymax < ymin:
             return None
@@ -313,7 +316,7 @@ class _OrthographicView:
         xs, ys = X[a] + t * (X[b] - X[a]), Y[a] + t * (Y[b] - Y[a])
         zs = Z[a] + t * (Z[b] - Z[a])
         c, r = xs.astype(int), ys.astype(int)
-        ok = (c >= 0) & (c < self.size) & (r >= 0) & (r < self.height)
+        ok = (c >= 0) & (c < self.width) & (r >= 0) & (r < self.height)
         c, r, zs = c[ok], r[ok], zs[ok]
         visible = zs >= self.depth[r, c] - tolerance * self.span
         self.colour[r[visible], c[visible]] = rgb
@@ -323,6 +326,17 @@ class _OrthographicView:
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         plt.imsave(path, self.np.clip(self.colour, 0, 1))
+
+
+def seam_edges(faces, face_uvs):
+    """The edges (a, b) between two faces whose corners at a or at b have different uv indices
+    (the OBJ's vt: one per distinct (vertex, uv) pair)."""
+    corners = {}
+    for face, uv in zip(faces, face_uvs):
+        for k in range(3):
+            a_, b_ = face[k], face[(k + 1) % 3]
+            corners.setdefault((min(a_, b_), max(a_, b_)), []).append({face[k]: uv[k], face[(k + 1) % 3]: uv[(k + 1) % 3]})
+    return [edge for edge, sides in corners.items() if len(sides) == 2 and sides[0] != sides[1]]
 
 
 def render_checker(path, obj, squares, azimuth, elevation, size):
@@ -345,6 +359,11 @@ def render_checker(path, obj, squares, azimuth, elevation, size):
         odd = (np.floor(u / period) + np.floor(v / period)) % 2 == 1
         base = np.where(odd[:, None], np.array([0.93, 0.93, 0.93]), np.array([0.25, 0.35, 0.55]))
         view.colour[rows, cols] = base * view.shade(F[f])
+    # The seams: across one the squares jump by its translation and turn by its quarter turns
+    # (a quarter turn also swaps the two colours), which a seamless map allows; drawn, so that such
+    # a jump is seen to be a seam and not a tear of the map
+    for a_, b_ in seam_edges(faces, face_uvs):
+        view.segment(a_, b_, (0.45, 0.7, 0.95), 0.01)
     # the aligned features on top, where they are not hidden
     for group, rgb in (("soft", (0.17, 0.63, 0.17)), ("hard", (0.84, 0.15, 0.16))):
         for a_, b_ in lines[group]:
@@ -409,11 +428,11 @@ def render_quads(path, mesh, azimuth, elevation, size):
         irregular += 1
         rgb = (0.12, 0.47, 0.71) if valence[v] == regular - 1 else (1.0, 0.5, 0.05) if valence[v] == regular + 1 else (0.58, 0.4, 0.74)
         r0, c0 = int(Y[v]), int(X[v])
-        if not (0 <= r0 < height and 0 <= c0 < size) or Z[v] < depth[r0, c0] - 0.005 * span:
+        if not (0 <= r0 < height and 0 <= c0 < view.width) or Z[v] < depth[r0, c0] - 0.005 * span:
             continue
         rr, cc = np.meshgrid(np.arange(-3, 4), np.arange(-3, 4))
         disk = rr ** 2 + cc ** 2 <= 9
-        rows, cols = (r0 + rr[disk]).clip(0, height - 1), (c0 + cc[disk]).clip(0, size - 1)
+        rows, cols = (r0 + rr[disk]).clip(0, height - 1), (c0 + cc[disk]).clip(0, view.width - 1)
         colour[rows, cols] = rgb
     view.save(path)
     return len(faces), irregular, len(features)

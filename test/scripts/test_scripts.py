@@ -184,6 +184,73 @@ class Pictures(unittest.TestCase):
             self.assertLess(image[..., :3].min(), 0.5)
             self.assertGreater(image[..., :3].max(), 0.8)
 
+    @staticmethod
+    def thin_square(height=1.):
+        """A flat 1 x `height` rectangle in the xz-plane split into long thin triangles (a strip between
+        60 evenly spaced points on its bottom side and 60 unevenly spaced ones on its top side), with
+        the exact map uv = (x, z): the obj tuple of pictures.read_obj()"""
+        n = 60
+        bottom = [(i / (n - 1), 0., 0.) for i in range(n)]
+        top = [((j / (n - 1)) ** 2, 0., height) for j in range(n)]
+        faces, i, j = [], 0, 0
+        while i < n - 1 or j < n - 1:
+            if j == n - 1 or (i < n - 1 and bottom[i + 1][0] <= top[j + 1][0]):
+                faces.append((i, i + 1, n + j))
+                i += 1
+            else:
+                faces.append((i, n + j + 1, n + j))
+                j += 1
+        vertices = bottom + top
+        return vertices, [(p[0], p[2]) for p in vertices], faces, faces, {"hard": [], "soft": []}
+
+    @unittest.skipUnless(has_modules("numpy", "matplotlib"), "needs python3-numpy and python3-matplotlib")
+    def test_checkerboard_of_an_exact_map_is_the_analytic_one(self):
+        """Viewed head-on, the checkerboard of an exact map on thin, badly shaped triangles is the
+        analytic checkerboard at every pixel centre but those on its lines"""
+        import matplotlib.image
+        import numpy as np
+        squares, size = 8, 400
+        path = os.path.join(self.tmp.name, "square.png")
+        pictures.render_checker(path, self.thin_square(), squares, 0., 0., size)
+        image = matplotlib.image.imread(path)[..., :3]
+        self.assertEqual(image.shape[:2], (size, size))
+        pixel = size - 20.  # the square spans the frame but its 10-pixel margin
+        rows, cols = np.mgrid[0:size, 0:size]
+        x, z = (cols + 0.5 - 10) / pixel, 1 - (rows + 0.5 - 10) / pixel
+        inside = (x > 0) & (x < 1) & (z > 0) & (z < 1)
+        light = (np.floor(x * squares) + np.floor(z * squares)) % 2 == 1
+        mismatch = inside & ((image.sum(axis=2) > 1.5) != light)
+        share = mismatch.sum() / inside.sum()
+        print("pixels unlike the analytic checkerboard: %d of %d (%.3f%%)" % (mismatch.sum(), inside.sum(), 100 * share))
+        self.assertLess(share, 0.01)
+        # none of the background shows through the triangles
+        self.assertFalse((inside & (image.min(axis=2) > 0.99)).any())
+
+    @unittest.skipUnless(has_modules("numpy", "matplotlib"), "needs python3-numpy and python3-matplotlib")
+    def test_a_tall_model_fills_its_frame(self):
+        import matplotlib.image
+        import numpy as np
+        path = os.path.join(self.tmp.name, "tall.png")
+        pictures.render_checker(path, self.thin_square(height=3.), 8, 0., 0., 600)
+        image = matplotlib.image.imread(path)[..., :3]
+        drawn = np.nonzero((image.min(axis=2) < 0.99).any(axis=0))[0]
+        print("frame", image.shape[:2], "drawn columns", drawn.min(), "to", drawn.max())
+        self.assertEqual(image.shape[0], 600)
+        self.assertLess(abs(image.shape[1] - (600 - 20) / 3 - 20), 2)
+        # the model spans the frame but its 10-pixel margins (a frame 600 wide left it in its left third)
+        self.assertLessEqual(drawn.min(), 11)
+        self.assertGreaterEqual(drawn.max(), image.shape[1] - 12)
+
+    def test_seams_are_the_edges_with_two_uvs(self):
+        faces = [(0, 1, 2), (0, 2, 3), (0, 3, 4)]
+        # the corners of vertex 0 and 3 differ across edge (0, 3), not across (0, 2)
+        face_uvs = [(0, 1, 2), (0, 2, 3), (4, 5, 6)]
+        self.assertEqual(pictures.seam_edges(faces, face_uvs), [(0, 3)])
+        faces_obj = pictures.read_obj(self.obj)
+        seams = pictures.seam_edges(faces_obj[2], faces_obj[3])
+        # the cube's map is cut along its hard and soft feature edges at least
+        self.assertGreaterEqual(len(seams), 1)
+
 
 def main():
     global TOOL, DATA
