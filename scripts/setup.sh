@@ -14,7 +14,7 @@ fi
 
 packages=(g++ cmake make libcgal-dev libcgal-demo libeigen3-dev libboost-dev libboost-graph-dev
           libgmp-dev libmpfr-dev libsuitesparse-dev liblemon-dev libgtest-dev nlohmann-json3-dev
-          libcli11-dev python3 python3-numpy python3-matplotlib python3-dev pybind11-dev python3-pytest)
+          libcli11-dev python3 python3-numpy python3-matplotlib python3-dev pybind11-dev python3-pytest doxygen)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -47,7 +47,8 @@ if(NOT CGAL_PENNER_SANITIZE)
   endif()
   add_test(NAME Package.Downstream
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                   -DWORK_DIR=${PROJECT_BINARY_DIR}/downstream -DDATA_DIR=${CGAL_DATA_DIR} ${penner_downstream_python}
+                   -DWORK_DIR=${PROJECT_BINARY_DIR}/downstream -DDATA_DIR=${CGAL_DATA_DIR} -DCOMPILED=${CGAL_PENNER_COMPILED_LIBRARY}
+                   ${penner_downstream_python}
                    -P ${PROJECT_SOURCE_DIR}/test/downstream/run_downstream.cmake)
   set_tests_properties(Package.Downstream PROPERTIES TIMEOUT 900 LABELS large)
 endif()

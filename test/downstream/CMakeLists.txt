@@ -24,8 +24,12 @@ file(WRITE ${PROJECT_BINARY_DIR}/readme_example.cpp "${example}")
 
 add_executable(readme_example_header_only ${PROJECT_BINARY_DIR}/readme_example.cpp)
 target_link_libraries(readme_example_header_only PRIVATE CGAL::Penner_parameterization)
-if(NOT TARGET CGAL::Penner_parameterization_compiled)
+# PENNER_EXPECT_COMPILED: the package was built with CGAL_PENNER_COMPILED_LIBRARY (the default); a
+# package built without it is used header-only alone
+if(PENNER_EXPECT_COMPILED AND NOT TARGET CGAL::Penner_parameterization_compiled)
   message(FATAL_ERROR "the installed package has no CGAL::Penner_parameterization_compiled")
 endif()
-add_executable(readme_example ${PROJECT_BINARY_DIR}/readme_example.cpp)
-target_link_libraries(readme_example PRIVATE CGAL::Penner_parameterization_compiled)
+if(TARGET CGAL::Penner_parameterization_compiled)
+  add_executable(readme_example ${PROJECT_BINARY_DIR}/readme_example.cpp)
+  target_link_libraries(readme_example PRIVATE CGAL::Penner_parameterization_compiled)
+endif()

@@ -3,7 +3,7 @@
 # CGAL's fandisk, linked with the compiled library and header-only (the same OBJ from both); the
 # installed tool runs too; with -DPYTHON=... -DPYTHON_SITE=... (the Python module built), the installed
 # module imports from the prefix's site-packages.
-# Usage: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DDATA_DIR=... [-DPYTHON=... -DPYTHON_SITE=...]
+# Usage: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DDATA_DIR=... [-DCOMPILED=OFF] [-DPYTHON=... -DPYTHON_SITE=...]
 #        -P run_downstream.cmake
 foreach(variable BUILD_DIR SOURCE_DIR WORK_DIR DATA_DIR)
   if(NOT ${variable})
@@ -35,10 +35,18 @@ if(NOT config)
   message(FATAL_ERROR "downstream: the install has no package configuration")
 endif()
 
+if(NOT DEFINED COMPILED)
+  set(COMPILED ON)
+endif()
 run("configure" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/test/downstream -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE=Release
-    -DCMAKE_PREFIX_PATH=${prefix} -DPENNER_README=${SOURCE_DIR}/README.md)
+    -DCMAKE_PREFIX_PATH=${prefix} -DPENNER_README=${SOURCE_DIR}/README.md -DPENNER_EXPECT_COMPILED=${COMPILED})
 run("build" ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j 2)
-run("README example" ${CMAKE_COMMAND} -E env CGAL_DATA_DIR=${DATA_DIR} ${WORK_DIR}/build/readme_example)
+# the compiled library's build when there is one, else the header-only one
+set(first_example readme_example)
+if(NOT COMPILED)
+  set(first_example readme_example_header_only)
+endif()
+run("README example" ${CMAKE_COMMAND} -E env CGAL_DATA_DIR=${DATA_DIR} ${WORK_DIR}/build/${first_example})
 if(NOT last_output MATCHES "hard edges on iso-lines")
   message(FATAL_ERROR "downstream: the README example printed:\n${last_output}")
 endif()
@@ -49,9 +57,11 @@ if(texture_count LESS 1000)
 endif()
 message(STATUS "downstream: README example: ${last_output}")
 # the header-only build computes the same map, byte for byte
-file(RENAME ${WORK_DIR}/fandisk_uv.obj ${WORK_DIR}/fandisk_uv_compiled.obj)
-run("README example, header-only" ${CMAKE_COMMAND} -E env CGAL_DATA_DIR=${DATA_DIR} ${WORK_DIR}/build/readme_example_header_only)
-run("same map header-only" ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/fandisk_uv.obj ${WORK_DIR}/fandisk_uv_compiled.obj)
+if(COMPILED)
+  file(RENAME ${WORK_DIR}/fandisk_uv.obj ${WORK_DIR}/fandisk_uv_compiled.obj)
+  run("README example, header-only" ${CMAKE_COMMAND} -E env CGAL_DATA_DIR=${DATA_DIR} ${WORK_DIR}/build/readme_example_header_only)
+  run("same map header-only" ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/fandisk_uv.obj ${WORK_DIR}/fandisk_uv_compiled.obj)
+endif()
 run("installed tool" ${prefix}/bin/penner_parameterize --help)
 if(PYTHON)
   file(GLOB module ${prefix}/${PYTHON_SITE}/penner_parameterization*.so)

@@ -148,11 +148,11 @@ inline Homology_basis compute_homology_basis(const internal::Halfedge_connectivi
 /// the symmetry line when `opposite(h) == R(h)`. The dual tree spans the sheet-0 faces without crossing
 /// the symmetry line; the cotree takes the symmetry-line edges first, so that it contains all of every
 /// boundary loop but one edge, which absorbs the boundary cycles and leaves exactly 2g handles.
-/// `dual_edge_weights` is as in `compute_homology_basis`.
 ///
 /// \param c the double cover, in its initial connectivity (before any flip)
 /// \param reflection R, one entry per halfedge, an involution
 /// \param face_sheet 0 or 1 per face
+/// \param dual_edge_weights as in `compute_homology_basis()`
 /// \throws std::invalid_argument if the arguments have the wrong sizes or R is not an involution
 inline Homology_basis compute_sheet_homology_basis(const internal::Halfedge_connectivity& c,
                                                    const std::vector<int>& reflection,

@@ -426,6 +426,7 @@ private:
 ///        pipeline
 /// \param uv a read-write property map, halfedge -> `Epick::Point_2`, the uv of `target(h)` in
 ///        `face(h)` (`halfedge_uv_map()`); every face must be positive at the start
+/// \param options the weights, norms, budgets and constraints (`Uv_optimization_options`)
 /// \returns what was done; the map is changed only when a step was accepted (`changed`)
 /// \throws std::invalid_argument when a face is not a triangle or a uv triangle is not positive
 template <typename P, typename UVMap>
