@@ -268,6 +268,52 @@ TEST(FeatureMapsLarge, ARotatedInputGivesTheSameAlignment)
   }
 }
 
+// Generic rotations, whose round-off changes every coordinate: the same feature edges, the same hard
+// edges (the spanning forest's weights tie exactly where edges are equally sharp), the same cones.
+// Before the tie rule, joint turned by the fifth of these had one hard edge and one vertex more.
+TEST(FeatureMapsLarge, GenericRotationsGiveTheSameFeaturesAndCones)
+{
+  for (const char* name : {"joint", "fandisk"}) {
+    Mesh mesh;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(CGAL::data_file_path(std::string("meshes/") + name + ".off"), mesh));
+    PP::Feature_aligned_parameterization_options<Kernel::Point_3> options;
+    options.optimize = false;
+    auto summary = [&](const Mesh& input) {
+      Mesh refined;
+      auto r = PP::compute_feature_aligned_parameterization(input, refined, options, PP::Parameterization_visitor());
+      EXPECT_TRUE(r.ok()) << name << ": " << r.message;
+      std::ostringstream out;
+      out << "features " << r.features.detected << " " << r.features.after_cleanup << " " << r.features.feature_edges << " hard "
+          << r.features.hard << " vertices added " << r.features.refinement_vertices_added << "; hard edges";
+      const auto hard = PP::edge_is_hard_map(r.feature_mesh);
+      for (auto e : r.feature_mesh.edges())
+        if (get(hard, e)) out << " " << std::size_t(e);
+      std::map<int, int> cones;
+      for (const auto& t : r.signature.targets)
+        if (!t.is_sector && t.quarter_turns != 4) ++cones[t.quarter_turns];
+      out << "; cones";
+      for (const auto& [turns, count] : cones) out << " " << count << "x" << turns;
+      return out.str();
+    };
+    const std::string expected = summary(mesh);
+    // unit quaternions (a, b, c, d), normalized below: generic axes and angles (the last turned joint
+    // into one hard edge more before the tie rule)
+    const std::array<std::array<double, 4>, 3> quaternions = {
+      {{0.3, -0.7, 0.2, 0.6}, {0.9, 0.1, -0.4, 0.2}, {-0.49397787494037915, -0.81578551696213575, -0.15298707898943131, 0.25898803649298102}}};
+    for (std::array<double, 4> q : quaternions) {
+      const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      for (double& x : q) x /= n;
+      const auto [a, b, c, d] = q;
+      const CGAL::Aff_transformation_3<Kernel> rotation(a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c),
+                                                        2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b),
+                                                        2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d);
+      Mesh rotated = mesh;
+      for (auto v : rotated.vertices()) rotated.point(v) = rotation.transform(rotated.point(v));
+      EXPECT_EQ(summary(rotated), expected) << name << " turned by the quaternion (" << a << ", " << b << ", " << c << ", " << d << ")";
+    }
+  }
+}
+
 #include <CGAL/Penner_parameterization/input/make_noisy_sphere.h>
 
 #include "features_test_support.h"

@@ -11,6 +11,8 @@
 // template`, so that they are compiled once, in the library, and not again in every program; without
 // the macro the headers stay header-only, for any kernel and uv map.
 
+#include <CGAL/Penner_parameterization/layout/refined_mesh_property_maps.h>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -21,7 +23,7 @@ namespace compiled {
 
 using Point = CGAL::Epick::Point_3;
 using Mesh = CGAL::Surface_mesh<Point>;
-using Uv_map = Mesh::Property_map<Mesh::Halfedge_index, CGAL::Epick::Point_2>;
+using Uv_map = Refined_mesh_maps<Point>::Halfedge_uv_map; // what halfedge_uv_map() gives
 
 } // namespace compiled
 } // namespace internal

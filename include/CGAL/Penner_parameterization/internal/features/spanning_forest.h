@@ -12,6 +12,7 @@
 #include <boost/graph/kruskal_min_spanning_tree.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include <cmath>
 #include <iterator>
 #include <vector>
 
@@ -27,7 +28,11 @@ struct Is_feature_edge_predicate
   bool operator()(SM_Edge_index e) const { return get(is_feature, e); }
 };
 
-/// Negated edge weights, so that Kruskal's minimum spanning forest is the maximum-weight one.
+/// Negated edge weights, so that Kruskal's minimum spanning forest is the maximum-weight one, rounded
+/// to 1e-9: edges of the same sharpness (the right angles of a box, whose defects differ by rounding
+/// only) then tie exactly and go by edge order, so that the forest, and with it the hard edges and the
+/// loop splits, do not depend on the rigid motion of the input (CGAL's joint turned by a generic
+/// rotation had one hard edge more; manual, section PennerHardForest)
 template <typename EdgeDoubleMap>
 struct Negated_weight_map
 {
@@ -37,7 +42,7 @@ struct Negated_weight_map
   using category = boost::readable_property_map_tag;
 
   EdgeDoubleMap weight{};
-  friend double get(const Negated_weight_map& map, SM_Edge_index e) { return -get(map.weight, e); }
+  friend double get(const Negated_weight_map& map, SM_Edge_index e) { return -std::round(get(map.weight, e) * 1e9); }
 };
 
 /// returns the edges of a maximum-weight spanning forest of the feature graph of `mesh` (the feature
