@@ -195,11 +195,6 @@ struct Parameterization_failure : std::runtime_error
   Parameterization_failure(const std::string& message, Json r) : std::runtime_error(message), report(std::move(r)) {}
 };
 
-double seconds_since(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 struct Run_options
 {
   py::object features;
@@ -242,7 +237,7 @@ Result parameterize(const py::array& V, const py::array& F, const Run_options& o
   repair.min_component_faces = o.min_component_faces;
   const PP::Input_notices notices = PP::make_triangle_mesh(std::move(points), std::move(polygons), mesh, repair, "the mesh", &vertex_index);
   const PP::Mesh_statistics stats = PP::compute_mesh_statistics(mesh);
-  timings["input"] = seconds_since(stage_start);
+  timings["input"] = PP::internal::seconds_since(stage_start);
   report["input"] = PP::IO::statistics_to_json(stats);
   if (notices.repair.ran) report["input"]["repair"] = PP::IO::repair_to_json(notices.repair);
 
@@ -296,7 +291,7 @@ Result parameterize(const py::array& V, const py::array& F, const Run_options& o
 
   // progress(stage, step): at every stage and solver step, under the GIL; False stops the run, and so
   // does an exception, which is raised again once the run is back
-  std::string stage_name = "input", cancelled_in;
+  std::string cancelled_in;
   py::object callback_error = py::none();
   auto call = [&](const std::string& stage, int step) { // step -1: a stage starts
     if (o.progress.is_none()) return true;
@@ -312,10 +307,7 @@ Result parameterize(const py::array& V, const py::array& F, const Run_options& o
     return cancelled_in.empty();
   };
   PP::Parameterization_visitor visitor;
-  visitor.stage_started = [&](PP::Pipeline_stage s) {
-    stage_name = PP::to_string(s);
-    return call(stage_name, -1);
-  };
+  visitor.stage_started = [&](PP::Pipeline_stage s) { return call(PP::to_string(s), -1); };
   visitor.feature_solve = [&](const PP::Feature_iteration_record& r) { return call("solve", int(r.iteration)); };
   visitor.newton = [&](const PP::Newton_iteration_record& r) { return call("solve", int(r.iteration)); };
 
@@ -328,13 +320,10 @@ Result parameterize(const py::array& V, const py::array& F, const Run_options& o
     try {
       const PP::Feature_aligned_parameterization_result<Mesh::Point> result =
         PP::compute_feature_aligned_parameterization(mesh, refined, pipeline, visitor);
-      using Status = PP::Feature_aligned_parameterization_result<Mesh::Point>::Status;
       PP::IO::add_parameterization_report(report, result, refined);
       PP::IO::add_pipeline_timings(timings, result);
       if (!cancelled_in.empty()) throw std::runtime_error("cancelled by the progress callback in stage " + cancelled_in);
-      if (result.status == Status::solve_failed || result.status == Status::cancelled) throw std::runtime_error(result.message);
-      if (result.status == Status::layout_failed) throw std::runtime_error("layout: " + result.message);
-      if (!result.has_map()) throw std::runtime_error(result.message);
+      if (!result.has_map()) throw std::runtime_error(result.failure_message());
       if (!result.ok()) report["error"] = result.message;
       out.mesh = mesh_arrays(refined, PP::halfedge_uv_map(refined), &result.validation, PP::Refined_mesh_property_names::input_face);
       out.status = result.ok() ? "parameterized" : "above_tolerance";
@@ -362,7 +351,7 @@ Result parameterize(const py::array& V, const py::array& F, const Run_options& o
       report["error"] = failure;
     }
   }
-  timings["total"] = seconds_since(start);
+  timings["total"] = PP::internal::seconds_since(start);
   report["timings"] = timings;
   if (!callback_error.is_none()) {
     PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(callback_error.ptr())), callback_error.ptr());

@@ -277,11 +277,6 @@ Options parse_arguments(int argc, char** argv, bool& help)
   return options;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 void print_signature(const PP::Holonomy_signature& signature, const PP::Signature_corrections& corrections)
 {
   std::map<int, std::size_t> cones;
@@ -370,7 +365,7 @@ int main(int argc, char** argv)
                   << r.fixed_vertices << " vertices fixed)\n";
     }
     const PP::Mesh_statistics stats = PP::compute_mesh_statistics(mesh);
-    timings["input"] = seconds_since(stage_start);
+    timings["input"] = PP::internal::seconds_since(stage_start);
     report["input"] = PP::IO::statistics_to_json(stats);
     if (notices.repair.ran) report["input"]["repair"] = PP::IO::repair_to_json(notices.repair);
     if (options.remesh) report["input"]["remesh"] = remesh_json;
@@ -419,7 +414,7 @@ int main(int argc, char** argv)
     std::string stage_name = "input";
     bool timed_out = false;
     auto within_time = [&]() {
-      if (options.time_limit > 0. && seconds_since(start) > options.time_limit) timed_out = true;
+      if (options.time_limit > 0. && PP::internal::seconds_since(start) > options.time_limit) timed_out = true;
       return !timed_out;
     };
     visitor.stage_started = [&](PP::Pipeline_stage s) {
@@ -451,7 +446,6 @@ int main(int argc, char** argv)
     Mesh refined;
     const PP::Feature_aligned_parameterization_result<Mesh::Point> result =
       PP::compute_feature_aligned_parameterization(mesh, refined, pipeline, visitor);
-    using Status = PP::Feature_aligned_parameterization_result<Mesh::Point>::Status;
     const bool has_layout = result.has_layout();
     const PP::Distortion_statistics quality = has_layout ? PP::measure_distortion(refined, PP::halfedge_uv_map(refined)) : PP::Distortion_statistics();
     PP::IO::add_parameterization_report(report, result, quality);
@@ -491,13 +485,12 @@ int main(int argc, char** argv)
     auto throw_time_limit = [&]() {
       std::ostringstream m;
       m << "time limit of " << options.time_limit << " s reached in stage " << stage_name << " after "
-        << seconds_since(start) << " s";
+        << PP::internal::seconds_since(start) << " s";
       report["timed_out"] = true;
       throw std::runtime_error(m.str());
     };
     if (timed_out) throw_time_limit();
-    if (result.status == Status::solve_failed || result.status == Status::cancelled) throw std::runtime_error(result.message);
-    if (result.status == Status::layout_failed) throw std::runtime_error("layout: " + result.message);
+    if (!result.has_layout()) throw std::runtime_error(result.failure_message());
     const PP::Parameterization_validation& check = result.validation;
     const bool optimization_ran = result.optimization_ran();
     if (!options.quiet) {
@@ -546,7 +539,7 @@ int main(int argc, char** argv)
                   << " rad; soft edges " << check.soft_met << " met, " << check.soft_misaligned << " misaligned; "
                   << result.stitching.stitched_edges << " edges stitched (" << result.stitching.insertions << " points inserted)\n";
     }
-    if (!result.has_map()) throw std::runtime_error(result.message);
+    if (!result.has_map()) throw std::runtime_error(result.failure_message());
     if (!result.ok()) {
       std::cerr << "penner_parameterize: warning: map written, above tolerance: " << result.message << "\n";
       report["error"] = result.message;
@@ -623,7 +616,7 @@ int main(int argc, char** argv)
     report["error"] = e.what();
     status = exit_failure;
   }
-  timings["total"] = seconds_since(start);
+  timings["total"] = PP::internal::seconds_since(start);
   report["timings"] = timings;
   if (!options.report.empty()) {
     try {

@@ -286,6 +286,13 @@ struct Feature_aligned_parameterization_result
   bool has_map() const { return status == Status::success || status == Status::above_tolerance; }
   /// whether `refined` holds a layout, valid or not: the run got past the solve and the layout
   bool has_layout() const { return status != Status::solve_failed && status != Status::cancelled && status != Status::layout_failed; }
+  /// why a run has no map, as the tool says it: `message`, after "layout: " when the layout or the
+  /// stitching failed; empty when it has one
+  std::string failure_message() const
+  {
+    if (has_map()) return std::string();
+    return status == Status::layout_failed ? "layout: " + message : message;
+  }
   /// whether the post-optimization ran, its map kept or rejected
   bool optimization_ran() const
   {
