@@ -4,15 +4,19 @@
 #include <CGAL/Penner_parameterization/field/compute_holonomy_signature.h>
 #include <CGAL/Penner_parameterization/field/correct_infeasible_signature.h>
 #include <CGAL/Penner_parameterization/field/salient_curvature_directions.h>
+#include <CGAL/Penner_parameterization/features/compute_feature_structure.h>
+#include <CGAL/Penner_parameterization/features/feature_property_maps.h>
 #include <CGAL/Penner_parameterization/input/make_noisy_sphere.h>
 #include <CGAL/Penner_parameterization/input/read_triangle_mesh.h>
 
+#include <CGAL/Aff_transformation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/property_map.h>
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <string>
@@ -201,6 +205,40 @@ TEST(Field, SalientCurvatureDirectionsOnAnisotropicSurface)
   EXPECT_LT(worst, 0.2);
 }
 
+// Turning the mesh in space turns the principal directions with it and changes nothing else: the same
+// salient faces with the same angles in their face frames. The jet fit orients its normal after the
+// principal axes of each neighbourhood, so a rule that took the "maximal" direction (the one of the
+// larger signed curvature) picked the other direction wherever the rotation turned that normal round;
+// couplingdown then had 196, 202 and 203 salient faces under these three rotations, and its cone
+// count went from 46 to 50 (manual, section PennerHardForest).
+TEST(Field, SalientCurvatureDirectionsDoNotDependOnTheRotation)
+{
+  Mesh mesh = load("meshes/couplingdown.off");
+  PP::compute_feature_structure(mesh, PP::Feature_options());
+  const auto is_feature = PP::edge_is_feature_map(mesh);
+  const std::vector<PP::Soft_direction> expected = PP::salient_curvature_directions(mesh, is_feature);
+  ASSERT_GT(expected.size(), 100u);
+  const std::array<std::array<double, 4>, 3> quaternions = {{{0.3, -0.7, 0.2, 0.6}, {0.9, 0.1, -0.4, 0.2}, {-0.5, -0.8, -0.15, 0.26}}};
+  for (std::array<double, 4> q : quaternions) {
+    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    for (double& x : q) x /= n;
+    const auto [a, b, c, d] = q;
+    const CGAL::Aff_transformation_3<CGAL::Epick> rotation(a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c),
+                                                           2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b),
+                                                           2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d);
+    Mesh rotated = mesh; // the feature maps come along, so both see the same feature edges
+    for (auto v : rotated.vertices()) rotated.point(v) = rotation.transform(rotated.point(v));
+    const std::vector<PP::Soft_direction> turned = PP::salient_curvature_directions(rotated, PP::edge_is_feature_map(rotated));
+    ASSERT_EQ(turned.size(), expected.size()) << "salient faces under the quaternion (" << a << ", " << b << ", " << c << ", " << d << ")";
+    double worst = 0.;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      ASSERT_EQ(turned[i].face, expected[i].face);
+      worst = (std::max)(worst, std::abs(std::remainder(turned[i].angle - expected[i].angle, CGAL_PI / 2)));
+    }
+    EXPECT_LT(worst, 1e-9) << "largest change of a salient direction, in radians";
+  }
+}
+
 // The named parameters reach the field: the same soft directions give the same field as the options
 // object, and they change it against the default.
 TEST(Field, NamedParametersSetTheOptions)
@@ -305,9 +343,6 @@ TEST(Field, BadConeFilesAreRejected)
   }
   EXPECT_THROW(PP::read_cone_angles(::testing::TempDir() + "no_such_cones.txt", n), PP::Input_error);
 }
-
-#include <CGAL/Penner_parameterization/features/compute_feature_structure.h>
-#include <CGAL/Penner_parameterization/features/feature_property_maps.h>
 
 namespace {
 struct Cad_result

@@ -273,7 +273,7 @@ TEST(FeatureMapsLarge, ARotatedInputGivesTheSameAlignment)
 // Before the tie rule, joint turned by the fifth of these had one hard edge and one vertex more.
 TEST(FeatureMapsLarge, GenericRotationsGiveTheSameFeaturesAndCones)
 {
-  for (const char* name : {"joint", "fandisk"}) {
+  for (const char* name : {"joint", "fandisk", "couplingdown"}) {
     Mesh mesh;
     ASSERT_TRUE(CGAL::IO::read_polygon_mesh(CGAL::data_file_path(std::string("meshes/") + name + ".off"), mesh));
     PP::Feature_aligned_parameterization_options<Kernel::Point_3> options;

@@ -7,9 +7,10 @@
 #include <CGAL/Penner_parameterization/field/compute_cross_field.h>
 #include <CGAL/Penner_parameterization/internal/field/face_frames.h>
 
-#include <CGAL/Bbox_3.h>
+#include <CGAL/Min_sphere_of_spheres_d.h>
+#include <CGAL/Min_sphere_of_spheres_d_traits_3.h>
 #include <CGAL/Monge_via_jet_fitting.h>
-#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <cmath>
@@ -23,7 +24,9 @@ namespace Penner_parameterization {
 /// Options of `salient_curvature_directions()`.
 struct Salient_curvature_options
 {
-  /// a face is salient when its mean |curvature| exceeds this fraction of 1 / bounding-box diagonal
+  /// a face is salient when its mean |curvature| exceeds this fraction of 1 / the diameter of the
+  /// smallest ball enclosing the mesh (a length that does not depend on how the mesh is turned in
+  /// space, unlike an axis-aligned bounding box's diagonal; the manual's section PennerHardForest)
   double min_relative_mean_curvature = 0.2;
   /// ... and its anisotropy ||k1| − |k2|| / max(|k1|, |k2|) exceeds this
   double min_anisotropy = 0.9;
@@ -52,10 +55,17 @@ std::vector<Soft_direction> salient_curvature_directions(const CGAL::Surface_mes
 
   std::vector<Soft_direction> result;
   if (mesh.is_empty()) return result;
-  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
-  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                    CGAL::square(box.zmax() - box.zmin()));
-  const double min_mean = options.min_relative_mean_curvature / diagonal;
+  using Ball_kernel = CGAL::Simple_cartesian<double>;
+  using Ball_traits = CGAL::Min_sphere_of_spheres_d_traits_3<Ball_kernel, double>;
+  std::vector<typename Ball_traits::Sphere> points_as_balls;
+  points_as_balls.reserve(mesh.num_vertices());
+  for (auto v : mesh.vertices()) {
+    const Point& p = mesh.point(v);
+    points_as_balls.emplace_back(Ball_kernel::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())), 0.);
+  }
+  CGAL::Min_sphere_of_spheres_d<Ball_traits> ball(points_as_balls.begin(), points_as_balls.end());
+  const double diameter = 2. * CGAL::to_double(ball.radius());
+  const double min_mean = options.min_relative_mean_curvature / diameter;
 
   // Per vertex: the fitted maximal direction and the two curvatures (NaN when the fit is not possible).
   const std::size_t nv = mesh.num_vertices();
@@ -86,9 +96,15 @@ std::vector<Soft_direction> salient_curvature_directions(const CGAL::Surface_mes
     Monge_fitting fitting;
     const typename Monge_fitting::Monge_form form = fitting(points.begin(), points.end(), 2, 2);
     if (!std::isfinite(CGAL::to_double(fitting.condition_number()))) continue;
-    max_direction[std::size_t(v)] = form.maximal_principal_direction();
-    k1[std::size_t(v)] = CGAL::to_double(form.principal_curvatures(0));
-    k2[std::size_t(v)] = CGAL::to_double(form.principal_curvatures(1));
+    // The fit orients its normal arbitrarily (it follows the principal axes of the points, so it
+    // changes with the rotation of the input), and turning the normal round swaps which principal
+    // direction is "maximal". Take the direction of the largest |curvature|, which does not depend
+    // on the normal: the other one is perpendicular to it only in the vertex's tangent plane, not
+    // once projected on a face below, so the two do not give the same cross there.
+    const double c0 = CGAL::to_double(form.principal_curvatures(0)), c1 = CGAL::to_double(form.principal_curvatures(1));
+    max_direction[std::size_t(v)] = std::abs(c0) >= std::abs(c1) ? form.maximal_principal_direction() : form.minimal_principal_direction();
+    k1[std::size_t(v)] = c0;
+    k2[std::size_t(v)] = c1;
   }
 
   for (auto f : mesh.faces()) {
