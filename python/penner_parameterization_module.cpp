@@ -204,6 +204,7 @@ struct Run_options
   bool optimize = true, simplify = true, input_refinement = true, repair = false, quads = false;
   int optimization_steps = -1, refinement_rounds = -1;
   std::size_t min_component_faces = 0;
+  double weld_tolerance = PP::Input_repair_options().weld_tolerance;
   double quad_size = 0.;
   py::object progress;
 };
@@ -224,6 +225,8 @@ Result parameterize(const py::array& V, const py::array& F, const Run_options& o
   else if (o.precision == "high") pipeline.layout.precision = PP::Layout_options::Precision::high;
   else throw PP::Input_error("precision must be 'auto', 'double' or 'high', got '" + o.precision + "'");
   if (o.min_component_faces > 0 && !o.repair) throw PP::Input_error("min_component_faces is part of the repair: add repair=True");
+  if (!(o.weld_tolerance >= 0. && o.weld_tolerance <= 1e-2))
+    throw PP::Input_error("weld_tolerance must be in [0, 0.01] (a fraction of the bounding-box diagonal), got " + std::to_string(o.weld_tolerance));
   if (!(o.quad_size >= 0.) || !std::isfinite(o.quad_size)) throw PP::Input_error("quad_size must be a positive length, or 0 for the default");
 
   // the input, validated as read_triangle_mesh() validates a file
@@ -235,6 +238,7 @@ Result parameterize(const py::array& V, const py::array& F, const Run_options& o
   PP::Input_repair_options repair;
   repair.repair = o.repair;
   repair.min_component_faces = o.min_component_faces;
+  repair.weld_tolerance = o.weld_tolerance;
   const PP::Input_notices notices = PP::make_triangle_mesh(std::move(points), std::move(polygons), mesh, repair, "the mesh", &vertex_index);
   const PP::Mesh_statistics stats = PP::compute_mesh_statistics(mesh);
   timings["input"] = PP::internal::seconds_since(stage_start);
@@ -364,12 +368,15 @@ Result parameterize(const py::array& V, const py::array& F, const Run_options& o
 }
 
 // read_mesh(path): the tool's reader and checks, as arrays
-py::tuple read_mesh(const std::string& path, bool repair, std::size_t min_component_faces)
+py::tuple read_mesh(const std::string& path, bool repair, std::size_t min_component_faces, double weld_tolerance)
 {
   Mesh mesh;
   PP::Input_repair_options options;
   options.repair = repair;
   options.min_component_faces = min_component_faces;
+  if (!(weld_tolerance >= 0. && weld_tolerance <= 1e-2))
+    throw PP::Input_error("weld_tolerance must be in [0, 0.01] (a fraction of the bounding-box diagonal), got " + std::to_string(weld_tolerance));
+  options.weld_tolerance = weld_tolerance;
   PP::read_triangle_mesh(path, mesh, options);
   std::vector<std::array<double, 3>> points;
   for (Mesh::Vertex_index v : mesh.vertices()) points.push_back({mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()});
@@ -442,7 +449,8 @@ PYBIND11_MODULE(penner_parameterization, m)
     "parameterize",
     [](const py::array& V, const py::array& F, py::object features, double feature_angle, py::object cones,
        const std::string& precision, bool optimize, bool simplify, int optimization_steps, int refinement_rounds,
-       bool input_refinement, bool repair, std::size_t min_component_faces, bool quads, double quad_size, py::object progress) {
+       bool input_refinement, bool repair, std::size_t min_component_faces, bool quads, double quad_size, py::object progress,
+       double weld_tolerance) {
       Run_options o;
       o.features = std::move(features);
       o.feature_angle = feature_angle;
@@ -455,6 +463,7 @@ PYBIND11_MODULE(penner_parameterization, m)
       o.input_refinement = input_refinement;
       o.repair = repair;
       o.min_component_faces = min_component_faces;
+      o.weld_tolerance = weld_tolerance;
       o.quads = quads;
       o.quad_size = quad_size;
       o.progress = std::move(progress);
@@ -464,14 +473,17 @@ PYBIND11_MODULE(penner_parameterization, m)
     py::arg("precision") = "auto", py::arg("optimize") = true, py::arg("simplify") = true, py::arg("optimization_steps") = -1,
     py::arg("refinement_rounds") = -1, py::arg("input_refinement") = true, py::arg("repair") = false,
     py::arg("min_component_faces") = 0, py::arg("quads") = false, py::arg("quad_size") = 0., py::arg("progress") = py::none(),
+    py::arg("weld_tolerance") = PP::Input_repair_options().weld_tolerance,
     "The feature-aligned seamless parameterization of the triangle mesh (V, F), as penner_parameterize computes it: "
     "features 'auto' (sharp edges at feature_angle degrees, cleaned), None or 'none', or a (k, 2) array of vertex "
     "pairs; cones: one target angle per vertex (radians, positive multiples of pi/2) with features=None; precision "
     "'auto', 'double' or 'high'; optimization_steps and refinement_rounds -1 for the defaults; quads=True goes on to "
     "the quad mesh (quad_size 0: about half as many quads as faces); progress(stage, step), called at every stage "
-    "(step None) and solver step, stops the run by returning False. Raises ValueError on invalid input and "
+    "(step None) and solver step, stops the run by returning False; with repair=True, points closer than weld_tolerance "
+    "times the bounding-box diagonal are welded first. Raises ValueError on invalid input and "
     "ParameterizationError, with the run's report as its `report`, when no map is found.");
   m.def("read_mesh", &read_mesh, py::arg("path"), py::arg("repair") = false, py::arg("min_component_faces") = 0,
+        py::arg("weld_tolerance") = PP::Input_repair_options().weld_tolerance,
         "(V, F) of a mesh file (.off, .obj, .ply, .stl), read and validated as penner_parameterize reads its input; "
         "raises ValueError naming the problem");
   m.def(

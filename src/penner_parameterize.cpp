@@ -176,8 +176,20 @@ Options parse_arguments(int argc, char** argv, bool& help)
                     "refined (every input edge cut into pieces of at most 0.7 times the edge length of equilateral triangles of the input's area, "
                     "every face Delaunay-refined inside itself; the better valid map is written)"));
   app.add_flag("--repair", options.repair.repair,
-               wrap("mend the input first: merge duplicate points, drop duplicate and zero-area faces, split non-manifold edges "
-               "and vertices, orient it (CGAL's polygon-soup repair); every change is a notice and in the report"));
+               wrap("mend the input first: weld points closer than --weld-tolerance, merge duplicate points, drop duplicate and "
+               "zero-area faces, split non-manifold edges and vertices, orient it (CGAL's polygon-soup repair); every change is a "
+               "notice and in the report, and so are the face counts of the components when there are several"));
+  bool weld_tolerance_given = false;
+  app.add_option_function<double>(
+       "--weld-tolerance",
+       [&](double t) {
+         options.repair.weld_tolerance = t;
+         weld_tolerance_given = true;
+       },
+       wrap("with --repair, weld points closer than T times the bounding-box diagonal (default 2^-36, about 1.5e-11: 2^16 times "
+            "the spacing of doubles at the size of the model; 0: merge only equal points)"))
+    ->type_name("T")
+    ->check(CLI::Range(0., 1e-2));
   app.add_option("--min-component-faces", options.repair.min_component_faces,
                  wrap("with --repair, drop components with fewer than N faces"))
     ->type_name("N")
@@ -260,6 +272,7 @@ Options parse_arguments(int argc, char** argv, bool& help)
   if (options.input.empty()) options.input = CGAL::data_file_path("meshes/fandisk.off");
   if (options.repair.min_component_faces > 0 && !options.repair.repair)
     throw Usage_error("--min-component-faces is part of the repair: add --repair");
+  if (weld_tolerance_given && !options.repair.repair) throw Usage_error("--weld-tolerance is part of the repair: add --repair");
   if (!options.cones.empty() && options.features != "none")
     throw Usage_error("--cones prescribes the angles of a mesh without features: add --features none");
   if (!options.cones.empty() && !options.read_field.empty())

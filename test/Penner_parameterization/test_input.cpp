@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "soup_test_inputs.h"
+
 #include <CGAL/boost/graph/IO/OFF.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -349,6 +351,44 @@ TEST(Input_repair, InconsistentOrientationAndDegenerateFace)
     "degenerate_repair.off", "OFF\n6 3 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n3 0 0\n1 1 0\n3 0 1 2\n3 1 3 4\n3 1 5 2\n", open);
   EXPECT_EQ(d.repair.removed_degenerate, 1u);
   EXPECT_EQ(open.number_of_faces(), 2u);
+}
+
+
+// Unwelded soups: coincident corners that differ by round-off are welded before CGAL's
+// repair merges equal points; the cube comes back with its 8 vertices, closed, one component.
+TEST(Input_repair, CloseCornersOfAnUnweldedSoupAreWelded)
+{
+  const std::string soup = penner_test_soups::unwelded_cube_soup(1e-12);
+  Mesh plain; // without the repair: twelve separate triangles, a valid but useless input
+  PP::read_triangle_mesh(write_temp("unwelded_plain.off", soup), plain);
+  EXPECT_EQ(plain.number_of_vertices(), 36u);
+  Mesh mesh;
+  const PP::Input_notices n = read_repaired("unwelded.off", soup, mesh);
+  EXPECT_EQ(mesh.number_of_vertices(), 8u);
+  EXPECT_EQ(mesh.number_of_faces(), 12u);
+  EXPECT_TRUE(CGAL::is_closed(mesh));
+  EXPECT_EQ(n.repair.welded_points, 28u); // 36 copies of 8 corners, each copy off by round-off
+  EXPECT_NEAR(n.repair.weld_distance, std::sqrt(3.) * PP::Input_repair_options().weld_tolerance, 1e-20);
+  EXPECT_TRUE(n.repair.component_faces.empty()) << "one component: no list of component sizes";
+  EXPECT_TRUE(has_message(n, "28 points welded")) << n.messages.front();
+
+  // without the weld, equal points only merge: the 12 triangles stay apart, and the repair says so
+  // with the sizes of the components
+  PP::Input_repair_options exact;
+  exact.repair = true;
+  exact.weld_tolerance = 0.;
+  Mesh apart;
+  const PP::Input_notices m = PP::read_triangle_mesh(write_temp("unwelded_exact.off", soup), apart, exact);
+  EXPECT_EQ(m.repair.welded_points, 0u);
+  EXPECT_EQ(apart.number_of_vertices(), 36u);
+  EXPECT_EQ(m.repair.component_faces, std::vector<std::size_t>(12, 1u));
+  EXPECT_TRUE(has_message(m, "12 components kept, with 1, 1, 1, 1, 1, 1, 1, 1, ... and 1 (smallest) faces"));
+
+  // corners farther apart than the tolerance are not welded (1e-9 of the size > 1.5e-11 of the diagonal)
+  Mesh far;
+  const PP::Input_notices f = read_repaired("unwelded_far.off", penner_test_soups::unwelded_cube_soup(1e-9), far);
+  EXPECT_EQ(f.repair.welded_points, 0u);
+  EXPECT_EQ(far.number_of_vertices(), 36u);
 }
 
 // Found by fuzzing (test/fuzz): CGAL 5.5's PLY reader calls back() on an empty vector when a property

@@ -5,6 +5,7 @@
 #include <CGAL/config.h>
 
 #include "file_test_support.h"
+#include "soup_test_inputs.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -135,6 +136,24 @@ TEST(Tool, RepairedSoupsParameterize)
     }
   }
   EXPECT_EQ(run_tool("--min-component-faces 3").status, 1); // needs --repair
+}
+
+// An unwelded soup (each face its own corners, off by round-off): --repair welds it to the closed cube
+// and maps it, with the welded count in the notice and the report; --weld-tolerance needs --repair.
+TEST(Tool, RepairWeldsAndMapsAnUnweldedSoup)
+{
+  const std::string input = write_temp("unwelded_cube.off", penner_test_soups::unwelded_cube_soup(1e-12));
+  const std::string output = temp_path("unwelded_cube.obj"), report = temp_path("unwelded_cube.json");
+  std::remove(output.c_str());
+  const Tool_run run = run_tool("'" + input + "' --repair -o '" + output + "' --report '" + report + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("notice: repair: 28 points welded onto a point within"), std::string::npos) << run.out;
+  EXPECT_TRUE(exists(output));
+  const std::string json = read_all(report);
+  EXPECT_NE(json.find("\"welded_points\": 28"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"vertices\": 8"), std::string::npos) << json;
+  EXPECT_EQ(run_tool("'" + input + "' --weld-tolerance 1e-9 -o '" + output + ".x'").status, 1); // needs --repair
+  EXPECT_EQ(run_tool("'" + input + "' --repair --weld-tolerance -1 -o '" + output + ".x'").status, 1);
 }
 
 TEST(Tool, TimeLimitStopsTheRun)

@@ -171,6 +171,26 @@ def test_bad_options_raise_value_error():
         pp.parameterize(V, F, features=None, cones=np.full(len(V), 1.0))
 
 
+def test_repair_welds_an_unwelded_soup(tmp_path):
+    """each triangle of the cube with its own corners, apart by 1e-12: welded back to its corners"""
+    V, F = pp.read_mesh(mesh_path("cube.off"))
+    rng = np.random.default_rng(1)
+    soup_V = V[F].reshape(-1, 3) + rng.uniform(-1e-12, 1e-12, (3 * len(F), 3))
+    soup_F = np.arange(3 * len(F)).reshape(-1, 3)
+    result = pp.parameterize(soup_V, soup_F, repair=True, optimize=False)
+    assert result.report["input"]["vertices"] == len(V)
+    assert result.report["input"]["repair"]["welded_points"] == 3 * len(F) - len(V)
+    path = tmp_path / "soup.off"
+    with open(path, "w") as off:
+        off.write("OFF\n%d %d 0\n" % (len(soup_V), len(soup_F)))
+        off.writelines("%.17g %.17g %.17g\n" % tuple(p) for p in soup_V)
+        off.writelines("3 %d %d %d\n" % tuple(f) for f in soup_F)
+    assert len(pp.read_mesh(str(path), repair=True)[0]) == len(V)
+    assert len(pp.read_mesh(str(path), repair=True, weld_tolerance=0)[0]) == len(soup_V)
+    with pytest.raises(ValueError, match="weld_tolerance"):
+        pp.parameterize(soup_V, soup_F, repair=True, weld_tolerance=-1)
+
+
 def test_missing_file_raises_value_error(tmp_path):
     with pytest.raises(ValueError, match="cannot open"):
         pp.read_mesh(str(tmp_path / "missing.off"))

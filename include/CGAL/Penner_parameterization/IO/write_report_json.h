@@ -99,6 +99,8 @@ inline void write_report_json_file(const std::string& path, const Report_json& r
 inline Report_json repair_to_json(const Input_notices::Repair& repair)
 {
   Report_json j = Report_json::object();
+  j["welded_points"] = repair.welded_points;
+  j["weld_distance"] = repair.weld_distance;
   j["merged_points"] = repair.merged_points;
   j["removed_polygons"] = repair.removed_polygons;
   j["removed_degenerate"] = repair.removed_degenerate;
@@ -106,6 +108,7 @@ inline Report_json repair_to_json(const Input_notices::Repair& repair)
   j["duplicated_points"] = repair.duplicated_points;
   j["duplicated_vertices"] = repair.duplicated_vertices;
   j["removed_components"] = repair.removed_components;
+  j["component_faces"] = repair.component_faces;
   return j;
 }
 

@@ -9,6 +9,7 @@
 #include <CGAL/Penner_parameterization/internal/compiled_library.h>
 #include <CGAL/Penner_parameterization/internal/input/diagnose_text_mesh.h>
 #include <CGAL/Penner_parameterization/internal/input/read_text_off.h>
+#include <CGAL/Penner_parameterization/internal/input/weld_close_points.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -24,6 +25,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <functional>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -49,13 +51,17 @@ struct Input_notices
   struct Repair
   {
     bool ran = false;
-    std::size_t merged_points = 0;        ///< duplicate and isolated points removed (`repair_polygon_soup()`)
+    std::size_t welded_points = 0;        ///< points within `Input_repair_options::weld_tolerance` of an earlier one, moved onto it
+    double weld_distance = 0.;            ///< that tolerance times the bounding-box diagonal
+    std::size_t merged_points = 0;        ///< duplicate and isolated points removed (`repair_polygon_soup()`, after the weld)
     std::size_t removed_polygons = 0;     ///< invalid and duplicate polygons removed (`repair_polygon_soup()`)
     std::size_t removed_degenerate = 0;   ///< zero-area triangles removed (exact predicate)
     std::size_t reoriented_faces = 0;     ///< faces turned round to orient the surface (`orient_polygon_soup()`)
     std::size_t duplicated_points = 0;    ///< points duplicated to make edges and vertices manifold (`orient_polygon_soup()`)
     std::size_t duplicated_vertices = 0;  ///< further non-manifold vertices split (`duplicate_non_manifold_vertices()`)
     std::size_t removed_components = 0;   ///< components below `Input_repair_options::min_component_faces`
+    /// face counts of the components kept, largest first (after the repair; only when there are several)
+    std::vector<std::size_t> component_faces;
   } repair;
   /// one human-readable line per notice
   std::vector<std::string> messages;
@@ -63,14 +69,19 @@ struct Input_notices
 
 /// \ingroup PkgPennerParameterizationInput
 /// Opt-in repair of a polygon soup before validation, as the paper's data pipeline does with its
-/// inputs (section 8): CGAL's `repair_polygon_soup()` (duplicate points merged, invalid and duplicate
-/// polygons removed), zero-area triangles removed, `orient_polygon_soup()` (orientation made
+/// inputs (section 8): points closer than `weld_tolerance` welded, CGAL's `repair_polygon_soup()`
+/// (duplicate points merged, invalid and duplicate polygons removed), zero-area triangles removed, `orient_polygon_soup()` (orientation made
 /// consistent, points duplicated where an edge has more than two faces or a vertex several fans),
 /// `duplicate_non_manifold_vertices()` on the mesh, and optionally the removal of small components.
 /// Every change is counted in `Input_notices::repair` and given a notice line.
 struct Input_repair_options
 {
   bool repair = false;
+  /// with `repair`, points closer than this fraction of the bounding-box diagonal are welded before the
+  /// soup is repaired (0: only equal points merge). The default, 2^-36 (about 1.5e-11), is 2^16 times
+  /// the spacing of doubles at the size of the model: it welds the copies of a corner that an exporter
+  /// wrote apart after transforming each face on its own, and no two vertices of a real mesh.
+  double weld_tolerance = 1. / 68719476736.; // 2^-36
   /// with `repair`, connected components with fewer faces than this are dropped (0: none)
   std::size_t min_component_faces = 0;
 };
@@ -198,6 +209,9 @@ Input_notices make_triangle_mesh(std::vector<Point> points, std::vector<std::vec
                           " out of range [0, " + std::to_string(points.size()) + ")");
   if (options.repair) {
     notices.repair.ran = true;
+    const internal::Weld_report weld = internal::weld_close_points(points, polygons, options.weld_tolerance);
+    notices.repair.welded_points = weld.welded_points;
+    notices.repair.weld_distance = weld.distance;
     const std::size_t points_before = points.size(), polygons_before = polygons.size();
     PMP::repair_polygon_soup(points, polygons);
     // (the count includes isolated points, which repair_polygon_soup drops too)
@@ -314,10 +328,27 @@ Input_notices make_triangle_mesh(std::vector<Point> points, std::vector<std::vec
       if (mesh.is_empty()) throw Input_error(source + ": every component has fewer than " +
                                              std::to_string(options.min_component_faces) + " faces");
     }
+    {
+      std::vector<std::size_t> component(mesh.number_of_faces());
+      const std::size_t components =
+        PMP::connected_components(mesh, CGAL::make_property_map(component), CGAL::parameters::face_index_map(get(CGAL::face_index, mesh)));
+      if (components > 1) {
+        notices.repair.component_faces.assign(components, 0);
+        for (std::size_t c : component) ++notices.repair.component_faces[c];
+        std::sort(notices.repair.component_faces.begin(), notices.repair.component_faces.end(), std::greater<std::size_t>());
+      }
+    }
     const Input_notices::Repair& r = notices.repair;
     auto note = [&](std::size_t n, const char* what) {
       if (n > 0) notices.messages.push_back("repair: " + std::to_string(n) + " " + what);
     };
+    if (r.welded_points > 0) {
+      std::ostringstream line;
+      line.precision(3);
+      line << "repair: " << r.welded_points << " points welded onto a point within " << r.weld_distance << " ("
+           << options.weld_tolerance << " of the bounding-box diagonal)";
+      notices.messages.push_back(line.str());
+    }
     note(r.merged_points, "duplicate or isolated points removed");
     note(r.removed_polygons, "invalid or duplicate faces removed");
     note(r.removed_degenerate, "zero-area faces removed");
@@ -325,6 +356,20 @@ Input_notices make_triangle_mesh(std::vector<Point> points, std::vector<std::vec
     note(r.duplicated_points, "points duplicated to split non-manifold edges and vertices or to orient the surface");
     note(r.duplicated_vertices, "non-manifold vertices split");
     note(r.removed_components, "small components removed");
+    if (!r.component_faces.empty()) {
+      // a small part (an eye, a screw) is mapped on its own and may need its own cones; say what the
+      // mesh holds so that the user can drop it (manual, section PennerFailures)
+      std::ostringstream line;
+      line << "repair: " << r.component_faces.size() << " components kept, with";
+      const std::size_t shown = (std::min)(r.component_faces.size(), std::size_t(8));
+      for (std::size_t i = 0; i < shown; ++i) line << (i ? ", " : " ") << r.component_faces[i];
+      if (shown < r.component_faces.size())
+        line << ", ... and " << r.component_faces.back() << " (smallest)";
+      line << " faces";
+      if (r.component_faces.back() < r.component_faces.front())
+        line << " (--min-component-faces N drops those below N faces)";
+      notices.messages.push_back(line.str());
+    }
     if (notices.messages.empty() || notices.messages.back().rfind("repair:", 0) != 0)
       notices.messages.push_back("repair: nothing to repair");
   }
