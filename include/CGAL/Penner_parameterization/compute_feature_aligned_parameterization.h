@@ -38,6 +38,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -1043,8 +1044,11 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
   namespace own = Penner_parameterization::parameters::internal_np;
   Feature_aligned_parameterization_options<P> options =
     choose_parameter(get_parameter(np, own::options), Feature_aligned_parameterization_options<P>());
-  Mesh input = mesh; // the flags below go on a copy: `mesh` stays as it is
-  internal::apply_feature_parameters(input, np, options.features);
+  // given feature or hard flags go on a copy, so that `mesh` stays as it is; without them the
+  // pipeline's own working copy is the only one
+  std::optional<Mesh> flagged;
+  if constexpr (internal::has_feature_flag_parameters<NamedParameters>()) flagged.emplace(mesh);
+  internal::apply_feature_parameters(flagged ? &*flagged : static_cast<Mesh*>(nullptr), np, options.features);
   options.cone_angles = choose_parameter(get_parameter(np, own::cone_angles), options.cone_angles);
   if constexpr (!is_default_parameter<NamedParameters, own::cone_angles_t>::value &&
                 is_default_parameter<NamedParameters, CGAL::internal_np::edge_is_constrained_t>::value)
@@ -1055,7 +1059,7 @@ compute_feature_aligned_parameterization(const CGAL::Surface_mesh<P>& mesh, CGAL
   options.optimize = choose_parameter(get_parameter(np, own::optimize), options.optimize);
   const Parameterization_visitor visitor =
     choose_parameter(get_parameter(np, CGAL::internal_np::visitor), Parameterization_visitor());
-  return compute_feature_aligned_parameterization(input, refined, options, visitor);
+  return compute_feature_aligned_parameterization(flagged ? *flagged : mesh, refined, options, visitor);
 }
 
 #ifdef CGAL_PENNER_PARAMETERIZATION_COMPILED

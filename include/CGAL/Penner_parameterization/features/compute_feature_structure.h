@@ -146,10 +146,20 @@ void copy_edge_flags(const CGAL::Surface_mesh<P>& mesh, const SourceMap& source,
   for (auto e : mesh.edges()) put(target, e, given[std::size_t(e)] != 0);
 }
 
+// whether `np` gives feature or hard flags, which go into the mesh's own property maps
+template <typename NamedParameters>
+constexpr bool has_feature_flag_parameters()
+{
+  namespace own = Penner_parameterization::parameters::internal_np;
+  return !CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::edge_is_constrained_t>::value ||
+         !CGAL::parameters::is_default_parameter<NamedParameters, own::hard_edge_map_t>::value;
+}
+
 // the feature named parameters of compute_feature_structure() and of the whole pipeline, applied to
-// `options`; given feature and hard flags are copied into the mesh's own property maps
+// `options`; given feature and hard flags are copied into the property maps of `*mesh`, which may be
+// null when `has_feature_flag_parameters<NamedParameters>()` is false
 template <typename P, typename NamedParameters>
-void apply_feature_parameters(CGAL::Surface_mesh<P>& mesh, const NamedParameters& np, Feature_options& options)
+void apply_feature_parameters(CGAL::Surface_mesh<P>* mesh, const NamedParameters& np, Feature_options& options)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -160,11 +170,13 @@ void apply_feature_parameters(CGAL::Surface_mesh<P>& mesh, const NamedParameters
     options.source = Feature_source::file;
   }
   if constexpr (!is_default_parameter<NamedParameters, CGAL::internal_np::edge_is_constrained_t>::value) {
-    copy_edge_flags(mesh, get_parameter(np, CGAL::internal_np::edge_is_constrained), edge_is_feature_map(mesh));
+    CGAL_precondition(mesh != nullptr);
+    copy_edge_flags(*mesh, get_parameter(np, CGAL::internal_np::edge_is_constrained), edge_is_feature_map(*mesh));
     options.source = Feature_source::given;
   }
   if constexpr (!is_default_parameter<NamedParameters, own::hard_edge_map_t>::value) {
-    copy_edge_flags(mesh, get_parameter(np, own::hard_edge_map), edge_is_hard_map(mesh));
+    CGAL_precondition(mesh != nullptr);
+    copy_edge_flags(*mesh, get_parameter(np, own::hard_edge_map), edge_is_hard_map(*mesh));
     options.hard_edges_given = true;
   }
   options.source = choose_parameter(get_parameter(np, own::feature_source), options.source);
@@ -195,7 +207,7 @@ Feature_report compute_feature_structure(CGAL::Surface_mesh<P>& mesh,
 {
   namespace own = Penner_parameterization::parameters::internal_np;
   Feature_options options = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, own::options), Feature_options());
-  internal::apply_feature_parameters(mesh, np, options);
+  internal::apply_feature_parameters(&mesh, np, options);
   return compute_feature_structure(mesh, options);
 }
 

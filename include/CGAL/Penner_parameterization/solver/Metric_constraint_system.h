@@ -409,6 +409,9 @@ public:
   }
   /// the angle sum of every vertex at the last evaluation
   const std::vector<double>& vertex_angle_sums() const { return m_vertex_sum; }
+  /// the length rows' values 2 log l_a - 2 log l_b at the last evaluation, one per pair of paths (NaN
+  /// where a path is broken)
+  const std::vector<double>& length_row_values() const { return m_length_value; }
 
   /// J = dF/dlambda0 of the active rows at the point of the last evaluation (which must have tracked the
   /// Jacobian); the row-major angle Jacobian's storage is reused from call to call.

@@ -79,14 +79,11 @@ inline Soft_edge_report soft_edge_report(const Metric_constraint_system& system,
 {
   Soft_edge_report report;
   const std::vector<double>& sums = system.vertex_angle_sums();
+  // the system's own length rows, one per pair (NaN for a broken path, which no tolerance meets)
+  const std::vector<double>& length_values = system.length_row_values();
   std::vector<double> length_error(constraints.length_pairs.size(), 0.);
-  std::vector<std::size_t> pair_of_edge;
-  for (std::size_t p = 0; p < constraints.length_pairs.size(); ++p) {
-    const Symmetry_line_path& a = system.paths()[2 * p];
-    const Symmetry_line_path& b = system.paths()[2 * p + 1];
-    const bool ok = a.status == Symmetry_line_path::Status::ok && b.status == Symmetry_line_path::Status::ok;
-    length_error[p] = ok ? std::abs(2. * std::log(a.length) - 2. * std::log(b.length)) : std::numeric_limits<double>::infinity();
-  }
+  for (std::size_t p = 0; p < constraints.length_pairs.size(); ++p)
+    length_error[p] = std::isnan(length_values[p]) ? std::numeric_limits<double>::infinity() : std::abs(length_values[p]);
   std::vector<long> pair_index;
   std::size_t max_edge = 0;
   for (const Feature_length_pair& p : constraints.length_pairs) max_edge = (std::max)(max_edge, p.input_edge + 1);
@@ -192,8 +189,8 @@ struct Feature_aligned_metric
   bool fallback_taken = false;
   /// the feature-free solve (path `feature_free`)
   Metric_result feature_free;
-  /// the feature-cut mesh and the triangulation the metric lives on: the double cover of the cut mesh,
-  /// or (path `feature_free`) the triangulation of the mesh itself
+  /// the feature-cut mesh (null when the mesh has no feature edge) and the triangulation the metric
+  /// lives on: the double cover of the cut mesh, or (path `feature_free`) the triangulation of the mesh itself
   std::shared_ptr<Feature_cut_mesh<Point>> cut;
   std::shared_ptr<Penner_triangulation> triangulation;
   Metric_targets targets;
@@ -235,8 +232,20 @@ Feature_aligned_metric<Point> compute_feature_aligned_metric(CGAL::Surface_mesh<
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   Feature_aligned_metric<Point> result;
-  result.cut = std::make_shared<Feature_cut_mesh<Point>>(build_feature_cut_mesh(mesh));
-  auto triangulation = std::make_shared<Penner_triangulation>(result.cut->mesh);
+  bool has_features = false;
+  {
+    bool found = false;
+    const auto is_feature = internal::find_feature_property<SM_Edge_index, bool>(mesh, Feature_property_names::feature, found);
+    if (found)
+      for (SM_Edge_index e : mesh.edges()) has_features = has_features || get(is_feature, e);
+  }
+  // the feature-cut mesh and its double cover, only for a mesh with features: without, the
+  // feature-free fallback below builds the mesh's own triangulation
+  std::shared_ptr<Penner_triangulation> triangulation;
+  if (has_features) {
+    result.cut = std::make_shared<Feature_cut_mesh<Point>>(build_feature_cut_mesh(mesh));
+    triangulation = std::make_shared<Penner_triangulation>(result.cut->mesh);
+  }
   const std::vector<bool> forest = hard_feature_flags(mesh);
 
   // one feature-aligned attempt with the hard flags `hard`
@@ -272,13 +281,6 @@ Feature_aligned_metric<Point> compute_feature_aligned_metric(CGAL::Surface_mesh<
     }
   };
   Feature_metric_result r;
-  bool has_features = false;
-  {
-    bool found = false;
-    const auto is_feature = internal::find_feature_property<SM_Edge_index, bool>(mesh, Feature_property_names::feature, found);
-    if (found)
-      for (SM_Edge_index e : mesh.edges()) has_features = has_features || get(is_feature, e);
-  }
   if (!has_features) {
     r.status = Feature_metric_result::Status::failed;
     r.message = "the mesh has no feature edges";
