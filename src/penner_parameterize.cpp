@@ -498,7 +498,7 @@ int main(int argc, char** argv)
     auto throw_time_limit = [&]() {
       std::ostringstream m;
       m << "time limit of " << options.time_limit << " s reached in stage " << stage_name << " after "
-        << PP::internal::seconds_since(start) << " s";
+        << PP::internal::seconds_since(start) << " s; to try: a larger --time-limit";
       report["timed_out"] = true;
       throw std::runtime_error(m.str());
     };

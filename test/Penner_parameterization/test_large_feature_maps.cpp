@@ -359,3 +359,45 @@ TEST(FeatureMapsLarge, AThinSectorIsResolvedAndReported)
   EXPECT_EQ(json_number(json, "field", "resolved_by_dropping"), 0.) << "a correction exists: no feature edge is dropped";
   EXPECT_GE(json_number(json, "features", "feature_edges"), double(edges.size()));
 }
+
+// A run that ends without a map says where, at what and what to try (manual, section PennerFailures):
+// the stage first, the element the message names, and the next step. The solves are starved of
+// iterations here so that they fail.
+TEST(FeatureMapsLarge, FailureMessagesNameTheStageTheElementAndWhatToTry)
+{
+  {
+    Mesh sphere;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/sphere.off"), sphere));
+    PP::Feature_aligned_parameterization_options<Kernel::Point_3> options;
+    options.features.source = PP::Feature_source::none;
+    options.solve.feature_free_solve.max_iterations = 1;
+    Mesh refined;
+    const auto r = PP::compute_feature_aligned_parameterization(sphere, refined, options, PP::Parameterization_visitor());
+    ASSERT_FALSE(r.has_map());
+    const std::string m = r.failure_message();
+    std::cout << m << "\n";
+    EXPECT_EQ(r.failed_stage, PP::Pipeline_stage::solve);
+    EXPECT_EQ(m.rfind("solve: the seamless metric solve did not converge", 0), 0u) << m;
+    EXPECT_NE(m.find(" at input vertex "), std::string::npos) << m;
+    EXPECT_NE(m.find("; to try: --repair"), std::string::npos) << m;
+  }
+  {
+    Mesh joint;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/joint.off"), joint));
+    PP::Feature_aligned_parameterization_options<Kernel::Point_3> options;
+    options.solve.solve.warm_start_iterations = 1;
+    options.solve.solve.projection_iterations = 1;
+    options.solve.solve.max_linear_solves = 2;
+    options.solve.reduced_hard_set_fallback = false;
+    options.solve.feature_free_fallback = false;
+    Mesh refined;
+    const auto r = PP::compute_feature_aligned_parameterization(joint, refined, options, PP::Parameterization_visitor());
+    ASSERT_FALSE(r.has_map());
+    const std::string m = r.failure_message();
+    std::cout << m << "\n";
+    EXPECT_EQ(m.rfind("solve: no metric: the feature-aligned solve and its fallbacks failed", 0), 0u) << m;
+    EXPECT_NE(m.find("furthest from its target: the "), std::string::npos) << m;
+    EXPECT_TRUE(m.find(" at input vertex ") != std::string::npos || m.find(" of edge ") != std::string::npos) << m;
+    EXPECT_NE(m.find("; to try: --remesh"), std::string::npos) << m;
+  }
+}

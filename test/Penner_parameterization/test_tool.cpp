@@ -163,6 +163,7 @@ TEST(Tool, TimeLimitStopsTheRun)
   const Tool_run run = run_tool("--time-limit 0.001 -q -o '" + output + "' --report '" + report + "'");
   EXPECT_EQ(run.status, 3) << run.err;
   EXPECT_NE(run.err.find("time limit of 0.001 s reached in stage"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("; to try: a larger --time-limit"), std::string::npos) << run.err;
   EXPECT_FALSE(exists(output));
   EXPECT_NE(read_all(report).find("\"timed_out\": true"), std::string::npos);
   EXPECT_EQ(run_tool("--time-limit -1").status, 1);

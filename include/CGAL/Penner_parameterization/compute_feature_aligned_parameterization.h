@@ -197,6 +197,10 @@ struct Feature_aligned_parameterization_result
   };
   Status status = Status::solve_failed;
   std::string message;
+  /// for a run without a map: the stage where it ended, and what to try next (an option of the tool,
+  /// or "report this mesh"; manual, section PennerFailures)
+  Pipeline_stage failed_stage = Pipeline_stage::features;
+  std::string next_step;
   /// the input mesh refined for its features (faces with at most one feature edge), with its
   /// feature and hard flags: the vertices and edges the refined mesh's index properties refer to.
   /// Its first `num_vertices(mesh)` vertices are those of the input.
@@ -287,12 +291,14 @@ struct Feature_aligned_parameterization_result
   bool has_map() const { return status == Status::success || status == Status::above_tolerance; }
   /// whether `refined` holds a layout, valid or not: the run got past the solve and the layout
   bool has_layout() const { return status != Status::solve_failed && status != Status::cancelled && status != Status::layout_failed; }
-  /// why a run has no map, as the tool says it: `message`, after "layout: " when the layout or the
-  /// stitching failed; empty when it has one
+  /// why a run has no map, as the tool says it: the stage, `message` (which names the element where it
+  /// can) and `next_step`, as in "field: 2 cone or sector targets stay below ...; to try: ...";
+  /// `message` alone when the visitor cancelled the run; empty when it has a map
   std::string failure_message() const
   {
     if (has_map()) return std::string();
-    return status == Status::layout_failed ? "layout: " + message : message;
+    if (status == Status::cancelled) return message;
+    return std::string(to_string(failed_stage)) + ": " + message + (next_step.empty() ? std::string() : "; to try: " + next_step);
   }
   /// whether the post-optimization ran, its map kept or rejected
   bool optimization_ran() const
@@ -497,6 +503,36 @@ private:
       throw std::invalid_argument("compute_feature_aligned_parameterization: prescribed cone angles need features off");
   }
 
+  // a run that ends without a map: its stage, what went wrong and what to try (manual, section
+  // PennerFailures, which lists every such message)
+  void fail(Pipeline_stage s, std::string message, std::string next_step)
+  {
+    const std::string prefix = std::string(to_string(s)) + ": "; // as the layout's own exceptions begin
+    if (message.compare(0, prefix.size(), prefix) == 0) message.erase(0, prefix.size());
+    result.failed_stage = s;
+    result.message = std::move(message);
+    result.next_step = std::move(next_step);
+  }
+
+  // a vertex of the working mesh as a user finds it: the input's vertices come first
+  std::string vertex_name(std::size_t v) const
+  {
+    return v < mesh.number_of_vertices() ? "input vertex " + std::to_string(v)
+                                         : "vertex " + std::to_string(v) + " (added by the feature refinement)";
+  }
+
+  std::string row_name(Constraint_kind kind, const Constraint_source& source) const
+  {
+    std::string where;
+    switch (source.element) {
+    case Constraint_source::Element::input_vertex: where = " at " + vertex_name(source.index); break;
+    case Constraint_source::Element::input_edge: where = " of edge " + std::to_string(source.index) + " of the feature-refined mesh"; break;
+    case Constraint_source::Element::loop: where = " " + std::to_string(source.index); break;
+    case Constraint_source::Element::none: break;
+    }
+    return std::string(to_string(kind)) + " row" + where;
+  }
+
   bool enter(Pipeline_stage s)
   {
     if (visitor.stage_started && !visitor.stage_started(s)) {
@@ -566,10 +602,17 @@ private:
     for (const Angle_target& a : result.signature.targets) result.cones += (!a.is_sector && a.quarter_turns != 4);
     result.seconds.field = internal::seconds_since(stage);
     if (result.signature.unresolved > 0) {
-      result.message = std::to_string(result.signature.unresolved) + " cone or sector targets stay below their minimum angle" +
-                       (result.dropped_feature_edges.empty() ? std::string()
-                                                             : " after dropping " + std::to_string(result.dropped_feature_edges.size()) +
-                                                                 " feature edges");
+      std::ostringstream m;
+      m << result.signature.unresolved << " cone or sector targets stay below their minimum angle";
+      if (!result.dropped_feature_edges.empty()) m << " after dropping " << result.dropped_feature_edges.size() << " feature edges";
+      for (const Angle_target& t : result.signature.targets)
+        if (t.quarter_turns < Holonomy_signature::minimum_quarter_turns(t)) {
+          m << " (the first: " << (t.is_sector ? "a sector of " : "a vertex of angle ") << t.input_angle * 180 / CGAL_PI
+            << " degrees at " << vertex_name(t.vertex) << ", target " << t.quarter_turns << " quarter turns)";
+          break;
+        }
+      fail(Pipeline_stage::field, m.str(),
+           "a larger --feature-angle (fewer, sharper feature edges) or --features none; if neither helps, report this mesh");
       return false;
     }
     return true;
@@ -587,15 +630,27 @@ private:
       if (!result.metric.has_metric()) {
         result.status = result.metric.solve.status == Feature_metric_result::Status::aborted_by_visitor
                           ? Result::Status::cancelled : Result::Status::solve_failed;
-        result.message = "no metric: the feature-aligned solve and its fallbacks failed" +
-                         (result.metric.messages.empty() ? std::string() : " (" + result.metric.messages.back() + ")");
+        std::ostringstream m;
+        m << "no metric: the feature-aligned solve and its fallbacks failed";
+        if (!result.metric.messages.empty()) m << " (" << result.metric.messages.back() << ")";
+        if (result.metric.failed_row.source.element != Constraint_source::Element::none)
+          m << "; furthest from its target: the " << row_name(result.metric.failed_row.kind, result.metric.failed_row.source)
+            << ", error " << result.metric.failed_row.error;
+        fail(Pipeline_stage::solve, m.str(),
+             "--remesh (better-shaped triangles), or --features none for a map without feature alignment; if neither "
+             "helps, report this mesh");
         return false;
       }
       if (result.metric.path != Feature_solve_path::feature_free && !(result.metric.solve.max_hard_error <= options.tolerance)) {
         std::ostringstream m;
         m << "the feature-aligned metric misses its hard constraints: max |F^h| " << result.metric.solve.max_hard_error
           << " (tolerance " << options.tolerance << ")";
-        result.message = m.str();
+        const Feature_metric_result& solve = result.metric.solve;
+        if (solve.worst_full_row >= 0)
+          m << "; furthest from its target: the "
+            << row_name(solve.worst_full_constraint.kind, constraint_source(solve.worst_full_constraint, result.metric.constraints))
+            << ", error " << solve.worst_full_row_error;
+        fail(Pipeline_stage::solve, m.str(), "--remesh (better-shaped triangles); if it does not help, report this mesh");
         return false;
       }
       triangulation = result.metric.triangulation;
@@ -614,7 +669,16 @@ private:
         std::ostringstream m;
         m << "the seamless metric solve did not converge (" << to_string(result.seamless_solve.status)
           << "): max error " << result.seamless_solve.max_error;
-        result.message = m.str();
+        const Constraint_row& worst = result.seamless_solve.worst_row;
+        if (worst.element >= 0) {
+          if (worst.kind == Constraint_kind::vertex && worst.element < triangulation->number_of_vertices())
+            m << " at " << vertex_name(std::size_t(triangulation->source_vertex(worst.element)));
+          else
+            m << " in the " << to_string(worst.kind) << " row " << worst.element;
+        }
+        fail(Pipeline_stage::solve, m.str(),
+             "--repair if the input has flipped or non-manifold faces, --remesh if it has slivers; if neither helps, "
+             "report this mesh");
         return false;
       }
       lambda = result.seamless_solve.lambda;
@@ -649,7 +713,10 @@ private:
                     : v.inverted == 0 && v.degenerate == 0 && v.non_finite_uv == 0 ? Result::Status::above_tolerance
                                                                                     : Result::Status::invalid_map;
     result.message.clear();
+    result.next_step.clear();
     if (!result.ok()) {
+      result.failed_stage = Pipeline_stage::validation;
+      result.next_step = "--precision high (the layout in MPFR), or --remesh; if neither helps, report this mesh";
       std::ostringstream m;
       m << "the map failed its checks: " << result.validation.inverted << " inverted, " << result.validation.degenerate
         << " degenerate, seam error " << (std::max)(result.validation.max_seam_angle_error, result.validation.max_seam_length_error)
@@ -664,6 +731,7 @@ private:
   bool make_map(const Layout_options& layout_options, const std::vector<double>& correction)
   {
     Mesh charts; // the laid-out feature-cut mesh (with features)
+    Pipeline_stage at = Pipeline_stage::layout; // for the message, when a stage throws
     try {
       if (stitch) {
         const Feature_cut_mesh<P>& cut = *result.metric.cut;
@@ -673,11 +741,13 @@ private:
           internal::chart_sector_error(charts, *triangulation, result.targets.vertex_angles, result.metric.constraints);
         if (!enter(Pipeline_stage::stitching)) return false;
         stage = Clock::now();
+        at = Pipeline_stage::stitching;
         result.stitching = stitch_feature_edges(work, cut, charts, refined, options.stitching);
         result.seconds.stitching = internal::seconds_since(stage);
         if (layout_options.simplify) {
           if (!enter(Pipeline_stage::simplification)) return false;
           stage = Clock::now();
+          at = Pipeline_stage::simplification;
           result.simplification = simplify_parameterization(refined);
           result.seconds.simplification = result.layout.seconds_simplification + internal::seconds_since(stage);
         }
@@ -694,7 +764,7 @@ private:
     } catch (const std::exception& e) {
       refined.clear();
       result.status = Result::Status::layout_failed;
-      result.message = e.what();
+      fail(at, e.what(), "--precision high (the layout in MPFR), or --no-simplify; if neither helps, report this mesh");
       return false;
     }
     result.seconds.overlay = result.layout.seconds_overlay;

@@ -183,14 +183,17 @@ Integer_grid_stages_outcome run_integer_grid_stages(const CGAL::Surface_mesh<P>&
   timings["integer_grid_map"] = igm_result.seconds;
   add_integer_grid_map_report(report, igm_result);
   if (!igm_result.ok()) {
-    outcome.failure = "the integer-grid map: " + igm_result.message;
+    outcome.failure = "integer_grid_map: " + igm_result.message +
+                      "; to try: another --quad-size (quad_size); if no size helps, report this mesh";
     return outcome;
   }
   if (!with_quads) return outcome;
   timings["quads"] = quad_report.seconds;
   add_quad_mesh_report(report, quad_report);
   if (!quad_report.is_valid())
-    outcome.failure = quad_report.ok ? "the quad mesh fails its checks" : "the quad mesh: " + quad_report.message;
+    outcome.failure = (quad_report.ok ? std::string("quad_extraction: the quad mesh fails its checks")
+                                      : "quad_extraction: " + quad_report.message) +
+                      "; to try: another --quad-size (quad_size); if no size helps, report this mesh";
   return outcome;
 }
 

@@ -193,6 +193,14 @@ struct Feature_aligned_metric
   /// lives on: the double cover of the cut mesh, or (path `feature_free`) the triangulation of the mesh itself
   std::shared_ptr<Feature_cut_mesh<Point>> cut;
   std::shared_ptr<Penner_triangulation> triangulation;
+  /// when the feature-aligned attempts fail: the row of the last one furthest from its target, its
+  /// kind, input element and error (`element` none when no row was evaluated), for the failure message
+  struct Failed_row
+  {
+    Constraint_kind kind = Constraint_kind::vertex;
+    Constraint_source source;
+    double error = 0.;
+  } failed_row;
   Metric_targets targets;
   Feature_constraints constraints;
   /// the hard flags per input edge of the path taken
@@ -313,6 +321,17 @@ Feature_aligned_metric<Point> compute_feature_aligned_metric(CGAL::Surface_mesh<
     }
   }
   result.solve = r;
+  if (!result.has_metric() && has_features) {
+    if (r.status == Feature_metric_result::Status::projection_failed && r.worst_hard_constraint.element >= 0) {
+      result.failed_row.kind = r.worst_hard_constraint.kind;
+      result.failed_row.source = constraint_source(r.worst_hard_constraint, constraints);
+      result.failed_row.error = r.max_hard_error;
+    } else if (r.worst_full_row >= 0) {
+      result.failed_row.kind = r.worst_full_constraint.kind;
+      result.failed_row.source = constraint_source(r.worst_full_constraint, constraints);
+      result.failed_row.error = r.worst_full_row_error;
+    }
+  }
   if (result.has_metric()) {
     result.triangulation = triangulation;
     result.targets = std::move(targets);

@@ -137,6 +137,9 @@ struct Feature_metric_result
   int worst_full_row = -1;
   Constraint_row worst_full_constraint = Constraint_row();
   double worst_full_row_error = 0.;
+  /// when the projection onto the hard constraints fails (`projection_failed`): its hard row with the
+  /// largest error (`element` -1 otherwise); the error is `max_hard_error`
+  Constraint_row worst_hard_constraint = Constraint_row();
   double max_circumradius_ratio = 0.;   ///< worst Delaunay face of the result
   double min_angle = 0.;
   std::size_t flips = 0;
@@ -352,6 +355,7 @@ inline Feature_metric_result solve_feature_aligned_metric(Metric_constraint_syst
     if (!meets_hard_constraints(p)) {
       result.lambda = p.lambda;
       result.max_hard_error = p.max_error;
+      result.worst_hard_constraint = p.worst_row;
       result.message = std::string("the projection onto the hard constraints ended ") + to_string(p.status) +
                        " with max |F^h| " + std::to_string(p.max_error) + " after " +
                        std::to_string(p.newton_iterations) + " Newton steps";

@@ -131,6 +131,8 @@ struct Metric_result
   std::size_t number_of_length_constraints = 0; ///< rows of eq. (16), with features
   double initial_max_error = 0.;       ///< max |F| at the start (after preprocessing)
   double max_error = 0.;               ///< max |F| of the final metric
+  /// the row of that largest |F| (kind, and its triangulation vertex or loop; `element` -1 without rows)
+  Constraint_row worst_row;
   /// largest angle-sum error over all vertices, the ones left out of F included (set on convergence)
   double max_vertex_error = 0.;
   /// the sum of the angle errors of every vertex and loop at the end, in double (see
@@ -309,7 +311,12 @@ inline Metric_result newton_solve(Metric_constraint_system& system, const Newton
   auto finish = [&](Status status) {
     result.status = status;
     result.lambda = lambda;
-    result.max_error = F.size() ? F.cwiseAbs().maxCoeff() : 0.;
+    result.max_error = 0.;
+    if (F.size() > 0) {
+      Eigen::Index worst = 0;
+      result.max_error = F.cwiseAbs().maxCoeff(&worst);
+      if (std::size_t(worst) < system.rows().size()) result.worst_row = system.rows()[std::size_t(worst)];
+    }
     result.min_angle = evaluation.min_angle;
     result.flips = evaluation.flips;
     result.symbolic_analyses = step.analyses() - analyses_before;
