@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 
 #include "features_test_support.h"
+#include "rigid_motion_test_support.h"
 
 #include <CGAL/Penner_parameterization/features/detect_features.h>
 
@@ -9,6 +10,7 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <cmath>
+#include <vector>
 
 namespace {
 
@@ -30,6 +32,24 @@ TEST(FeaturesCube, DetectsTwelveFeatureEdges)
     const double expected = get(PP::edge_is_feature_map(mesh), e) ? CGAL_PI / 2 : 0.;
     EXPECT_NEAR(get(PP::edge_dihedral_defect_map(mesh), e), expected, 1e-12);
   }
+}
+
+// The hysteresis band of detect_features(): the prism's sides, at the threshold exactly, continue its
+// caps and are features under any rotation; without the band, round-off decides edge by edge (29 to
+// 32 of the 36 over six motions when the band was added).
+TEST(FeaturesPrism, EdgesAtTheThresholdFollowTheCurvesTheyContinueUnderRotations)
+{
+  namespace M = penner_test_motions;
+  std::vector<CGAL::Aff_transformation_3<Kernel>> motions = {CGAL::Aff_transformation_3<Kernel>(CGAL::IDENTITY)};
+  for (const auto& q : M::generic_quaternions()) motions.push_back(M::rotation_of_quaternion<Kernel>(q));
+  std::size_t differ_without_band = 0;
+  for (const auto& motion : motions) {
+    Mesh prism = M::hexagonal_prism<Mesh>(4, motion);
+    Mesh plain = prism;
+    EXPECT_EQ(PP::detect_features(prism, 60.).detected, 36u) << "12 cap edges and 24 side edges";
+    differ_without_band += PP::detect_features(plain, 60., 0.).detected != 36u ? 1 : 0;
+  }
+  EXPECT_GT(differ_without_band, 0u) << "the case no longer tests the band";
 }
 
 TEST(FeaturesCube, RefinementKeepsSurfaceAndLeavesOneFeaturePerFace)

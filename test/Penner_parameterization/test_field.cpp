@@ -16,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include "rigid_motion_test_support.h"
+
 #include <array>
 #include <cmath>
 #include <map>
@@ -218,18 +220,12 @@ TEST(Field, SalientCurvatureDirectionsDoNotDependOnTheRotation)
   const auto is_feature = PP::edge_is_feature_map(mesh);
   const std::vector<PP::Soft_direction> expected = PP::salient_curvature_directions(mesh, is_feature);
   ASSERT_GT(expected.size(), 100u);
-  const std::array<std::array<double, 4>, 3> quaternions = {{{0.3, -0.7, 0.2, 0.6}, {0.9, 0.1, -0.4, 0.2}, {-0.5, -0.8, -0.15, 0.26}}};
-  for (std::array<double, 4> q : quaternions) {
-    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    for (double& x : q) x /= n;
-    const auto [a, b, c, d] = q;
-    const CGAL::Aff_transformation_3<CGAL::Epick> rotation(a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c),
-                                                           2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b),
-                                                           2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d);
+  for (const std::array<double, 4>& q : penner_test_motions::generic_quaternions()) {
+    const CGAL::Aff_transformation_3<CGAL::Epick> rotation = penner_test_motions::rotation_of_quaternion<CGAL::Epick>(q);
     Mesh rotated = mesh; // the feature maps come along, so both see the same feature edges
     for (auto v : rotated.vertices()) rotated.point(v) = rotation.transform(rotated.point(v));
     const std::vector<PP::Soft_direction> turned = PP::salient_curvature_directions(rotated, PP::edge_is_feature_map(rotated));
-    ASSERT_EQ(turned.size(), expected.size()) << "salient faces under the quaternion (" << a << ", " << b << ", " << c << ", " << d << ")";
+    ASSERT_EQ(turned.size(), expected.size()) << "salient faces under the quaternion (" << q[0] << ", " << q[1] << ", " << q[2] << ", " << q[3] << ")";
     double worst = 0.;
     for (std::size_t i = 0; i < expected.size(); ++i) {
       ASSERT_EQ(turned[i].face, expected[i].face);

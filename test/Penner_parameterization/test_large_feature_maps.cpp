@@ -11,13 +11,16 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include "file_test_support.h"
+#include "rigid_motion_test_support.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <string>
@@ -296,20 +299,11 @@ TEST(FeatureMapsLarge, GenericRotationsGiveTheSameFeaturesAndCones)
       return out.str();
     };
     const std::string expected = summary(mesh);
-    // unit quaternions (a, b, c, d), normalized below: generic axes and angles (the last turned joint
-    // into one hard edge more before the tie rule)
-    const std::array<std::array<double, 4>, 3> quaternions = {
-      {{0.3, -0.7, 0.2, 0.6}, {0.9, 0.1, -0.4, 0.2}, {-0.49397787494037915, -0.81578551696213575, -0.15298707898943131, 0.25898803649298102}}};
-    for (std::array<double, 4> q : quaternions) {
-      const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-      for (double& x : q) x /= n;
-      const auto [a, b, c, d] = q;
-      const CGAL::Aff_transformation_3<Kernel> rotation(a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c),
-                                                        2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b),
-                                                        2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d);
+    for (const std::array<double, 4>& q : penner_test_motions::generic_quaternions()) {
+      const CGAL::Aff_transformation_3<Kernel> rotation = penner_test_motions::rotation_of_quaternion<Kernel>(q);
       Mesh rotated = mesh;
       for (auto v : rotated.vertices()) rotated.point(v) = rotation.transform(rotated.point(v));
-      EXPECT_EQ(summary(rotated), expected) << name << " turned by the quaternion (" << a << ", " << b << ", " << c << ", " << d << ")";
+      EXPECT_EQ(summary(rotated), expected) << name << " turned by the quaternion (" << q[0] << ", " << q[1] << ", " << q[2] << ", " << q[3] << ")";
     }
   }
 }
@@ -400,4 +394,88 @@ TEST(FeatureMapsLarge, FailureMessagesNameTheStageTheElementAndWhatToTry)
     EXPECT_TRUE(m.find(" at input vertex ") != std::string::npos || m.find(" of edge ") != std::string::npos) << m;
     EXPECT_NE(m.find("; to try: --remesh"), std::string::npos) << m;
   }
+}
+
+#include "soup_test_inputs.h"
+
+namespace {
+
+// An OFF text of `mesh` with the faces `f` for which flip(f) holds turned round, and `extra` polygon
+// soups appended (each with its own points: the small separate components of a low-poly model).
+std::string off_text(const Mesh& mesh, const std::function<bool(std::size_t)>& flip,
+                     const std::vector<std::pair<std::vector<std::array<double, 3>>, std::vector<std::vector<std::size_t>>>>& extra = {})
+{
+  std::size_t points = mesh.number_of_vertices(), faces = mesh.number_of_faces();
+  for (const auto& e : extra) points += e.first.size(), faces += e.second.size();
+  std::ostringstream off;
+  off.precision(17);
+  off << "OFF\n" << points << " " << faces << " 0\n";
+  for (auto v : mesh.vertices()) off << mesh.point(v) << "\n";
+  for (const auto& e : extra)
+    for (const auto& p : e.first) off << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for (auto f : mesh.faces()) {
+    std::vector<std::size_t> corners;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) corners.push_back(std::size_t(v));
+    if (flip(std::size_t(f))) std::reverse(corners.begin(), corners.end());
+    off << corners.size();
+    for (std::size_t c : corners) off << " " << c;
+    off << "\n";
+  }
+  std::size_t base = mesh.number_of_vertices();
+  for (const auto& e : extra) {
+    for (const auto& polygon : e.second) {
+      off << polygon.size();
+      for (std::size_t c : polygon) off << " " << base + c;
+      off << "\n";
+    }
+    base += e.first.size();
+  }
+  return off.str();
+}
+
+std::string write_input(const std::string& name, const std::string& text)
+{
+  const std::string path = temp_path(name + ".off");
+  std::ofstream(path) << text;
+  return path;
+}
+
+} // namespace
+
+// The broken inputs users bring, rebuilt (manual, section PennerToolOptions, --repair): an unwelded soup, a soup with
+// many flipped faces, a low-poly quad model with small separate parts and a non-manifold vertex, and
+// edges at the dihedral threshold exactly under a generic rotation. Each maps, checked from the OBJ.
+TEST(FeatureMapsLarge, BrokenInputsOfFourKindsMap)
+{
+  const std::string soup = write_input("unwelded_cube", penner_test_soups::unwelded_cube_soup(1e-12));
+  const std::string json = expect_valid_feature_aligned_obj_of(soup, "unwelded_cube", "--repair");
+  EXPECT_EQ(json_number(json, "input", "vertices"), 8.);
+
+  Mesh joint;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/joint.off"), joint));
+  const std::string flipped = write_input("joint_flipped", off_text(joint, [](std::size_t f) { return f % 3 == 0; }));
+  EXPECT_GT(json_number(expect_valid_feature_aligned_obj_of(flipped, "joint_flipped", "--repair"), "repair", "reoriented_faces"), 100.);
+
+  Mesh cube;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(CGAL::data_file_path("meshes/cube_quad.off"), cube)); // 6 quads
+  const std::vector<std::array<double, 3>> tetrahedron = {{{3, 0, 0}, {3.2, 0, 0}, {3, 0.2, 0}, {3, 0, 0.2}}};
+  const std::vector<std::vector<std::size_t>> tetrahedron_faces = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  std::vector<std::array<double, 3>> bowtie = tetrahedron; // a second tetrahedron through vertex 0
+  for (const auto& p : {std::array<double, 3>{2.8, 0, 0}, {3, -0.2, 0}, {3, 0, -0.2}}) bowtie.push_back(p);
+  std::vector<std::vector<std::size_t>> bowtie_faces = tetrahedron_faces;
+  for (auto f : std::vector<std::vector<std::size_t>>{{0, 4, 5}, {0, 6, 4}, {0, 5, 6}, {4, 6, 5}}) bowtie_faces.push_back(f);
+  for (auto& p : bowtie) p[1] += 1.;
+  const std::vector<std::array<double, 3>> octahedron = {{{3.2, -1, 0}, {2.8, -1, 0}, {3, -0.8, 0}, {3, -1.2, 0}, {3, -1, 0.2}, {3, -1, -0.2}}};
+  const std::vector<std::vector<std::size_t>> octahedron_faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                                                                  {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  const std::string low_poly = write_input(
+    "low_poly", off_text(cube, [](std::size_t) { return false; },
+                         {{tetrahedron, tetrahedron_faces}, {bowtie, bowtie_faces}, {octahedron, octahedron_faces}}));
+  const std::string low = expect_valid_feature_aligned_obj_of(low_poly, "low_poly", "--repair");
+  EXPECT_NE(low.find("\"component_faces\""), std::string::npos) << "the repair lists the parts";
+
+  // a hexagonal prism, whose side edges have a dihedral defect of 60 degrees exactly, turned
+  const Mesh prism = penner_test_motions::hexagonal_prism<Mesh>(4, penner_test_motions::rotation_of_quaternion<Kernel>({0.3, -0.7, 0.2, 0.6}));
+  const std::string turned = write_input("turned_prism", off_text(prism, [](std::size_t) { return false; }));
+  EXPECT_EQ(json_number(expect_valid_feature_aligned_obj_of(turned, "turned_prism", ""), "features", "detected"), 36.);
 }

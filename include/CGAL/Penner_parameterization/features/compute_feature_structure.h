@@ -42,6 +42,9 @@ struct Feature_options
   Feature_source source = Feature_source::automatic;
   /// `automatic` only: an edge is sharp when the angle between its face normals exceeds this, in degrees
   double angle_degrees = 60.;
+  /// `automatic` only: the hysteresis band around `angle_degrees` (± this, in degrees) whose edges
+  /// follow the feature curves they continue (`detect_features()`); 0: the plain threshold
+  double threshold_band_degrees = 1e-4;
   /// `file` only: path of the feature-edge list
   std::string feature_file{};
   /// keep the hard flags already in `edge_is_hard_map(mesh)` instead of the maximum spanning forest
@@ -95,7 +98,7 @@ Feature_report compute_feature_structure(CGAL::Surface_mesh<P>& mesh, const Feat
   auto is_feature = edge_is_feature_map(mesh);
   switch (options.source) {
   case Feature_source::automatic: {
-    const Feature_detection_counts counts = detect_features(mesh, options.angle_degrees);
+    const Feature_detection_counts counts = detect_features(mesh, options.angle_degrees, options.threshold_band_degrees);
     report.detected = counts.detected;
     report.after_cleanup = counts.after_cleanup;
     break;

@@ -74,12 +74,19 @@ std::size_t clean_up_features(CGAL::Surface_mesh<P>& mesh, std::size_t max_small
 /// \ingroup PkgPennerParameterizationFeatures
 /// tags as features (in `get(CGAL::edge_is_feature, mesh)`, whose previous content is discarded) the
 /// edges whose dihedral angle defect, the angle between the two face normals, exceeds `angle_degrees`
-/// (CGAL's test counts an exact tie as sharp),
-/// using `CGAL::Polygon_mesh_processing::detect_sharp_edges`; boundary edges are never features. Then
+/// (CGAL's test, `CGAL::Polygon_mesh_processing::detect_sharp_edges`, counts an exact tie as sharp),
+/// with a hysteresis band of ±`band_degrees` around it: an edge within the band follows the feature
+/// curves it continues (the default band catches edges at the threshold up to round-off, not edges
+/// merely near it; manual, section PennerHardForest). Edges above the band are features; the edges within it form chains (edges
+/// joined at their vertices), and a chain that touches an edge above the band is a feature whole,
+/// while one that touches none is a feature when at least half its edges pass the plain test. So an
+/// edge near the threshold, whose test round-off decides and a rotation of the input changes, takes
+/// the decision of its neighbours (a hexagonal prism's sides, at exactly 60°, are features with its
+/// caps under any rotation; manual, section PennerHardForest). Boundary edges are never features. Then
 /// runs `clean_up_features()`.
 /// \throws Input_error if `angle_degrees` is not in (0, 180].
 template <typename P>
-Feature_detection_counts detect_features(CGAL::Surface_mesh<P>& mesh, double angle_degrees = 60.)
+Feature_detection_counts detect_features(CGAL::Surface_mesh<P>& mesh, double angle_degrees = 60., double band_degrees = 1e-4)
 {
   if (!(angle_degrees > 0. && angle_degrees <= 180.)) {
     std::ostringstream message;
@@ -88,10 +95,54 @@ Feature_detection_counts detect_features(CGAL::Surface_mesh<P>& mesh, double ang
   }
   using FT = typename CGAL::Kernel_traits<P>::Kernel::FT;
   auto is_feature = edge_is_feature_map(mesh);
-  // detect_sharp_edges only sets tags, and sets them on boundary edges too.
-  for (SM_Edge_index e : mesh.edges()) put(is_feature, e, false);
-  CGAL::Polygon_mesh_processing::detect_sharp_edges(mesh, FT(angle_degrees), is_feature);
+  // detect_sharp_edges only sets tags, and sets them on boundary edges too; it runs at the threshold
+  // and at both ends of the band, on scratch maps for the ends
+  auto sharp_at = [&](double degrees) {
+    std::vector<char> sharp(mesh.num_edges(), 0);
+    auto scratch = mesh.template add_property_map<SM_Edge_index, bool>("e:penner_sharp_scratch", false).first;
+    for (SM_Edge_index e : mesh.edges()) put(scratch, e, false);
+    CGAL::Polygon_mesh_processing::detect_sharp_edges(mesh, FT(degrees), scratch);
+    for (SM_Edge_index e : mesh.edges()) sharp[std::size_t(e)] = get(scratch, e) && !mesh.is_border(e);
+    mesh.remove_property_map(scratch);
+    return sharp;
+  };
+  const std::vector<char> plain = sharp_at(angle_degrees);
+  std::vector<char> feature = plain;
+  if (band_degrees > 0.) {
+    const std::vector<char> strong = sharp_at((std::min)(angle_degrees + band_degrees, 180.));
+    const std::vector<char> candidate = angle_degrees - band_degrees > 0. ? sharp_at(angle_degrees - band_degrees)
+                                                                          : std::vector<char>(mesh.num_edges(), 1);
+    // chains of edges within the band, joined at their vertices (union-find on the vertices)
+    std::vector<std::size_t> parent(mesh.num_vertices());
+    for (std::size_t v = 0; v < parent.size(); ++v) parent[v] = v;
+    auto find = [&](std::size_t v) {
+      while (parent[v] != v) v = parent[v] = parent[parent[v]];
+      return v;
+    };
+    auto within = [&](SM_Edge_index e) { return candidate[std::size_t(e)] && !strong[std::size_t(e)] && !mesh.is_border(e); };
+    for (SM_Edge_index e : mesh.edges())
+      if (within(e)) parent[find(std::size_t(mesh.vertex(e, 0)))] = find(std::size_t(mesh.vertex(e, 1)));
+    std::vector<char> touches_strong(mesh.num_vertices(), 0);
+    std::vector<std::size_t> edges(mesh.num_vertices(), 0), passing(mesh.num_vertices(), 0);
+    for (SM_Edge_index e : mesh.edges()) {
+      if (strong[std::size_t(e)]) {
+        touches_strong[find(std::size_t(mesh.vertex(e, 0)))] = 1;
+        touches_strong[find(std::size_t(mesh.vertex(e, 1)))] = 1;
+      }
+      if (within(e)) {
+        const std::size_t chain = find(std::size_t(mesh.vertex(e, 0)));
+        ++edges[chain];
+        passing[chain] += plain[std::size_t(e)] ? 1 : 0;
+      }
+    }
+    for (SM_Edge_index e : mesh.edges()) {
+      if (!within(e)) continue;
+      const std::size_t chain = find(std::size_t(mesh.vertex(e, 0)));
+      feature[std::size_t(e)] = touches_strong[chain] || 2 * passing[chain] >= edges[chain];
+    }
+  }
   Feature_detection_counts counts;
+  for (SM_Edge_index e : mesh.edges()) put(is_feature, e, feature[std::size_t(e)] != 0);
   for (SM_Edge_index e : mesh.edges()) {
     if (mesh.is_border(e)) put(is_feature, e, false);
     else if (get(is_feature, e)) ++counts.detected;
