@@ -328,15 +328,10 @@ Input_notices make_triangle_mesh(std::vector<Point> points, std::vector<std::vec
       if (mesh.is_empty()) throw Input_error(source + ": every component has fewer than " +
                                              std::to_string(options.min_component_faces) + " faces");
     }
-    {
-      std::vector<std::size_t> component(mesh.number_of_faces());
-      const std::size_t components =
-        PMP::connected_components(mesh, CGAL::make_property_map(component), CGAL::parameters::face_index_map(get(CGAL::face_index, mesh)));
-      if (components > 1) {
-        notices.repair.component_faces.assign(components, 0);
-        for (std::size_t c : component) ++notices.repair.component_faces[c];
-        std::sort(notices.repair.component_faces.begin(), notices.repair.component_faces.end(), std::greater<std::size_t>());
-      }
+    const Mesh_statistics components = compute_mesh_statistics(mesh);
+    if (components.components.size() > 1) {
+      for (const Component_statistics& c : components.components) notices.repair.component_faces.push_back(c.faces);
+      std::sort(notices.repair.component_faces.begin(), notices.repair.component_faces.end(), std::greater<std::size_t>());
     }
     const Input_notices::Repair& r = notices.repair;
     auto note = [&](std::size_t n, const char* what) {
