@@ -85,6 +85,26 @@ TEST(UvOptimization, ClosedFormHessianProjectionMatchesTheEigensolver)
     }
   }
   EXPECT_GT(indefinite, 10); // the test sees the clamping, not only positive definite blocks
+
+  // the same for the conformal distortion c = |J|^2 / det J, which is never convex (one of the
+  // complement's eigenvalues, 2 / det - |J|^2 / det^2, is <= 0): its value is s1 / s2 + s2 / s1
+  int clamped = 0;
+  for (const Eigen::Vector4d& j : jacobians) {
+    Eigen::Vector4d gc;
+    Eigen::Matrix4d hc;
+    const double c = PP::internal::conformal_distortion(j, &gc, &hc);
+    const Eigen::JacobiSVD<Eigen::Matrix2d> svd((Eigen::Matrix2d() << j[0], j[1], j[2], j[3]).finished());
+    const Eigen::Vector2d s = svd.singularValues();
+    EXPECT_NEAR(c, s[0] / s[1] + s[1] / s[0], 1e-9 * c);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eigen(hc);
+    if (eigen.eigenvalues().minCoeff() < -1e-12 * hc.norm()) ++clamped;
+    const Eigen::Matrix4d expected =
+      eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.).asDiagonal() * eigen.eigenvectors().transpose();
+    const double det = j[0] * j[3] - j[1] * j[2];
+    const Eigen::Matrix4d projected = PP::internal::project_isotropic_hessian(hc, j, 1 / det, -j.squaredNorm() / (det * det));
+    EXPECT_LE((projected - expected).norm(), 1e-10 * (1. + hc.norm())) << "J = " << j.transpose();
+  }
+  EXPECT_GT(clamped, 100);
 }
 
 TEST(UvOptimization, FaceEnergyDerivativesMatchFiniteDifferences)
@@ -92,12 +112,14 @@ TEST(UvOptimization, FaceEnergyDerivativesMatchFiniteDifferences)
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> d(-1., 1.);
   for (int norm : {1, 2, 6}) {
+   for (double conformal : {0., 0.7}) {
     for (int sample = 0; sample < 5; ++sample) {
       const PP::internal::Uv_energy_face face = random_face(rng);
       // a positive uv triangle near (0,0), (1,0), (0,1)
       double x[6] = {0.1 * d(rng), 1. + 0.2 * d(rng), 0.1 * d(rng), 0.1 * d(rng), 0.1 * d(rng), 1. + 0.2 * d(rng)};
       PP::internal::Uv_energy_weights w;
       w.norm = norm;
+      w.conformal = conformal;
       Eigen::Matrix<double, 6, 1> g;
       Eigen::Matrix<double, 6, 6> h;
       const double e = PP::internal::face_energy(face, x, w, &g, &h, false);
@@ -122,14 +144,15 @@ TEST(UvOptimization, FaceEnergyDerivativesMatchFiniteDifferences)
           scale_h = (std::max)(scale_h, std::abs(h(b, a)));
         }
       }
-      EXPECT_LE(worst_g, 1e-6 * (1 + scale_g)) << "p = " << norm;
-      EXPECT_LE(worst_h, 1e-5 * (1 + scale_h)) << "p = " << norm;
+      EXPECT_LE(worst_g, 1e-6 * (1 + scale_g)) << "p = " << norm << ", conformal weight " << conformal;
+      EXPECT_LE(worst_h, 1e-5 * (1 + scale_h)) << "p = " << norm << ", conformal weight " << conformal;
       // the projected Hessian is positive semidefinite
       Eigen::Matrix<double, 6, 6> projected;
       PP::internal::face_energy(face, x, w, nullptr, &projected, true);
       const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(projected).eigenvalues().minCoeff();
       EXPECT_GE(smallest, -1e-9 * projected.norm());
     }
+   }
   }
   // e = sigma1^2 + sigma2^2 + sigma1^-2 + sigma2^-2, as measure_distortion() computes it
   const double p[3][3] = {{0., 0., 0.}, {2., 0., 0.}, {0.5, 1.5, 0.}};

@@ -229,6 +229,10 @@ TEST(IntegerGridMap, FlatTorusIsOneScaledGrid)
     PP::Integer_grid_map_options<K::Point_3> options;
     options.target_quads = 24.; // uv area 6: scale 2, sides 6 and 4
     options.optimize = optimize;
+    // the torus is one of revolution in 3D, the grid its map by hand, not its conformal one: against
+    // the 3D triangles (the default) the optimization moves the inside towards those shapes, and only
+    // against the seamless map's triangles is the grid already the optimum
+    options.optimize_against_seamless_map = true;
     Mesh igm;
     const PP::Integer_grid_map_result r = PP::compute_integer_grid_map(torus, igm, options);
     std::cout << "flat torus, optimize " << optimize << ": " << PP::to_string(r.status) << " " << r.message << ", patches "

@@ -206,6 +206,40 @@ TEST(QuadMesh, FlatTorusIsARegularGrid)
   EXPECT_EQ(q.irregular, 0u);
 }
 
+// The integer-grid map's optimization against the 3D triangles with its conformal term makes
+// squarer quads than eq. 18's energy against the seamless map (the former defaults): quads are
+// judged by their shape, and the symmetric Dirichlet energy trades area distortion for anisotropy
+TEST(QuadMesh, ConformalTermAgainstThe3DTrianglesGivesSquarerQuads)
+{
+  for (const std::string name : {"sphere", "mushroom"}) {
+    SCOPED_TRACE(name);
+    const Mesh mesh = read_data_mesh(name + ".off");
+    Mesh refined;
+    const auto seamless = PP::compute_feature_aligned_parameterization(mesh, refined);
+    ASSERT_TRUE(seamless.has_map()) << seamless.message;
+    double aspect[2] = {0., 0.};
+    for (int now = 0; now < 2; ++now) {
+      PP::Integer_grid_map_options<K::Point_3> options;
+      options.target_quads = double(mesh.number_of_faces()) / 2.;
+      if (now == 0) {
+        options.optimize_against_seamless_map = true;
+        options.optimization.conformal_weight = 0.;
+      }
+      Mesh igm, quads;
+      PP::internal::Integer_grid_layout<K::Point_3> layout;
+      const auto r = PP::compute_integer_grid_map(refined, PP::halfedge_uv_map(refined), igm, options, &layout);
+      ASSERT_TRUE(r.ok()) << r.message;
+      ASSERT_TRUE(r.optimized) << r.optimization_rejected;
+      const PP::Quad_mesh_report q = PP::extract_quad_mesh(igm, layout, quads, &mesh);
+      ASSERT_TRUE(q.is_valid()) << q.message;
+      aspect[now] = q.aspect_ratio_p99;
+    }
+    std::cout << name << ": aspect-ratio p99 " << aspect[0] << " (eq. 18 against the seamless map), " << aspect[1]
+              << " (with the conformal term, against 3D)\n";
+    EXPECT_LT(aspect[1], aspect[0] - 0.03);
+  }
+}
+
 // a CAD part with cones and hard features, read back from its OBJ: all quads, an oriented manifold
 // with the input's Euler characteristic, the irregular vertices exactly at the integer-grid map's
 // cones (found here by their uv angle sums) with valence = quarter turns, every hard edge of the

@@ -47,6 +47,9 @@ struct Uv_optimization_options
   /// w_symDir and w_orient of eq. 18
   double symmetric_dirichlet_weight = 1e-3;
   double orientation_weight = 1.;
+  /// the weight of a conformal (MIPS) term |J|² / det J per face, beside eq. 18's: it lowers the
+  /// anisotropy of the map without regard to its scale (0: off, the paper's energy)
+  double conformal_weight = 0.;
   /// p of the symmetric Dirichlet term, first and after a failure to converge
   int first_norm = 6;
   int fallback_norm = 2;
@@ -685,6 +688,7 @@ Uv_optimization_report optimize_parameterization(const CGAL::Surface_mesh<P>& me
   internal::Uv_energy_weights weights;
   weights.symmetric_dirichlet = options.symmetric_dirichlet_weight;
   weights.orientation = options.orientation_weight;
+  weights.conformal = options.conformal_weight;
   // the reduced gradient, and with `hessian` the reduced projected Hessian, at x
   std::vector<double> x;
   auto assemble = [&](bool hessian, Eigen::VectorXd& gz) {

@@ -38,12 +38,16 @@ namespace internal {
 // The pipeline's post-optimization budget, with every other Newton step on the last factorization:
 // the integer-grid map's mesh is the seamless one refined along the traces (2 to 4 times its faces),
 // and the factorizations are most of the step (CGAL's bunny00: 4.8 s -> 3.2 s, fandisk_large 2.4 s ->
-// 2.1 s, p99 unchanged to 0.01 on both; manual, section PennerIntegerGridMap)
+// 2.1 s, p99 unchanged to 0.01 on both); and a conformal term beside eq. 18's, since a quad is judged
+// by its shape, not its size: the symmetric Dirichlet energy trades the area distortion around the
+// cones for anisotropy (fandisk's quads, area-weighted aspect-ratio p99: 2.18 -> 2.05; manual,
+// section PennerIntegerGridMap)
 template <typename P>
 Uv_optimization_options<P> integer_grid_optimization_options()
 {
   Uv_optimization_options<P> options = pipeline_optimization_options<P>();
   options.reuse_factorization = 1;
+  options.conformal_weight = 0.3;
   return options;
 }
 
@@ -82,9 +86,14 @@ struct Integer_grid_map_options
   double quad_size = 0.;
   /// the number of quads aimed at when `quad_size` is 0; 0: half the faces of the mesh given
   double target_quads = 0.;
-  /// improve the integer-grid map with the post-optimization (symmetric Dirichlet against the
-  /// seamless map, the integer structure kept by elimination)
+  /// improve the integer-grid map with the post-optimization (the integer structure kept by
+  /// elimination; its energy: `integer_grid_optimization_options()`, manual section
+  /// PennerIntegerGridMap)
   bool optimize = true;
+  /// the rest shapes of that optimization: the 3D triangles (false, the default: the quads are
+  /// measured in 3D, and the seamless map's own anisotropy would otherwise be kept) or the seamless
+  /// map's triangles (true: the integer-grid map stays as near to the seamless map as it can)
+  bool optimize_against_seamless_map = false;
   Uv_optimization_options<P> optimization = internal::integer_grid_optimization_options<P>();
   Seam_sanitization_options<P> sanitization;
   Tmesh_options<P> tmesh;
@@ -257,8 +266,9 @@ long snap_integer_grid_map(const CGAL::Surface_mesh<P>& mesh, std::vector<CGAL::
 ///    (`internal::snap_integer_grid_map()`): integer seam translations, cones at integer points,
 ///    walls on integer iso-lines;
 /// 5. the map is improved by `optimize_parameterization()` with that structure kept
-///    (`keep_translations`, `pin_aligned_lines`, the cones pinned), against the seamless map's
-///    triangles, and snapped again; it is kept when it stays valid;
+///    (`keep_translations`, `pin_aligned_lines`, the cones pinned), against the 3D triangles with a
+///    conformal term beside eq. 18's (`integer_grid_optimization_options()`), and snapped again; it
+///    is kept when it stays valid;
 /// 6. `validate_integer_grid_map()` checks the result exactly.
 ///
 /// \param refined a triangle mesh with a seamless map (the pipeline's output), its feature flags in
@@ -605,12 +615,15 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
     o.is_feature_edge = is_wall;
     o.is_pinned_vertex = [&](V v) { return bool(cone[std::size_t(v)]); };
     o.face_directions.clear();
-    o.reference_uv.assign(igm.num_halfedges(), Point_2(0., 0.));
-    for (H h : igm.halfedges())
-      if (!igm.is_border(h)) {
-        const Exact_point p = r.uv[std::size_t(h)];
-        o.reference_uv[std::size_t(h)] = Point_2(CGAL::to_double(p.x), CGAL::to_double(p.y));
-      }
+    o.reference_uv.clear();
+    if (options.optimize_against_seamless_map) {
+      o.reference_uv.assign(igm.num_halfedges(), Point_2(0., 0.));
+      for (H h : igm.halfedges())
+        if (!igm.is_border(h)) {
+          const Exact_point p = r.uv[std::size_t(h)];
+          o.reference_uv[std::size_t(h)] = Point_2(CGAL::to_double(p.x), CGAL::to_double(p.y));
+        }
+    }
     try {
       result.optimization = optimize_parameterization(igm, uv, o);
     } catch (const std::exception& e) {

@@ -92,8 +92,10 @@ struct Quad_mesh_report
   /// corner angles in 3D, in degrees, and how many are below 1 or above 179 degrees
   double min_angle_degrees = 0., max_angle_degrees = 0.;
   std::size_t angles_below_1 = 0, angles_above_179 = 0;
-  /// area-weighted 99th percentile of the quads' aspect ratio (longer over shorter midline)
-  double aspect_ratio_p99 = 0.;
+  /// area-weighted 99th percentile of the quads' aspect ratio (longer over shorter midline), over
+  /// every quad and over the quads none of whose corners is an irregular vertex (a cone, a corner
+  /// of the features or the boundary), where a quad can be square
+  double aspect_ratio_p99 = 0., aspect_ratio_p99_away_from_irregular = 0.;
   /// approximate Hausdorff distance from the quad mesh to the surface, over its bounding-box diagonal
   double hausdorff_over_diagonal = 0.;
   double seconds = 0.;
@@ -479,13 +481,14 @@ void check_quad_mesh(CGAL::Surface_mesh<P>& igm, const Integer_grid_layout<P>& l
   }
   // corner angles and aspect ratios (longer over shorter midline) in 3D
   report.min_angle_degrees = 180.;
-  std::vector<std::pair<double, double>> aspect; // (ratio, area)
-  double total_area = 0.;
+  std::vector<std::pair<double, double>> aspect, aspect_away; // (ratio, area)
   for (F q : quads.faces()) {
     std::array<P, 4> c;
     int k = 0;
+    bool touches_irregular = false;
     for (H h : CGAL::halfedges_around_face(quads.halfedge(q), quads)) {
       if (k < 4) c[std::size_t(k)] = quads.point(quads.target(h));
+      touches_irregular = touches_irregular || get(irregular, quads.target(h));
       ++k;
     }
     if (k != 4) continue;
@@ -502,15 +505,21 @@ void check_quad_mesh(CGAL::Surface_mesh<P>& igm, const Integer_grid_layout<P>& l
     const double lu = std::sqrt(mid_u.squared_length()), lv = std::sqrt(mid_v.squared_length());
     const double area = 0.5 * std::sqrt(CGAL::cross_product(c[2] - c[0], c[3] - c[1]).squared_length());
     aspect.push_back({(std::max)(lu, lv) / (std::max)((std::min)(lu, lv), 1e-300), area});
-    total_area += area;
+    if (!touches_irregular) aspect_away.push_back(aspect.back());
   }
-  std::sort(aspect.begin(), aspect.end());
-  double accumulated = 0.;
-  for (const auto& [ratio, area] : aspect) {
-    accumulated += area;
-    report.aspect_ratio_p99 = ratio;
-    if (accumulated >= 0.99 * total_area) break;
-  }
+  auto area_weighted_p99 = [](std::vector<std::pair<double, double>>& ratios) {
+    std::sort(ratios.begin(), ratios.end());
+    double total_area = 0., accumulated = 0., p99 = 0.;
+    for (const auto& ratio_area : ratios) total_area += ratio_area.second;
+    for (const auto& [ratio, area] : ratios) {
+      accumulated += area;
+      p99 = ratio;
+      if (accumulated >= 0.99 * total_area) break;
+    }
+    return p99;
+  };
+  report.aspect_ratio_p99 = area_weighted_p99(aspect);
+  report.aspect_ratio_p99_away_from_irregular = area_weighted_p99(aspect_away);
   // the Hausdorff distance from the quads (triangulated) to the surface, measured at the vertices,
   // the edge midpoints and the centroids of their triangles: the same points from run to run (CGAL's
   // random sampling of approximate_Hausdorff_distance() is not, even with a seed), and where a chord

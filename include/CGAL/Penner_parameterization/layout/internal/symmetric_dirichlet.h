@@ -82,7 +82,30 @@ struct Uv_energy_weights
   double symmetric_dirichlet = 1e-3;
   double orientation = 1.;
   int norm = 2; ///< p: the symmetric Dirichlet term is sum_f weight_f e_f^p
+  /// the conformal (MIPS) term sum_f weight_f c_f, c = |J|^2 / det J = σ1/σ2 + σ2/σ1 >= 2: the
+  /// anisotropy alone, blind to scale (0: off, the paper's eq. 18)
+  double conformal = 0.;
 };
+
+/// the conformal distortion c = |J|^2 / det J of a 2x2 Jacobian, with its gradient and Hessian
+/// with respect to vec(J) when asked; +infinity when det(J) <= 0
+inline double conformal_distortion(const Eigen::Vector4d& j, Eigen::Vector4d* gradient = nullptr,
+                                   Eigen::Matrix4d* hessian = nullptr)
+{
+  const double det = j[0] * j[3] - j[1] * j[2];
+  if (!(det > 0.)) return std::numeric_limits<double>::infinity();
+  const double frobenius = j.squaredNorm();
+  const Eigen::Vector4d ddet(j[3], -j[2], -j[1], j[0]);
+  if (gradient) *gradient = 2 / det * j - frobenius / (det * det) * ddet;
+  if (hessian) {
+    Eigen::Matrix4d hdet = Eigen::Matrix4d::Zero();
+    hdet(0, 3) = hdet(3, 0) = 1.;
+    hdet(1, 2) = hdet(2, 1) = -1.;
+    *hessian = 2 / det * Eigen::Matrix4d::Identity() - 2 / (det * det) * (j * ddet.transpose() + ddet * j.transpose()) +
+               2 * frobenius / (det * det * det) * ddet * ddet.transpose() - frobenius / (det * det) * hdet;
+  }
+  return frobenius / det;
+}
 
 /// symmetric Dirichlet energy e = |J|^2 + |J^-1|^2 = |J|^2 (1 + det^-2) of a 2x2 Jacobian, with its
 /// gradient and Hessian with respect to vec(J) when asked; +infinity when det(J) <= 0
@@ -105,9 +128,9 @@ inline double symmetric_dirichlet(const Eigen::Vector4d& j, Eigen::Vector4d* gra
   return frobenius * (1 + inv2);
 }
 
-/// The projection to positive semidefinite of the Hessian `h`, with respect to vec(J), of Ψ = e^p
-/// (e the symmetric Dirichlet energy; `dp` = p e^(p-1)): its negative eigenvalues clamped to 0, in
-/// closed form. Ψ depends on |J|² and det J alone. With g = d det / d vec(J) and D = d² det / d vec(J)²
+/// The projection to positive semidefinite of the Hessian `h`, with respect to vec(J), of an energy
+/// Ψ(|J|², det J) (`psi_frobenius` = dΨ/d|J|², `psi_det` = dΨ/d det at J): its negative eigenvalues
+/// clamped to 0, in closed form. With g = d det / d vec(J) and D = d² det / d vec(J)²
 /// (D j = g, D g = j, D² = I), the plane S of j and g is invariant under h, and on its orthogonal
 /// complement h = 2 Ψ_|J|² I + Ψ_det D. So the eigenvectors of D (eigenvalue +1: d = a, c = -b; -1:
 /// d = -a, c = b, for J = [a b; c d]) split into j + g and j - g, which span S, and the two vectors
@@ -116,7 +139,8 @@ inline double symmetric_dirichlet(const Eigen::Vector4d& j, Eigen::Vector4d* gra
 /// Those two come from the scalars, not from `h`: on a nearly degenerate face they are many orders
 /// below its largest entries, whose rounding would swamp them. Only a 2 x 2 block on S is left.
 /// Eigen's 4 x 4 eigensolver, used before, took a tenth of the optimization of CGAL's elephant.
-inline Eigen::Matrix4d project_symmetric_dirichlet_hessian(const Eigen::Matrix4d& h, const Eigen::Vector4d& j, double dp)
+inline Eigen::Matrix4d project_isotropic_hessian(const Eigen::Matrix4d& h, const Eigen::Vector4d& j, double psi_frobenius,
+                                                 double psi_det)
 {
   const double r = std::sqrt(0.5);
   auto unit = [](double x, double y, double& cx, double& cy) {
@@ -149,13 +173,19 @@ inline Eigen::Matrix4d project_symmetric_dirichlet_hessian(const Eigen::Matrix4d
   Eigen::Matrix4d projected = Eigen::Matrix4d::Zero();
   if (high > 0.) projected += high * v_high * v_high.transpose();
   if (low > 0.) projected += low * v_low * v_low.transpose();
-  // 2 Ψ_|J|² ± Ψ_det, with e = |J|² (1 + det⁻²): Ψ_|J|² = dp (1 + det⁻²), Ψ_det = -2 dp |J|² det⁻³
-  const double det = j[0] * j[3] - j[1] * j[2];
-  const double twice_by_norm = 2 * (1 + 1 / (det * det)), by_det = 2 * j.squaredNorm() / (det * det * det);
-  const double plus = dp * (twice_by_norm - by_det), minus = dp * (twice_by_norm + by_det);
+  // 2 Ψ_|J|² ± Ψ_det
+  const double plus = 2 * psi_frobenius + psi_det, minus = 2 * psi_frobenius - psi_det;
   if (plus > 0.) projected += plus * q.col(1) * q.col(1).transpose();
   if (minus > 0.) projected += minus * q.col(3) * q.col(3).transpose();
   return projected;
+}
+
+/// project_isotropic_hessian() for Ψ = e^p, e the symmetric Dirichlet energy |J|² (1 + det⁻²)
+/// (`dp` = p e^(p-1)): Ψ_|J|² = dp (1 + det⁻²), Ψ_det = -2 dp |J|² det⁻³
+inline Eigen::Matrix4d project_symmetric_dirichlet_hessian(const Eigen::Matrix4d& h, const Eigen::Vector4d& j, double dp)
+{
+  const double det = j[0] * j[3] - j[1] * j[2];
+  return project_isotropic_hessian(h, j, dp * (1 + 1 / (det * det)), -2 * dp * j.squaredNorm() / (det * det * det));
 }
 
 /// the face's term of eq. 18, weight_f (w_s e^p + w_o |J - T|^2), and when asked its gradient and
@@ -191,11 +221,14 @@ inline double face_energy(const Uv_energy_face& face, const double x[6], const U
   for (int k = 2; k < p; ++k) ep2 *= e;
   const double ep1 = p >= 2 ? ep2 * e : std::pow(e, p - 1);
   const double ep = ep1 * e;
-  const double value = face.weight * (w.symmetric_dirichlet * ep + w.orientation * (j - target).squaredNorm());
+  Eigen::Vector4d gc = Eigen::Vector4d::Zero();
+  Eigen::Matrix4d hc = Eigen::Matrix4d::Zero();
+  const double c = w.conformal > 0. ? conformal_distortion(j, derivatives ? &gc : nullptr, hessian ? &hc : nullptr) : 0.;
+  const double value = face.weight * (w.symmetric_dirichlet * ep + w.orientation * (j - target).squaredNorm() + w.conformal * c);
   if (!derivatives) return value;
   const Eigen::Matrix<double, 4, 6> b = face_jacobian_map(face);
   const double dp = p * ep1;
-  const Eigen::Vector4d gj = face.weight * (w.symmetric_dirichlet * dp * ge + 2 * w.orientation * (j - target));
+  const Eigen::Vector4d gj = face.weight * (w.symmetric_dirichlet * dp * ge + 2 * w.orientation * (j - target) + w.conformal * gc);
   if (gradient) *gradient = b.transpose() * gj;
   if (hessian) {
     Eigen::Matrix4d hs = dp * he;
@@ -203,7 +236,13 @@ inline double face_energy(const Uv_energy_face& face, const double x[6], const U
     // A positive definite block is kept as it is: rebuilt from its eigenvalues, a nearly degenerate
     // face's small ones drown in the rounding of its large ones (about 1e-16 times the largest)
     if (project && Eigen::LLT<Eigen::Matrix4d>(hs).info() != Eigen::Success) hs = project_symmetric_dirichlet_hessian(hs, j, dp);
-    const Eigen::Matrix4d hj = face.weight * (w.symmetric_dirichlet * hs + 2 * w.orientation * Eigen::Matrix4d::Identity());
+    Eigen::Matrix4d hj = face.weight * (w.symmetric_dirichlet * hs + 2 * w.orientation * Eigen::Matrix4d::Identity());
+    if (w.conformal > 0.) {
+      // Ψ = c = |J|² / det: Ψ_|J|² = 1 / det, Ψ_det = -|J|² / det², and 2 Ψ_|J|² - |Ψ_det| <= 0 always
+      const double det = j[0] * j[3] - j[1] * j[2];
+      if (project) hc = project_isotropic_hessian(hc, j, 1 / det, -j.squaredNorm() / (det * det));
+      hj += face.weight * w.conformal * hc;
+    }
     *hessian = b.transpose() * hj * b;
   }
   return value;
