@@ -320,7 +320,7 @@ void print_quad_mesh(std::ostream& out, const PP::Quad_mesh_report& q)
     }
   out << "), " << q.feature_edges << " feature edges (" << q.hard_edges << " hard), corner angles " << q.min_angle_degrees << " to "
       << q.max_angle_degrees << " degrees, aspect ratio p99 " << q.aspect_ratio_p99 << " ("
-      << q.aspect_ratio_p99_away_from_irregular << " away from irregular vertices), Hausdorff " << q.hausdorff_over_diagonal
+      << q.aspect_ratio_p99_away_from_cones << " away from the cones), Hausdorff " << q.hausdorff_over_diagonal
       << " of the diagonal, " << q.seconds << " s"
       << (q.halvings > 0 ? " (quad size halved " + std::to_string(q.halvings) + " time(s), to " + std::to_string(q.quad_size) + ")" : "")
       << "\n";

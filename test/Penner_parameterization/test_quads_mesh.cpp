@@ -147,6 +147,10 @@ TEST(QuadMesh, CubeIsSixNByNGrids)
       for (std::size_t k = 0; k < f.size(); ++k)
         worst = (std::max)(worst, std::abs(std::sqrt(CGAL::squared_distance(obj.vertices[f[k]], obj.vertices[f[(k + 1) % f.size()]])) - 2. / n));
     EXPECT_LT(worst, 1e-9);
+    // squares, and no cone: the cube's corners are corners of the features, not cones, so the
+    // aspect ratio away from the cones is over every quad
+    EXPECT_NEAR(r.quads.aspect_ratio_p99, 1., 1e-9);
+    EXPECT_EQ(r.quads.aspect_ratio_p99_away_from_cones, r.quads.aspect_ratio_p99);
     // every feature segment on a cube edge: two of its coordinates at +-1
     for (const auto& [a, b] : obj.lines) {
       const K::Point_3 m = CGAL::midpoint(obj.vertices[a], obj.vertices[b]);
@@ -256,7 +260,8 @@ void check_cad_quad_mesh(const std::string& name, bool dangling_end)
   const PP::Quad_mesh_report q = PP::extract_quad_mesh(igm, layout, quads, &mesh);
   std::cout << name << ": " << q.quads << " quads, " << q.irregular << " irregular, " << q.feature_edges << " feature edges, "
             << q.located_in_map << " vertices in the map, " << q.located_in_start_map << " in the start map, aspect p99 "
-            << q.aspect_ratio_p99 << ", Hausdorff " << q.hausdorff_over_diagonal << "\n";
+            << q.aspect_ratio_p99 << " (" << q.aspect_ratio_p99_away_from_cones << " away from the cones), Hausdorff "
+            << q.hausdorff_over_diagonal << "\n";
   ASSERT_TRUE(q.is_valid()) << q.message;
   const Obj obj = read_obj(obj_text(quads));
   const Topology t = topology(obj);
@@ -357,6 +362,39 @@ void check_cad_quad_mesh(const std::string& name, bool dangling_end)
   }
   EXPECT_EQ(quad, obj.faces.size());
   EXPECT_EQ(far_faces, 0u);
+  // the aspect ratios, recomputed from the OBJ: the area-weighted p99 of longer over shorter
+  // midline, over all quads and over those with no corner at a cone (an irregular point of the map
+  // off the features; the corners of the features do not count)
+  std::vector<K::Point_3> true_cones;
+  for (const auto& c : cones)
+    if (std::none_of(igm.vertices().begin(), igm.vertices().end(), [&](auto v) {
+          return feature_degree[std::size_t(v)] > 0 && CGAL::squared_distance(igm.point(v), c.first) < 1e-18;
+        }))
+      true_cones.push_back(c.first);
+  std::vector<std::pair<double, double>> all_ratios, away_ratios;
+  for (const auto& f : obj.faces) {
+    const K::Vector_3 mu = (obj.vertices[f[1]] - obj.vertices[f[0]]) + (obj.vertices[f[2]] - obj.vertices[f[3]]);
+    const K::Vector_3 mv = (obj.vertices[f[2]] - obj.vertices[f[1]]) + (obj.vertices[f[3]] - obj.vertices[f[0]]);
+    const double lu = std::sqrt(mu.squared_length()), lv = std::sqrt(mv.squared_length());
+    const double area = 0.5 * std::sqrt(CGAL::cross_product(obj.vertices[f[2]] - obj.vertices[f[0]], obj.vertices[f[3]] - obj.vertices[f[1]]).squared_length());
+    all_ratios.push_back({(std::max)(lu, lv) / (std::min)(lu, lv), area});
+    const bool at_cone = std::any_of(f.begin(), f.end(), [&](std::size_t v) {
+      return std::any_of(true_cones.begin(), true_cones.end(), [&](const K::Point_3& c) { return CGAL::squared_distance(c, obj.vertices[v]) < 1e-18; });
+    });
+    if (!at_cone) away_ratios.push_back(all_ratios.back());
+  }
+  auto p99 = [](std::vector<std::pair<double, double>> ratios) {
+    std::sort(ratios.begin(), ratios.end());
+    double total = 0., sum = 0.;
+    for (const auto& r : ratios) total += r.second;
+    for (const auto& [ratio, area] : ratios)
+      if ((sum += area) >= 0.99 * total) return ratio;
+    return ratios.empty() ? 0. : ratios.back().first;
+  };
+  std::cout << name << ": " << true_cones.size() << " cones off the features, " << all_ratios.size() - away_ratios.size()
+            << " quads at them\n";
+  EXPECT_NEAR(q.aspect_ratio_p99, p99(all_ratios), 1e-9 * q.aspect_ratio_p99);
+  EXPECT_NEAR(q.aspect_ratio_p99_away_from_cones, p99(away_ratios), 1e-9 * q.aspect_ratio_p99);
   // an end of a dangling hard curve moved along its line by 1/128 of a quad: still an
   // integer-grid map, but the curve's chain of quad edges would stop short of it; the checks say so
   if (!dangling_end) return;

@@ -131,7 +131,7 @@ inline void add_quad_mesh_report(Report_json& report, const Quad_mesh_report& q)
   quads["angles_below_1"] = q.angles_below_1;
   quads["angles_above_179"] = q.angles_above_179;
   quads["aspect_ratio_p99"] = q.aspect_ratio_p99;
-  quads["aspect_ratio_p99_away_from_irregular"] = q.aspect_ratio_p99_away_from_irregular;
+  quads["aspect_ratio_p99_away_from_cones"] = q.aspect_ratio_p99_away_from_cones;
   quads["hausdorff_over_diagonal"] = q.hausdorff_over_diagonal;
   quads["quad_size"] = q.quad_size;
   quads["halvings"] = q.halvings;

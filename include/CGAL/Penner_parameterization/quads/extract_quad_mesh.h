@@ -93,9 +93,9 @@ struct Quad_mesh_report
   double min_angle_degrees = 0., max_angle_degrees = 0.;
   std::size_t angles_below_1 = 0, angles_above_179 = 0;
   /// area-weighted 99th percentile of the quads' aspect ratio (longer over shorter midline), over
-  /// every quad and over the quads none of whose corners is an irregular vertex (a cone, a corner
-  /// of the features or the boundary), where a quad can be square
-  double aspect_ratio_p99 = 0., aspect_ratio_p99_away_from_irregular = 0.;
+  /// every quad and over the quads none of whose corners is a cone of the map (around a cone no
+  /// quad can be square; at a corner of the features, a cube's say, it can)
+  double aspect_ratio_p99 = 0., aspect_ratio_p99_away_from_cones = 0.;
   /// approximate Hausdorff distance from the quad mesh to the surface, over its bounding-box diagonal
   double hausdorff_over_diagonal = 0.;
   double seconds = 0.;
@@ -482,13 +482,18 @@ void check_quad_mesh(CGAL::Surface_mesh<P>& igm, const Integer_grid_layout<P>& l
   // corner angles and aspect ratios (longer over shorter midline) in 3D
   report.min_angle_degrees = 180.;
   std::vector<std::pair<double, double>> aspect, aspect_away; // (ratio, area)
+  std::vector<bool> at_cone(quads.num_vertices(), false);
+  for (V v : m.vertices()) {
+    const std::size_t node = numbering.node(std::size_t(v));
+    if (node != Quad_vertex_numbering<P>::none && layout.tmesh.is_cone[std::size_t(v)]) at_cone[std::size_t(quad_vertex[node])] = true;
+  }
   for (F q : quads.faces()) {
     std::array<P, 4> c;
     int k = 0;
-    bool touches_irregular = false;
+    bool touches_cone = false;
     for (H h : CGAL::halfedges_around_face(quads.halfedge(q), quads)) {
       if (k < 4) c[std::size_t(k)] = quads.point(quads.target(h));
-      touches_irregular = touches_irregular || get(irregular, quads.target(h));
+      touches_cone = touches_cone || at_cone[std::size_t(quads.target(h))];
       ++k;
     }
     if (k != 4) continue;
@@ -505,7 +510,7 @@ void check_quad_mesh(CGAL::Surface_mesh<P>& igm, const Integer_grid_layout<P>& l
     const double lu = std::sqrt(mid_u.squared_length()), lv = std::sqrt(mid_v.squared_length());
     const double area = 0.5 * std::sqrt(CGAL::cross_product(c[2] - c[0], c[3] - c[1]).squared_length());
     aspect.push_back({(std::max)(lu, lv) / (std::max)((std::min)(lu, lv), 1e-300), area});
-    if (!touches_irregular) aspect_away.push_back(aspect.back());
+    if (!touches_cone) aspect_away.push_back(aspect.back());
   }
   auto area_weighted_p99 = [](std::vector<std::pair<double, double>>& ratios) {
     std::sort(ratios.begin(), ratios.end());
@@ -519,7 +524,7 @@ void check_quad_mesh(CGAL::Surface_mesh<P>& igm, const Integer_grid_layout<P>& l
     return p99;
   };
   report.aspect_ratio_p99 = area_weighted_p99(aspect);
-  report.aspect_ratio_p99_away_from_irregular = area_weighted_p99(aspect_away);
+  report.aspect_ratio_p99_away_from_cones = area_weighted_p99(aspect_away);
   // the Hausdorff distance from the quads (triangulated) to the surface, measured at the vertices,
   // the edge midpoints and the centroids of their triangles: the same points from run to run (CGAL's
   // random sampling of approximate_Hausdorff_distance() is not, even with a seed), and where a chord
