@@ -101,7 +101,8 @@ TEST(UvOptimization, ClosedFormHessianProjectionMatchesTheEigensolver)
     const Eigen::Matrix4d expected =
       eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.).asDiagonal() * eigen.eigenvectors().transpose();
     const double det = j[0] * j[3] - j[1] * j[2];
-    const Eigen::Matrix4d projected = PP::internal::project_isotropic_hessian(hc, j, 1 / det, -j.squaredNorm() / (det * det));
+    const double by_det = j.squaredNorm() / (det * det); // Ψ_|J|² = 1 / det, Ψ_det = -|J|² / det²
+    const Eigen::Matrix4d projected = PP::internal::project_isotropic_hessian(hc, j, 2 / det - by_det, 2 / det + by_det);
     EXPECT_LE((projected - expected).norm(), 1e-10 * (1. + hc.norm())) << "J = " << j.transpose();
   }
   EXPECT_GT(clamped, 100);

@@ -129,7 +129,8 @@ inline double symmetric_dirichlet(const Eigen::Vector4d& j, Eigen::Vector4d* gra
 }
 
 /// The projection to positive semidefinite of the Hessian `h`, with respect to vec(J), of an energy
-/// Ψ(|J|², det J) (`psi_frobenius` = dΨ/d|J|², `psi_det` = dΨ/d det at J): its negative eigenvalues
+/// Ψ(|J|², det J), given `plus` = 2 Ψ_|J|² + Ψ_det and `minus` = 2 Ψ_|J|² − Ψ_det at J (Ψ_x = dΨ/dx,
+/// the eigenvalues of the two modes below, computed by the caller from its scalars): its negative eigenvalues
 /// clamped to 0, in closed form. With g = d det / d vec(J) and D = d² det / d vec(J)²
 /// (D j = g, D g = j, D² = I), the plane S of j and g is invariant under h, and on its orthogonal
 /// complement h = 2 Ψ_|J|² I + Ψ_det D. So the eigenvectors of D (eigenvalue +1: d = a, c = -b; -1:
@@ -139,8 +140,7 @@ inline double symmetric_dirichlet(const Eigen::Vector4d& j, Eigen::Vector4d* gra
 /// Those two come from the scalars, not from `h`: on a nearly degenerate face they are many orders
 /// below its largest entries, whose rounding would swamp them. Only a 2 x 2 block on S is left.
 /// Eigen's 4 x 4 eigensolver, used before, took a tenth of the optimization of CGAL's elephant.
-inline Eigen::Matrix4d project_isotropic_hessian(const Eigen::Matrix4d& h, const Eigen::Vector4d& j, double psi_frobenius,
-                                                 double psi_det)
+inline Eigen::Matrix4d project_isotropic_hessian(const Eigen::Matrix4d& h, const Eigen::Vector4d& j, double plus, double minus)
 {
   const double r = std::sqrt(0.5);
   auto unit = [](double x, double y, double& cx, double& cy) {
@@ -173,8 +173,6 @@ inline Eigen::Matrix4d project_isotropic_hessian(const Eigen::Matrix4d& h, const
   Eigen::Matrix4d projected = Eigen::Matrix4d::Zero();
   if (high > 0.) projected += high * v_high * v_high.transpose();
   if (low > 0.) projected += low * v_low * v_low.transpose();
-  // 2 Ψ_|J|² ± Ψ_det
-  const double plus = 2 * psi_frobenius + psi_det, minus = 2 * psi_frobenius - psi_det;
   if (plus > 0.) projected += plus * q.col(1) * q.col(1).transpose();
   if (minus > 0.) projected += minus * q.col(3) * q.col(3).transpose();
   return projected;
@@ -185,7 +183,8 @@ inline Eigen::Matrix4d project_isotropic_hessian(const Eigen::Matrix4d& h, const
 inline Eigen::Matrix4d project_symmetric_dirichlet_hessian(const Eigen::Matrix4d& h, const Eigen::Vector4d& j, double dp)
 {
   const double det = j[0] * j[3] - j[1] * j[2];
-  return project_isotropic_hessian(h, j, dp * (1 + 1 / (det * det)), -2 * dp * j.squaredNorm() / (det * det * det));
+  const double twice_by_norm = 2 * (1 + 1 / (det * det)), by_det = 2 * j.squaredNorm() / (det * det * det);
+  return project_isotropic_hessian(h, j, dp * (twice_by_norm - by_det), dp * (twice_by_norm + by_det));
 }
 
 /// the face's term of eq. 18, weight_f (w_s e^p + w_o |J - T|^2), and when asked its gradient and
@@ -240,7 +239,8 @@ inline double face_energy(const Uv_energy_face& face, const double x[6], const U
     if (w.conformal > 0.) {
       // Ψ = c = |J|² / det: Ψ_|J|² = 1 / det, Ψ_det = -|J|² / det², and 2 Ψ_|J|² - |Ψ_det| <= 0 always
       const double det = j[0] * j[3] - j[1] * j[2];
-      if (project) hc = project_isotropic_hessian(hc, j, 1 / det, -j.squaredNorm() / (det * det));
+      const double by_det = j.squaredNorm() / (det * det);
+      if (project) hc = project_isotropic_hessian(hc, j, 2 / det - by_det, 2 / det + by_det);
       hj += face.weight * w.conformal * hc;
     }
     *hessian = b.transpose() * hj * b;
