@@ -93,8 +93,8 @@ struct Quad_mesh_report
   double min_angle_degrees = 0., max_angle_degrees = 0.;
   std::size_t angles_below_1 = 0, angles_above_179 = 0;
   /// area-weighted 99th percentile of the quads' aspect ratio (longer over shorter midline), over
-  /// every quad and over the quads none of whose corners is a cone of the map (around a cone no
-  /// quad can be square; at a corner of the features, a cube's say, it can)
+  /// every quad and over the quads none of whose corners is a cone of the map (the quads around a
+  /// cone cannot all be square; those at a corner of the features, a cube's say, can)
   double aspect_ratio_p99 = 0., aspect_ratio_p99_away_from_cones = 0.;
   /// approximate Hausdorff distance from the quad mesh to the surface, over its bounding-box diagonal
   double hausdorff_over_diagonal = 0.;

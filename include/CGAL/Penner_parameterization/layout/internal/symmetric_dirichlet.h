@@ -187,11 +187,12 @@ inline Eigen::Matrix4d project_symmetric_dirichlet_hessian(const Eigen::Matrix4d
   return project_isotropic_hessian(h, j, dp * (twice_by_norm - by_det), dp * (twice_by_norm + by_det));
 }
 
-/// the face's term of eq. 18, weight_f (w_s e^p + w_o |J - T|^2), and when asked its gradient and
-/// its Hessian with respect to the six corner values; with `project` the symmetric Dirichlet part
-/// of the Hessian is projected to positive semidefinite (its negative eigenvalues clamped to 0), so
-/// that the Newton system is positive definite (the orientation part already is); `distortion`, when
-/// given, gets e (0 for a face left out, infinity for an inverted one)
+/// the face's term of eq. 18 with the conformal term, weight_f (w_s e^p + w_o |J - T|^2 + w_c c),
+/// and when asked its gradient and its Hessian with respect to the six corner values; with
+/// `project` the symmetric Dirichlet and conformal parts of the Hessian are projected to positive
+/// semidefinite (their negative eigenvalues clamped to 0), so that the Newton system is positive
+/// definite (the orientation part already is); `distortion`, when given, gets e (0 for a face left
+/// out, infinity for an inverted one)
 inline double face_energy(const Uv_energy_face& face, const double x[6], const Uv_energy_weights& w,
                           Eigen::Matrix<double, 6, 1>* gradient = nullptr, Eigen::Matrix<double, 6, 6>* hessian = nullptr,
                           bool project = true, double* distortion = nullptr)
