@@ -112,16 +112,12 @@ Feature_detection_counts detect_features(CGAL::Surface_mesh<P>& mesh, double ang
     const std::vector<char> strong = sharp_at((std::min)(angle_degrees + band_degrees, 180.));
     const std::vector<char> candidate = angle_degrees - band_degrees > 0. ? sharp_at(angle_degrees - band_degrees)
                                                                           : std::vector<char>(mesh.num_edges(), 1);
-    // chains of edges within the band, joined at their vertices (union-find on the vertices)
-    std::vector<std::size_t> parent(mesh.num_vertices());
-    for (std::size_t v = 0; v < parent.size(); ++v) parent[v] = v;
-    auto find = [&](std::size_t v) {
-      while (parent[v] != v) v = parent[v] = parent[parent[v]];
-      return v;
-    };
+    // chains of edges within the band, joined at their vertices (disjoint sets of the vertices)
+    internal::Index_disjoint_sets chains(mesh.num_vertices());
+    auto find = [&](std::size_t v) { return chains.find(v); };
     auto within = [&](SM_Edge_index e) { return candidate[std::size_t(e)] && !strong[std::size_t(e)] && !mesh.is_border(e); };
     for (SM_Edge_index e : mesh.edges())
-      if (within(e)) parent[find(std::size_t(mesh.vertex(e, 0)))] = find(std::size_t(mesh.vertex(e, 1)));
+      if (within(e)) chains.join(std::size_t(mesh.vertex(e, 0)), std::size_t(mesh.vertex(e, 1)));
     std::vector<char> touches_strong(mesh.num_vertices(), 0);
     std::vector<std::size_t> edges(mesh.num_vertices(), 0), passing(mesh.num_vertices(), 0);
     for (SM_Edge_index e : mesh.edges()) {
