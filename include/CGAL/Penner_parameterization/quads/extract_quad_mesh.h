@@ -512,19 +512,8 @@ void check_quad_mesh(CGAL::Surface_mesh<P>& igm, const Integer_grid_layout<P>& l
     aspect.push_back({(std::max)(lu, lv) / (std::max)((std::min)(lu, lv), 1e-300), area});
     if (!touches_cone) aspect_away.push_back(aspect.back());
   }
-  auto area_weighted_p99 = [](std::vector<std::pair<double, double>>& ratios) {
-    std::sort(ratios.begin(), ratios.end());
-    double total_area = 0., accumulated = 0., p99 = 0.;
-    for (const auto& ratio_area : ratios) total_area += ratio_area.second;
-    for (const auto& [ratio, area] : ratios) {
-      accumulated += area;
-      p99 = ratio;
-      if (accumulated >= 0.99 * total_area) break;
-    }
-    return p99;
-  };
-  report.aspect_ratio_p99 = area_weighted_p99(aspect);
-  report.aspect_ratio_p99_away_from_cones = area_weighted_p99(aspect_away);
+  report.aspect_ratio_p99 = area_weighted_percentile(std::move(aspect));
+  report.aspect_ratio_p99_away_from_cones = area_weighted_percentile(std::move(aspect_away));
   // the Hausdorff distance from the quads (triangulated) to the surface, measured at the vertices,
   // the edge midpoints and the centroids of their triangles: the same points from run to run (CGAL's
   // random sampling of approximate_Hausdorff_distance() is not, even with a seed), and where a chord

@@ -72,6 +72,21 @@ inline std::pair<double, double> triangle_singular_values(const double p[3][3], 
 
 namespace internal {
 
+/// The area-weighted percentile of (value, area) pairs: the smallest value below which `share` of
+/// their total area lies (the largest value when the rounding of the sum leaves it short); 0 when
+/// there is none. The total is summed in the order given, the covered area in the order of the values.
+inline double area_weighted_percentile(std::vector<std::pair<double, double>> values, double share = 0.99)
+{
+  if (values.empty()) return 0.;
+  double total = 0.;
+  for (const auto& value_area : values) total += value_area.second;
+  std::sort(values.begin(), values.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  double covered = 0.;
+  for (const auto& [value, area] : values)
+    if ((covered += area) >= share * total) return value;
+  return values.back().first;
+}
+
 /// `measure_distortion()` that also gives the symmetric Dirichlet energy of every face, indexed by
 /// `std::size_t(f)` (infinite for a degenerate or inverted uv triangle, NaN for a face of zero 3D
 /// area), for the refinement of `refine_distorted_faces()`.
@@ -140,17 +155,10 @@ Distortion_statistics measure_distortion(const CGAL::Surface_mesh<P>& mesh, UVMa
   }
   result.symmetric_dirichlet_mean = mean / total;
   result.conformal_above_2_share = above / total;
-  // the area-weighted 99th percentile: the smallest energy below which 99% of the area lies
-  std::sort(measures.begin(), measures.end(), [](const Face_measure& x, const Face_measure& y) { return x.energy < y.energy; });
-  double covered = 0.;
-  result.symmetric_dirichlet_p99 = measures.back().energy;
-  for (const Face_measure& m : measures) {
-    covered += m.area;
-    if (covered >= 0.99 * total) {
-      result.symmetric_dirichlet_p99 = m.energy;
-      break;
-    }
-  }
+  std::vector<std::pair<double, double>> energies;
+  energies.reserve(measures.size());
+  for (const Face_measure& m : measures) energies.push_back({m.energy, m.area});
+  result.symmetric_dirichlet_p99 = area_weighted_percentile(std::move(energies));
   return result;
 }
 
