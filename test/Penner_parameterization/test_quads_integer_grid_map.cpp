@@ -33,7 +33,8 @@ namespace {
 namespace PP = CGAL::Penner_parameterization;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<K::Point_3>;
-using Q = CGAL::Exact_rational;
+using Q = CGAL::Exact_rational; // the independent checks
+using Exact = CGAL::Penner_parameterization::internal::Exact; // the T-mesh's own numbers
 using penner_quads_test::make_flat_torus;
 using penner_quads_test::read_data_mesh;
 
@@ -216,7 +217,7 @@ TEST(IntegerGridMap, BandWithEveryVertexOnAWallBecomesARectangle)
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(tmesh.patches.size(), 1u);
   const PP::Tmesh_patch& patch = tmesh.patches.front();
-  EXPECT_EQ(patch.width * patch.height, CGAL::Exact_rational(n));
+  EXPECT_EQ(patch.width * patch.height, Exact(n));
   EXPECT_EQ(patch.faces.size(), tmesh.refined.mesh.number_of_faces());
 }
 
@@ -352,8 +353,8 @@ TEST(IntegerGridMap, TracesThroughAVertexAndAlongAnEdgePartitionTheLShape)
   EXPECT_EQ(long(r.nodes) - long(tmesh.arcs.size()) + long(tmesh.patches.size()), 1L);
   std::size_t faces = 0;
   for (const PP::Tmesh_patch& patch : tmesh.patches) {
-    EXPECT_EQ(patch.width, Q(1));
-    EXPECT_EQ(patch.height, Q(1));
+    EXPECT_EQ(patch.width, Exact(1));
+    EXPECT_EQ(patch.height, Exact(1));
     faces += patch.faces.size();
   }
   EXPECT_EQ(faces, tmesh.refined.mesh.number_of_faces());
@@ -363,17 +364,17 @@ TEST(IntegerGridMap, TracesThroughAVertexAndAlongAnEdgePartitionTheLShape)
   for (const PP::Tmesh_arc& arc : tmesh.arcs)
     if (!arc.wall) {
       ++unit_traces;
-      EXPECT_EQ(arc.length, Q(1));
+      EXPECT_EQ(arc.length, Exact(1));
       EXPECT_EQ(arc.patch[1] == PP::Tmesh_arc::none, false);
     }
   EXPECT_EQ(unit_traces, 2u);
-  std::set<std::pair<Q, Q>> node_points; // in the exact uv of the refined mesh (one chart: no seam)
+  std::set<std::pair<Exact, Exact>> node_points; // in the exact uv of the refined mesh (one chart: no seam)
   for (auto h : m.halfedges())
     if (!m.is_border(h) && tmesh.is_node[std::size_t(m.target(h))])
       node_points.insert({tmesh.refined.uv[std::size_t(h)].x, tmesh.refined.uv[std::size_t(h)].y});
   EXPECT_EQ(node_points.size(), 8u);
-  EXPECT_EQ(node_points.count({Q(1), Q(0)}), 1u);
-  EXPECT_EQ(node_points.count({Q(0), Q(1)}), 1u);
+  EXPECT_EQ(node_points.count({Exact(1), Exact(0)}), 1u);
+  EXPECT_EQ(node_points.count({Exact(0), Exact(1)}), 1u);
 }
 
 // the named-parameter form reads the map from the property map given and the quad size from

@@ -55,7 +55,7 @@ int main(int argc, char** argv)
       Mesh mesh;
       PP::read_triangle_mesh(path, mesh);
       double seamless = 1e300, igm = 1e300, sanitization = 1e300, tmesh = 1e300, quantization = 1e300, start = 1e300,
-             optimization = 1e300;
+             optimization = 1e300, tracing = 1e300, refinement = 1e300, patches = 1e300;
       PP::Integer_grid_map_result last;
       for (int k = 0; k < repeat; ++k) {
         Mesh refined, grid;
@@ -72,16 +72,20 @@ int main(int argc, char** argv)
         quantization = (std::min)(quantization, last.seconds_quantization);
         start = (std::min)(start, last.seconds_start);
         optimization = (std::min)(optimization, last.seconds_optimization);
+        tracing = (std::min)(tracing, last.tmesh.seconds_tracing);
+        refinement = (std::min)(refinement, last.tmesh.seconds_refinement);
+        patches = (std::min)(patches, last.tmesh.seconds_patches);
       }
       const PP::Integer_grid_map_result& r = last;
       std::printf("{\"mesh\": \"%s\", \"faces\": %zu, \"status\": \"%s\", \"valid\": %s, \"seamless_seconds\": %.4f, "
                   "\"igm_seconds\": %.4f, \"igm_over_seamless\": %.3f, \"sanitization_seconds\": %.4f, \"tmesh_seconds\": %.4f, "
+                  "\"tracing_seconds\": %.4f, \"refinement_seconds\": %.4f, \"patches_seconds\": %.4f, "
                   "\"quantization_seconds\": %.4f, \"start_seconds\": %.4f, \"optimization_seconds\": %.4f, \"r_length\": %.3g, "
                   "\"r_angle\": %.3g, \"patches\": %zu, \"arcs\": %zu, \"refined_faces\": %zu, \"quads\": %zu, \"zero_arcs\": %zu, "
                   "\"arcs_below_half\": %zu, \"quantization_cost\": %.6g, \"quantization_exact\": %s, \"branch_nodes\": %zu, "
                   "\"inverted\": %zu, \"degenerate\": %zu, \"p99\": %.6g, \"max\": %.6g}\n",
                   path.c_str(), std::size_t(mesh.number_of_faces()), PP::to_string(r.status), r.validation.is_valid() ? "true" : "false",
-                  seamless, igm, igm / seamless, sanitization, tmesh, quantization, start, optimization, r.sanitization.r_length,
+                  seamless, igm, igm / seamless, sanitization, tmesh, tracing, refinement, patches, quantization, start, optimization, r.sanitization.r_length,
                   r.sanitization.r_angle, r.tmesh.patches, r.tmesh.arcs, r.tmesh.refined_faces, r.quads, r.zero_arcs,
                   r.arcs_below_half, r.quantization_cost, r.quantization_exact ? "true" : "false", r.quantization_branch_nodes,
                   r.validation.inverted, r.validation.degenerate, r.quality.symmetric_dirichlet_p99, r.quality.symmetric_dirichlet_max);

@@ -5,8 +5,8 @@
 #define CGAL_PENNER_PARAMETERIZATION_QUADS_INTERNAL_EXACT_CHARTS_H
 
 #include <CGAL/Penner_parameterization/layout/internal/uv_constraint_elimination.h>
+#include <CGAL/Penner_parameterization/quads/internal/exact_number.h>
 
-#include <CGAL/Exact_rational.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -24,8 +24,9 @@ namespace Penner_parameterization {
 namespace internal {
 
 /// The exact number type of the quad stage: the uv of an exactly seamless map are doubles, and the
-/// points where iso-lines cross its edges are rationals of them (manual, section PennerTmesh).
-using Exact = CGAL::Exact_rational;
+/// points where iso-lines cross its edges are rationals of them (manual, section PennerTmesh);
+/// `Exact_number` computes on the doubles while the results are exact.
+using Exact = Exact_number;
 
 struct Exact_point
 {
@@ -60,7 +61,12 @@ struct Interval_point
 /// the sign of (b - a) x (c - a) on the intervals: 1, -1, or 0 when it is not certain
 inline int certain_orientation_sign(const Interval_point& a, const Interval_point& b, const Interval_point& c)
 {
-  const CGAL::Interval_nt<> d = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  // one change of the rounding mode for the five operations, instead of one per operation
+  CGAL::Protect_FPU_rounding<true> upward;
+  using I = CGAL::Interval_nt<false>;
+  auto unprotected = [](const CGAL::Interval_nt<>& x) { return I(x.inf(), x.sup()); };
+  const I d = (unprotected(b.x) - unprotected(a.x)) * (unprotected(c.y) - unprotected(a.y)) -
+              (unprotected(b.y) - unprotected(a.y)) * (unprotected(c.x) - unprotected(a.x));
   return d.inf() > 0 ? 1 : d.sup() < 0 ? -1 : 0;
 }
 
