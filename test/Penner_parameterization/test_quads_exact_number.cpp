@@ -113,6 +113,8 @@ TEST(ExactNumber, KeepsTheCanonicalForm)
   const Exact_number big(9007199254740993ll);
   EXPECT_TRUE(big.rational() == Q(9007199254740993l));
   EXPECT_TRUE(big == 9007199254740993ll);
+  EXPECT_TRUE(Exact_number(18446744073709551615ull).rational() == Q(18446744073709551615ul));
+  EXPECT_TRUE(Exact_number(-9223372036854775807ll).rational() == Q(-9223372036854775807l));
   EXPECT_TRUE(big != 9007199254740992ll);
   EXPECT_TRUE(Exact_number(9007199254740992.) != 9007199254740993ll);
   EXPECT_TRUE(Exact_number(3) == 3 && Exact_number(3) != 0 && third != 0 && Exact_number(0.) == 0);

@@ -40,8 +40,10 @@ public:
   {
     if (std::abs(static_cast<double>(i)) < 0x1p53)
       m_double = static_cast<double>(i);
-    else
+    else if (std::is_signed<I>::value)
       assign(CGAL::Gmpq(static_cast<long>(i)));
+    else
+      assign(CGAL::Gmpq(static_cast<unsigned long>(i)));
   }
   explicit Exact_number(const CGAL::Gmpq& q) { assign(q); }
 
@@ -51,8 +53,8 @@ public:
   CGAL::Gmpq rational() const { return m_rational ? *m_rational : CGAL::Gmpq(m_double); }
 
   double to_double() const { return m_rational ? CGAL::to_double(*m_rational) : m_double; }
-  /// an interval that holds the value: the double itself, or for a rational a hull a few units in
-  /// the last place wide (enough for the filters; `CGAL::to_interval()` of the `rational()` is tight)
+  /// an interval that holds the value: the double itself, or for a rational a hull about 2^-47 of
+  /// its size wide (enough for the filters; `CGAL::to_interval()` of the `rational()` is tight)
   std::pair<double, double> to_interval() const
   {
     return m_rational ? std::make_pair(m_double, m_hi) : std::make_pair(m_double, m_double);
