@@ -332,7 +332,7 @@ void print_quad_mesh(std::ostream& out, const PP::Quad_mesh_report& q)
         << " hard edges uncovered, " << q.pinned_nodes_moved << " cones or wall ends moved, location error " << q.max_location_error << "\n";
 }
 
-void print_integer_grid_map(std::ostream& out, const PP::Integer_grid_map_result& r)
+void print_integer_grid_map(std::ostream& out, const PP::Integer_grid_map_result& r, double quality_target)
 {
   out << "sanitization: r_l " << r.sanitization.r_length << ", r_alpha " << r.sanitization.r_angle << ", "
       << r.sanitization.moved_values << " uv values moved (at most " << r.sanitization.max_displacement << ")\n";
@@ -344,6 +344,13 @@ void print_integer_grid_map(std::ostream& out, const PP::Integer_grid_map_result
       << r.validation.inverted << " inverted, " << r.validation.degenerate << " degenerate, symmetric Dirichlet p99 "
       << r.quality.symmetric_dirichlet_p99 << (r.optimized ? " optimized" : "")
       << (r.optimization_rejected.empty() ? "" : " (" + r.optimization_rejected + ")") << ", " << r.seconds << " s in all\n";
+  // the grid is too coarse for the features where it must round many arcs up (CGAL's pinion: 342
+  // of 585 arcs below half a quad, p99 44.6; 18.3 at half the quad size, 12.4 at a quarter; manual,
+  // section PennerIntegerGridMap)
+  if (r.ok() && r.quality.symmetric_dirichlet_p99 > quality_target)
+    out << "  notice: the 99th percentile is above " << quality_target << ": " << r.arcs_below_half << " of the "
+        << r.tmesh.arcs << " T-mesh arcs are shorter than half a quad and were rounded up; a smaller --quad-size (half: "
+        << r.quad_size / 2 << ") follows the features more closely (manual, section PennerIntegerGridMap)\n";
 }
 #endif
 
@@ -567,7 +574,7 @@ int main(int argc, char** argv)
       const PP::IO::Integer_grid_stages_outcome outcome = PP::IO::run_integer_grid_stages(
         mesh, refined, options.quad_size, options.quads, visitor.stage_started, igm, quads, igm_result, quad_report, report, timings);
       if (outcome.cancelled) throw_time_limit();
-      if (!options.quiet) print_integer_grid_map(std::cout, igm_result);
+      if (!options.quiet) print_integer_grid_map(std::cout, igm_result, pipeline.quality_target);
       if (options.quads && igm_result.ok() && !options.quiet) print_quad_mesh(std::cout, quad_report);
       if (!outcome.failure.empty()) throw std::runtime_error(outcome.failure);
       if (options.quads) {

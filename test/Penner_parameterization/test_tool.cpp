@@ -628,6 +628,7 @@ TEST(Tool, IntegerGridWritesTheIntegerGridMap)
                                 "' --report '" + report + "'");
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("integer-grid map: success"), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("notice"), std::string::npos) << run.out; // unit squares: p99 4
   const nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_all(report));
   for (const char* section : {"sanitization", "tmesh", "quantization", "integer_grid_map"})
     EXPECT_TRUE(j.contains(section)) << section;
@@ -667,6 +668,36 @@ TEST(Tool, IntegerGridWritesTheIntegerGridMap)
   EXPECT_EQ(not_positive, 0u);
   EXPECT_NEAR(area, 24., 1e-9);
   EXPECT_GE(integer_points, 8u); // at least one uv point per cube corner
+}
+
+// A grid too coarse for the features says so: CGAL's pinion at the default quad size rounds most of
+// its arcs up, its integer-grid p99 is above the quality target, and the notice names the count
+// and half the quad size; at that size fewer arcs are rounded up and the p99 falls
+TEST(Tool, CoarseIntegerGridSuggestsASmallerQuadSize)
+{
+  const std::string input = "'" + CGAL::data_file_path("meshes/pinion.off") + "'";
+  const std::string report = temp_path("pinion.json"), finer = temp_path("pinion_half.json");
+  const Tool_run run = run_tool(input + " --integer-grid -o '" + temp_path("pinion_igm.obj") + "' --report '" + report + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_all(report));
+  const double p99 = j["integer_grid_map"]["symmetric_dirichlet_p99"].get<double>();
+  const double quad_size = j["quantization"]["quad_size"].get<double>();
+  const long below_half = j["quantization"]["arcs_below_half"].get<long>(), arcs = j["tmesh"]["arcs"].get<long>();
+  ASSERT_GT(p99, 10.);
+  EXPECT_GT(2 * below_half, arcs);
+  const std::size_t notice = run.out.find("notice: the 99th percentile is above 10: " + std::to_string(below_half) + " of the " +
+                                          std::to_string(arcs) + " T-mesh arcs");
+  ASSERT_NE(notice, std::string::npos) << run.out;
+  std::ostringstream half;
+  half << quad_size / 2;
+  EXPECT_NE(run.out.find("--quad-size (half: " + half.str() + ")", notice), std::string::npos) << run.out;
+
+  const Tool_run again = run_tool(input + " -q --integer-grid --quad-size " + half.str() + " -o '" + temp_path("pinion_half.obj") +
+                                  "' --report '" + finer + "'");
+  ASSERT_EQ(again.status, 0) << again.err;
+  const nlohmann::ordered_json k = nlohmann::ordered_json::parse(read_all(finer));
+  EXPECT_LT(k["quantization"]["arcs_below_half"].get<long>(), below_half);
+  EXPECT_LT(k["integer_grid_map"]["symmetric_dirichlet_p99"].get<double>(), p99 / 2) << "p99 " << p99 << " at quad size " << quad_size;
 }
 
 // --quads writes the quad mesh: on the cube (side 2) with quads of size 1, 24 unit squares whose
