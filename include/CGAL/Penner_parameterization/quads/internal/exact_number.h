@@ -77,21 +77,14 @@ public:
 
   friend Exact_number operator+(const Exact_number& a, const Exact_number& b)
   {
-    if (!a.m_rational && !b.m_rational) {
-      // Knuth's two-sum: s + e is a + b exactly
-      const double s = a.m_double + b.m_double, bb = s - a.m_double;
-      const double e = (a.m_double - (s - bb)) + (b.m_double - bb);
-      if (e == 0. && std::isfinite(s)) return Exact_number(s);
-    }
+    double s = 0.;
+    if (!a.m_rational && !b.m_rational && exact_sum(a.m_double, b.m_double, s)) return Exact_number(s);
     return Exact_number(a.rational() + b.rational());
   }
   friend Exact_number operator-(const Exact_number& a, const Exact_number& b)
   {
-    if (!a.m_rational && !b.m_rational) {
-      const double s = a.m_double - b.m_double, bb = s - a.m_double;
-      const double e = (a.m_double - (s - bb)) + (-b.m_double - bb);
-      if (e == 0. && std::isfinite(s)) return Exact_number(s);
-    }
+    double s = 0.; // x - y is x + (-y) in IEEE arithmetic, rounding included
+    if (!a.m_rational && !b.m_rational && exact_sum(a.m_double, -b.m_double, s)) return Exact_number(s);
     return Exact_number(a.rational() - b.rational());
   }
   friend Exact_number operator*(const Exact_number& a, const Exact_number& b)
@@ -145,7 +138,7 @@ public:
   template <typename I, typename std::enable_if<std::is_integral<I>::value, int>::type = 0>
   friend bool operator==(const Exact_number& a, I i)
   {
-    return std::abs(static_cast<double>(i)) < 0x1p53 ? a == static_cast<double>(i) : a == Exact_number(i);
+    return a == Exact_number(i); // a double below 2^53, as the constructor decides
   }
   template <typename I, typename std::enable_if<std::is_integral<I>::value, int>::type = 0>
   friend bool operator!=(const Exact_number& a, I i)
@@ -158,6 +151,13 @@ public:
   friend bool operator>=(const Exact_number& a, const Exact_number& b) { return compare(a, b) >= 0; }
 
 private:
+  // Knuth's two-sum: s = fl(x + y), and true when the rounding error (x + y) - s is 0 and s finite
+  static bool exact_sum(double x, double y, double& s)
+  {
+    s = x + y;
+    const double yy = s - x;
+    return (x - (s - yy)) + (y - yy) == 0. && std::isfinite(s);
+  }
   // normal doubles of moderate exponent, where the exactness tests above cannot be fooled by
   // underflow (the uv of a map are far inside)
   static bool in_safe_range(double x)
