@@ -343,9 +343,11 @@ void print_integer_grid_map(std::ostream& out, const PP::Integer_grid_map_result
   out << "integer-grid map: " << PP::to_string(r.status) << (r.message.empty() ? "" : " (" + r.message + ")") << ", "
       << r.validation.inverted << " inverted, " << r.validation.degenerate << " degenerate, symmetric Dirichlet p99 "
       << r.quality.symmetric_dirichlet_p99 << (r.optimized ? " optimized" : "")
+      << (r.optimized && !r.optimized_on_seamless_mesh ? " on the refined mesh" : "")
+      << (r.seamless_mesh_fallback.empty() ? "" : " (not on the seamless mesh: " + r.seamless_mesh_fallback + ")")
       << (r.optimization_rejected.empty() ? "" : " (" + r.optimization_rejected + ")") << ", " << r.seconds << " s in all\n";
   // the grid is too coarse for the features where it must round many arcs up (CGAL's pinion: 342
-  // of 585 arcs below half a quad, p99 44.6; 18.3 at half the quad size, 12.4 at a quarter; manual,
+  // of 585 arcs below half a quad, p99 12.7; 7.5 at half the quad size, 4.8 at a quarter; manual,
   // section PennerIntegerGridMap)
   if (r.ok() && r.quality.symmetric_dirichlet_p99 > quality_target)
     out << "  notice: the 99th percentile is above " << quality_target << ": " << r.arcs_below_half << " of the "

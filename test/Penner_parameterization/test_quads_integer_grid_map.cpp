@@ -8,6 +8,7 @@
 #include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
 #include <CGAL/Penner_parameterization/quads/compute_integer_grid_map.h>
 #include <CGAL/Penner_parameterization/quads/compute_tmesh.h>
+#include <CGAL/Penner_parameterization/quads/internal/seamless_mesh_map.h>
 
 #include "quads_test_support.h"
 
@@ -415,6 +416,154 @@ TEST(IntegerGridMap, NamedParametersGiveTheOptionsResult)
   const auto d = PP::compute_integer_grid_map(torus, own, by_count, PP::parameters::target_quads(96.));
   ASSERT_TRUE(d.ok()) << d.message;
   EXPECT_EQ(d.quads, 96u); // uv area 6, scale 4: sides 12 and 8
+}
+
+// per face of the integer-grid map, the two invariants of its linear map from the 3D triangle (in the
+// plane of the original face it lies in) to uv: det J and |J|_F^2, unchanged by the charts' rotations
+std::array<double, 2> jacobian_invariants(Mesh& igm, Mesh::Face_index f, const K::Vector_3& e1, const K::Vector_3& e2)
+{
+  auto uv = PP::halfedge_uv_map(igm);
+  const auto h0 = igm.halfedge(f), h1 = igm.next(h0), h2 = igm.next(h1);
+  const K::Point_3 &p0 = igm.point(igm.target(h0)), &p1 = igm.point(igm.target(h1)), &p2 = igm.point(igm.target(h2));
+  const double q1[2] = {(p1 - p0) * e1, (p1 - p0) * e2}, q2[2] = {(p2 - p0) * e1, (p2 - p0) * e2};
+  const K::Point_2 u0 = get(uv, h0), u1 = get(uv, h1), u2 = get(uv, h2);
+  const double a[2][2] = {{u1.x() - u0.x(), u2.x() - u0.x()}, {u1.y() - u0.y(), u2.y() - u0.y()}};
+  const double dq = q1[0] * q2[1] - q1[1] * q2[0];
+  const double inv[2][2] = {{q2[1] / dq, -q2[0] / dq}, {-q1[1] / dq, q1[0] / dq}}; // [q1 q2]^-1
+  double j[2][2];
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 2; ++c) j[r][c] = a[r][0] * inv[0][c] + a[r][1] * inv[1][c];
+  return {j[0][0] * j[1][1] - j[0][1] * j[1][0], j[0][0] * j[0][0] + j[0][1] * j[0][1] + j[1][0] * j[1][0] + j[1][1] * j[1][1]};
+}
+
+// the largest relative spread of those invariants among the pieces of one original face (pieces of at
+// least 1% of its area, whose 3D corners are interpolated in doubles)
+double largest_spread_within_original_faces(const Mesh& refined, Mesh& igm)
+{
+  auto origin = PP::face_input_face_map(igm);
+  std::vector<std::vector<Mesh::Face_index>> pieces(refined.num_faces());
+  for (auto f : igm.faces()) pieces[get(origin, f)].push_back(f);
+  double spread = 0.;
+  for (auto f : refined.faces()) {
+    const auto h0 = refined.halfedge(f), h1 = refined.next(h0), h2 = refined.next(h1);
+    const K::Point_3 &p0 = refined.point(refined.target(h0)), &p1 = refined.point(refined.target(h1)),
+                     &p2 = refined.point(refined.target(h2));
+    const K::Vector_3 n = CGAL::cross_product(p1 - p0, p2 - p0);
+    const double area = std::sqrt(n.squared_length()) / 2;
+    const K::Vector_3 e1 = (p1 - p0) / std::sqrt((p1 - p0).squared_length());
+    K::Vector_3 e2 = CGAL::cross_product(n, e1);
+    e2 = e2 / std::sqrt(e2.squared_length());
+    std::vector<std::array<double, 2>> values;
+    for (auto g : pieces[std::size_t(f)]) {
+      const auto k0 = igm.halfedge(g), k1 = igm.next(k0), k2 = igm.next(k1);
+      const double piece = std::sqrt(CGAL::squared_area(igm.point(igm.target(k0)), igm.point(igm.target(k1)), igm.point(igm.target(k2))));
+      if (piece >= 0.01 * area) values.push_back(jacobian_invariants(igm, g, e1, e2));
+    }
+    for (const auto& v : values)
+      for (int i = 0; i < 2; ++i)
+        spread = (std::max)(spread, std::abs(v[std::size_t(i)] - values.front()[std::size_t(i)]) /
+                                      (std::abs(values.front()[std::size_t(i)]) + 1e-300));
+  }
+  return spread;
+}
+
+// the optimization on the seamless mesh's own triangles (the default): the map is an integer-grid map
+// by the independent checks, affine on each original triangle (its pieces in M' share one linear map
+// up to the charts' rotations); on the refined mesh (the other way, and the fallback) the pieces move
+// apart. CGAL's eight: its start map read at the original vertices folds 4 triangles, which the
+// untangling mends (manual, section PennerIntegerGridMap).
+TEST(IntegerGridMap, OptimizedOnTheSeamlessMeshIsAffineOnEachOriginalTriangle)
+{
+  const Mesh mesh = read_data_mesh("eight.off");
+  Mesh refined;
+  const auto seamless = PP::compute_feature_aligned_parameterization(mesh, refined);
+  ASSERT_TRUE(seamless.has_map()) << seamless.message;
+  // the integer-grid map's faces then name the faces of `refined` itself
+  auto input_face = refined.property_map<Mesh::Face_index, std::size_t>(PP::Refined_mesh_property_names::input_face).first;
+  refined.remove_property_map(input_face);
+  double spread[2] = {0., 0.};
+  for (bool on_seamless_mesh : {true, false}) {
+    PP::Integer_grid_map_options<K::Point_3> options;
+    options.optimize_on_seamless_mesh = on_seamless_mesh;
+    Mesh igm;
+    const PP::Integer_grid_map_result r = PP::compute_integer_grid_map(refined, igm, options);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_TRUE(r.optimized) << r.optimization_rejected;
+    EXPECT_EQ(r.optimized_on_seamless_mesh, on_seamless_mesh) << r.seamless_mesh_fallback;
+    EXPECT_TRUE(r.seamless_mesh_fallback.empty()) << r.seamless_mesh_fallback;
+    const Igm_check c = check_integer_grid_map(igm);
+    EXPECT_EQ(c.not_positive, 0u);
+    EXPECT_EQ(c.inexact_seams, 0u);
+    EXPECT_EQ(c.non_integer_translations, 0u);
+    EXPECT_EQ(c.cones_off_grid, 0u);
+    EXPECT_EQ(c.area, Q(double(r.quads)));
+    spread[on_seamless_mesh ? 0 : 1] = largest_spread_within_original_faces(refined, igm);
+    std::cout << "eight, optimized on the " << (on_seamless_mesh ? "seamless" : "refined") << " mesh: p99 "
+              << r.quality.symmetric_dirichlet_p99 << ", " << r.optimization.iterations_first_norm << " steps, spread of the "
+              << "linear maps within an original triangle " << spread[on_seamless_mesh ? 0 : 1] << "\n";
+  }
+  EXPECT_LT(spread[0], 1e-6);
+  EXPECT_GT(spread[1], 1e-3); // the check can tell
+}
+
+// a hexagonal fan whose center was moved out of its link (the restriction of a start map can fold
+// so): the untangling puts it back inside, where all six triangles are positive; across a seam of the
+// fan (half of it in a chart turned by a quarter and moved by (3, 1)) all its values move together; on
+// a straight wall (two edges on the line v = 0) it slides along the line and stays exactly on it; a
+// pinned center and one at a corner of the walls stay
+TEST(IntegerGridMap, UntanglingMovesAFoldedVertexIntoItsLink)
+{
+  using H = Mesh::Halfedge_index;
+  Mesh fan;
+  std::vector<Mesh::Vertex_index> ring;
+  const auto center = fan.add_vertex(K::Point_3(0, 0, 0));
+  const double s = std::sqrt(3.) / 2;
+  for (const auto& p : std::vector<std::array<double, 2>>{{1, 0}, {0.5, s}, {-0.5, s}, {-1, 0}, {-0.5, -s}, {0.5, -s}})
+    ring.push_back(fan.add_vertex(K::Point_3(p[0], p[1], 0)));
+  for (int i = 0; i < 6; ++i) fan.add_face(center, ring[std::size_t(i)], ring[std::size_t((i + 1) % 6)]);
+  PP::internal::Grid_motion turn;
+  turn.k = 1;
+  turn.t[0] = 3.;
+  turn.t[1] = 1.;
+  enum Case { free_vertex, seam, wall_line, pinned, wall_corner };
+  for (Case c : {free_vertex, seam, wall_line, pinned, wall_corner}) {
+    std::vector<K::Point_2> coarse(fan.num_halfedges(), K::Point_2(0, 0));
+    for (H h : fan.halfedges()) {
+      if (fan.is_border(h)) continue;
+      const auto v = fan.target(h);
+      K::Point_2 p = v == center ? K::Point_2(1.5, c == wall_line || c == wall_corner ? 0. : 0.2)
+                                 : K::Point_2(fan.point(v).x(), fan.point(v).y());
+      // faces 0, 1, 2 in the first chart, 3, 4, 5 in the turned one
+      if (c == seam && std::size_t(fan.face(h)) >= 3) p = turn.apply(p);
+      coarse[std::size_t(h)] = p;
+    }
+    std::vector<char> walls(fan.num_edges(), 0), pins(fan.num_vertices(), 0);
+    pins[std::size_t(center)] = c == pinned;
+    if (c == wall_line || c == wall_corner) {
+      walls[std::size_t(fan.edge(fan.halfedge(center, ring[0])))] = 1;
+      walls[std::size_t(fan.edge(fan.halfedge(center, ring[c == wall_line ? 3 : 2])))] = 1;
+    }
+    const std::size_t left = PP::internal::untangle_seamless_mesh_map(fan, coarse, walls, pins, 10);
+    if (c == pinned || c == wall_corner) {
+      EXPECT_GT(left, 0u) << "case " << c;
+      continue;
+    }
+    EXPECT_EQ(left, 0u) << "case " << c;
+    std::vector<K::Point_2> at_center; // in the first chart
+    for (H h : CGAL::halfedges_around_target(fan.halfedge(center), fan)) {
+      K::Point_2 p = coarse[std::size_t(h)];
+      if (c == seam && std::size_t(fan.face(h)) >= 3) p = turn.inverse().apply(p);
+      at_center.push_back(p);
+    }
+    ASSERT_EQ(at_center.size(), 6u);
+    for (const K::Point_2& p : at_center) {
+      EXPECT_LT(std::hypot(p.x(), p.y()), 1.) << "case " << c;
+      EXPECT_LT(std::hypot(p.x() - at_center[0].x(), p.y() - at_center[0].y()), 1e-12) << "case " << c;
+      if (c == wall_line) {
+        EXPECT_EQ(p.y(), 0.);
+      }
+    }
+  }
 }
 
 } // namespace

@@ -8,8 +8,11 @@
 // T-mesh and quantization counts, and the map's validity (exact) and p99 (manual, section
 // PennerIntegerGridMap).
 //
-// usage: benchmark_integer_grid_map [--repeat N] [mesh ...]   (default: the 12 meshes of the manual's table)
+// usage: benchmark_integer_grid_map [--repeat N] [--optimize-on-refined-mesh] [mesh ...]
+//          (default: the 12 meshes of the manual's table)
 //   --repeat N: each mesh N times, the fastest run of each part reported (timings of small meshes vary)
+//   --optimize-on-refined-mesh: the optimization on the mesh refined along the traces, not on the
+//     seamless mesh's triangles (Integer_grid_map_options::optimize_on_seamless_mesh = false)
 // exit status: 0 when every integer-grid map is valid, 1 otherwise, 2 on a failed run.
 
 #include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
@@ -38,10 +41,12 @@ int main(int argc, char** argv)
   using Clock = std::chrono::steady_clock;
 
   int repeat = 1;
+  bool on_seamless_mesh = true;
   std::vector<std::string> paths;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--repeat" && i + 1 < argc) repeat = (std::max)(1, std::atoi(argv[++i]));
+    else if (a == "--optimize-on-refined-mesh") on_seamless_mesh = false;
     else paths.push_back(a);
   }
   if (paths.empty())
@@ -65,6 +70,7 @@ int main(int argc, char** argv)
         if (!run.has_map()) throw std::runtime_error("no seamless map: " + run.message);
         PP::Integer_grid_map_options<Point> options;
         options.target_quads = double(mesh.number_of_faces()) / 2.; // the tool's default
+        options.optimize_on_seamless_mesh = on_seamless_mesh;
         last = PP::compute_integer_grid_map(refined, grid, options);
         igm = (std::min)(igm, last.seconds);
         sanitization = (std::min)(sanitization, last.seconds_sanitization);
@@ -83,12 +89,14 @@ int main(int argc, char** argv)
                   "\"quantization_seconds\": %.4f, \"start_seconds\": %.4f, \"optimization_seconds\": %.4f, \"r_length\": %.3g, "
                   "\"r_angle\": %.3g, \"patches\": %zu, \"arcs\": %zu, \"refined_faces\": %zu, \"quads\": %zu, \"zero_arcs\": %zu, "
                   "\"arcs_below_half\": %zu, \"quantization_cost\": %.6g, \"quantization_exact\": %s, \"branch_nodes\": %zu, "
-                  "\"inverted\": %zu, \"degenerate\": %zu, \"p99\": %.6g, \"max\": %.6g}\n",
+                  "\"inverted\": %zu, \"degenerate\": %zu, \"p99\": %.6g, \"max\": %.6g, \"optimized_on_seamless_mesh\": %s, "
+                  "\"seamless_mesh_fallback\": \"%s\"}\n",
                   path.c_str(), std::size_t(mesh.number_of_faces()), PP::to_string(r.status), r.validation.is_valid() ? "true" : "false",
                   seamless, igm, igm / seamless, sanitization, tmesh, tracing, refinement, patches, quantization, start, optimization, r.sanitization.r_length,
                   r.sanitization.r_angle, r.tmesh.patches, r.tmesh.arcs, r.tmesh.refined_faces, r.quads, r.zero_arcs,
                   r.arcs_below_half, r.quantization_cost, r.quantization_exact ? "true" : "false", r.quantization_branch_nodes,
-                  r.validation.inverted, r.validation.degenerate, r.quality.symmetric_dirichlet_p99, r.quality.symmetric_dirichlet_max);
+                  r.validation.inverted, r.validation.degenerate, r.quality.symmetric_dirichlet_p99, r.quality.symmetric_dirichlet_max,
+                  r.optimized_on_seamless_mesh ? "true" : "false", r.seamless_mesh_fallback.c_str());
       std::fflush(stdout);
       if (!r.ok() || !r.validation.is_valid()) status = (std::max)(status, 1);
     } catch (const std::exception& e) {

@@ -71,6 +71,8 @@ inline void add_integer_grid_map_report(Report_json& report, const Integer_grid_
   map["uniform_weights"] = r.uniform_weights;
   map["optimized"] = r.optimized;
   if (!r.optimization_rejected.empty()) map["optimization_rejected"] = r.optimization_rejected;
+  map["optimized_on_seamless_mesh"] = r.optimized_on_seamless_mesh;
+  if (!r.seamless_mesh_fallback.empty()) map["seamless_mesh_fallback"] = r.seamless_mesh_fallback;
   const Integer_grid_validation& v = r.validation;
   map["valid"] = v.is_valid();
   map["faces"] = v.faces;

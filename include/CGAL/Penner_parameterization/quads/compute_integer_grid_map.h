@@ -12,6 +12,7 @@
 #include <CGAL/Penner_parameterization/quads/compute_tmesh.h>
 #include <CGAL/Penner_parameterization/quads/internal/exact_grid.h>
 #include <CGAL/Penner_parameterization/quads/internal/quantize_tmesh.h>
+#include <CGAL/Penner_parameterization/quads/internal/seamless_mesh_map.h>
 #include <CGAL/Penner_parameterization/quads/make_seams_exact.h>
 #include <CGAL/Penner_parameterization/validation/measure_distortion.h>
 #include <CGAL/Penner_parameterization/validation/validate_integer_grid_map.h>
@@ -36,10 +37,10 @@ namespace Penner_parameterization {
 namespace internal {
 
 // The pipeline's post-optimization budget, with every other Newton step on the last factorization:
-// the integer-grid map's mesh is the seamless one refined along the traces (2 to 4 times its faces),
-// and the factorizations are most of the step (CGAL's bunny00: 4.8 s -> 3.2 s, fandisk_large 2.4 s ->
-// 2.1 s, p99 unchanged to 0.01 on both); and a conformal term beside eq. 18's, since a quad is judged
-// by its shape, not its size: the symmetric Dirichlet energy trades the area distortion around the
+// the factorizations are most of the step (measured on the mesh refined along the traces, 2 to 4
+// times the seamless mesh's faces, where the optimization ran before it ran on the seamless mesh:
+// CGAL's bunny00 4.8 s -> 3.2 s, fandisk_large 2.4 s -> 2.1 s, p99 unchanged to 0.01 on both); and
+// a conformal term beside eq. 18's, since a quad is judged by its shape, not its size: the symmetric Dirichlet energy trades the area distortion around the
 // cones for anisotropy (fandisk's quads, area-weighted aspect-ratio p99: 2.18 -> 2.05; manual,
 // section PennerIntegerGridMap)
 template <typename P>
@@ -94,6 +95,11 @@ struct Integer_grid_map_options
   /// measured in 3D, and the seamless map's own anisotropy would otherwise be kept) or the seamless
   /// map's triangles (true: the integer-grid map stays as near to the seamless map as it can)
   bool optimize_against_seamless_map = false;
+  /// optimize on the seamless mesh's own triangles (true, the default), each face of the refined
+  /// mesh then affine in its original triangle, or on the mesh refined along the traces, 2 to 4 times
+  /// as large (false; also the fallback when the first way fails, `Integer_grid_map_result::
+  /// seamless_mesh_fallback`)
+  bool optimize_on_seamless_mesh = true;
   Uv_optimization_options<P> optimization = internal::integer_grid_optimization_options<P>();
   Seam_sanitization_options<P> sanitization;
   Tmesh_options<P> tmesh;
@@ -133,6 +139,9 @@ struct Integer_grid_map_result
   Uv_optimization_report optimization;
   bool optimized = false;
   std::string optimization_rejected;
+  /// whether the optimization ran on the seamless mesh's triangles, and why not when it was asked to
+  bool optimized_on_seamless_mesh = false;
+  std::string seamless_mesh_fallback;
   Integer_grid_validation validation;
   Distortion_statistics quality; ///< of the integer-grid map against the 3D surface
   double seconds_sanitization = 0., seconds_tmesh = 0., seconds_start = 0., seconds_optimization = 0., seconds = 0.;
@@ -267,8 +276,9 @@ long snap_integer_grid_map(const CGAL::Surface_mesh<P>& mesh, std::vector<CGAL::
 ///    walls on integer iso-lines;
 /// 5. the map is improved by `optimize_parameterization()` with that structure kept
 ///    (`keep_translations`, `pin_aligned_lines`, the cones pinned), against the 3D triangles with a
-///    conformal term beside eq. 18's (`integer_grid_optimization_options()`), and snapped again; it
-///    is kept when it stays valid;
+///    conformal term beside eq. 18's (`integer_grid_optimization_options()`), on the seamless mesh's
+///    own triangles (`internal/seamless_mesh_map.h`; on the refined mesh where the start map read
+///    there keeps a fold), and snapped again; it is kept when it stays valid;
 /// 6. `validate_integer_grid_map()` checks the result exactly.
 ///
 /// \param refined a triangle mesh with a seamless map (the pipeline's output), its feature flags in
@@ -607,42 +617,100 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
   // 5. the optimization, with the integer structure kept
   if (options.optimize) {
     clock = Clock::now();
-    std::vector<Point_2> before(corner);
-    Uv_optimization_options<P> o = options.optimization;
-    o.keep_translations = true;
-    o.pin_aligned_lines = true;
-    o.alignment_tolerance = 0.; // the walls are exact: nothing else is aligned by accident
-    o.is_feature_edge = is_wall;
-    o.is_pinned_vertex = [&](V v) { return bool(cone[std::size_t(v)]); };
-    o.face_directions.clear();
-    o.reference_uv.clear();
-    if (options.optimize_against_seamless_map) {
-      o.reference_uv.assign(igm.num_halfedges(), Point_2(0., 0.));
-      for (H h : igm.halfedges())
-        if (!igm.is_border(h)) {
-          const Exact_point p = r.uv[std::size_t(h)];
-          o.reference_uv[std::size_t(h)] = Point_2(CGAL::to_double(p.x), CGAL::to_double(p.y));
-        }
-    }
-    try {
-      result.optimization = optimize_parameterization(igm, uv, o);
-    } catch (const std::exception& e) {
-      result.optimization_rejected = std::string("the optimization threw: ") + e.what();
-    }
-    if (result.optimization.changed) {
-      for (H h : igm.halfedges())
-        if (!igm.is_border(h)) corner[std::size_t(h)] = get(uv, h);
-      std::string problem;
-      const long after = internal::snap_integer_grid_map(igm, corner, wall, cone, problem);
-      if (after == 0) {
-        result.optimized = true;
-      } else {
-        result.optimization_rejected = after < 0 ? "the snap after the optimization: " + problem
-                                                 : std::to_string(after) + " triangles not positive after the snap";
-        corner = before;
+    auto optimization_options = [&](const Mesh& mesh, const std::vector<char>& walls, const std::vector<char>& pinned,
+                                    const std::vector<Point_2>& reference) {
+      Uv_optimization_options<P> o = options.optimization;
+      o.keep_translations = true;
+      o.pin_aligned_lines = true;
+      o.alignment_tolerance = 0.; // the walls are exact: nothing else is aligned by accident
+      o.is_feature_edge = [&walls](E e) { return bool(walls[std::size_t(e)]); };
+      o.is_pinned_vertex = [&pinned](V v) { return bool(pinned[std::size_t(v)]); };
+      o.face_directions.clear();
+      o.reference_uv.clear();
+      if (options.optimize_against_seamless_map && reference.size() == mesh.num_halfedges()) o.reference_uv = reference;
+      return o;
+    };
+    auto run = [&](const Mesh& mesh, decltype(uv) map, const Uv_optimization_options<P>& o) {
+      try {
+        result.optimization = optimize_parameterization(mesh, map, o);
+      } catch (const std::exception& e) {
+        result.optimization = Uv_optimization_report();
+        result.optimization_rejected = std::string("the optimization threw: ") + e.what();
       }
+    };
+    // on the seamless mesh's triangles (internal/seamless_mesh_map.h): the start map read at the
+    // original vertices, optimized there, then affine on every piece of M'; returns why not, or ""
+    auto optimize_on_seamless_mesh = [&]() -> std::string {
+      std::vector<Point_2> chart(seamless.num_halfedges(), Point_2(0., 0.)), coarse, refined_corner;
+      for (H h : seamless.halfedges())
+        if (!seamless.is_border(h)) chart[std::size_t(h)] = get(seamless_uv, h);
+      std::vector<char> coarse_wall, coarse_pinned;
+      std::vector<internal::Grid_motion> piece_to_face;
+      std::string problem;
+      if (!internal::restrict_to_seamless_mesh(seamless, r, corner, wall, cone, coarse, coarse_wall, coarse_pinned, piece_to_face,
+                                               problem))
+        return "the start map on the seamless mesh: " + problem;
+      internal::untangle_seamless_mesh_map(seamless, coarse, coarse_wall, coarse_pinned, 10);
+      const long bad_start = internal::snap_integer_grid_map(seamless, coarse, coarse_wall, coarse_pinned, problem);
+      if (bad_start != 0)
+        return bad_start < 0 ? "the start map on the seamless mesh: " + problem
+                             : "the start map has " + std::to_string(bad_start) + " seamless triangles not positive";
+      for (H h : seamless.halfedges())
+        if (!seamless.is_border(h)) put(seamless_uv, h, coarse[std::size_t(h)]);
+      run(seamless, seamless_uv, optimization_options(seamless, coarse_wall, coarse_pinned, chart));
+      if (!result.optimization_rejected.empty()) return result.optimization_rejected;
+      result.optimized_on_seamless_mesh = true;
+      if (!result.optimization.changed) return ""; // nothing better on these triangles: the start map stays
+      for (H h : seamless.halfedges())
+        if (!seamless.is_border(h)) coarse[std::size_t(h)] = get(seamless_uv, h);
+      long bad_end = internal::snap_integer_grid_map(seamless, coarse, coarse_wall, coarse_pinned, problem);
+      if (bad_end == 0) {
+        internal::interpolate_on_refined_mesh(seamless, chart, r, coarse, piece_to_face, refined_corner);
+        bad_end = internal::snap_integer_grid_map(m, refined_corner, wall, cone, problem);
+      }
+      if (bad_end != 0) {
+        result.optimized_on_seamless_mesh = false;
+        return bad_end < 0 ? "the snap after the optimization: " + problem
+                           : std::to_string(bad_end) + " triangles not positive after the snap";
+      }
+      corner = std::move(refined_corner);
       for (H h : igm.halfedges())
         if (!igm.is_border(h)) put(uv, h, corner[std::size_t(h)]);
+      result.optimized = true;
+      return "";
+    };
+    bool done = false;
+    if (options.optimize_on_seamless_mesh) {
+      result.seamless_mesh_fallback = optimize_on_seamless_mesh();
+      done = result.seamless_mesh_fallback.empty();
+      result.optimization_rejected.clear();
+    }
+    if (!done) {
+      std::vector<Point_2> before(corner), reference;
+      if (options.optimize_against_seamless_map) {
+        reference.assign(igm.num_halfedges(), Point_2(0., 0.));
+        for (H h : igm.halfedges())
+          if (!igm.is_border(h)) {
+            const Exact_point p = r.uv[std::size_t(h)];
+            reference[std::size_t(h)] = Point_2(CGAL::to_double(p.x), CGAL::to_double(p.y));
+          }
+      }
+      run(igm, uv, optimization_options(igm, wall, cone, reference));
+      if (result.optimization.changed) {
+        for (H h : igm.halfedges())
+          if (!igm.is_border(h)) corner[std::size_t(h)] = get(uv, h);
+        std::string problem;
+        const long after = internal::snap_integer_grid_map(igm, corner, wall, cone, problem);
+        if (after == 0) {
+          result.optimized = true;
+        } else {
+          result.optimization_rejected = after < 0 ? "the snap after the optimization: " + problem
+                                                   : std::to_string(after) + " triangles not positive after the snap";
+          corner = before;
+        }
+        for (H h : igm.halfedges())
+          if (!igm.is_border(h)) put(uv, h, corner[std::size_t(h)]);
+      }
     }
     result.seconds_optimization = seconds_since(clock);
   }
