@@ -482,6 +482,11 @@ int main(int argc, char** argv)
     if (!options.quiet) {
       print_signature(result.signature, result.corrections);
       for (const PP::Dropped_feature_edge& d : result.dropped_feature_edges) std::cout << "  " << d.reason << "\n";
+      // the parts whose targets needed a decision, when there are several (small parts of a low-poly model)
+      const auto& parts = result.component_decisions;
+      for (std::size_t c = 0; parts.size() > 1 && c < parts.size(); ++c)
+        if (parts[c].below_minimum + parts[c].dropped_feature_edges + parts[c].unresolved > 0)
+          std::cout << "  component " << c << " (" << parts[c].faces << " faces, " << parts[c].cones << " cones): " << parts[c].decision << "\n";
     }
     if (!options.write_field.empty() && options.cones.empty())
       PP::IO::write_file_atomically(options.write_field,

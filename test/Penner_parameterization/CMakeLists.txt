@@ -26,9 +26,10 @@ foreach(stage ${penner_test_stages})
     target_compile_definitions(${name} PRIVATE CGAL_PENNER_TEST_TOOL="$<TARGET_FILE:penner_parameterize>")
     add_dependencies(${name} penner_parameterize)
   endif()
-  # test_large*: whole pipelines on CGAL's CAD meshes, run in the Release suite only (label `large`)
+  # test_large*: whole pipelines on CGAL's CAD meshes, run in the Release suite only (label `large`);
+  # marked to start first, since the longest of them (cheese, three minutes) would otherwise end the run alone
   if(stage STREQUAL "large")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS large)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS large COST 1500)
   elseif(stage STREQUAL "solver")
     # the longest tests (minutes under the sanitizers): a fresh build tree has no timings for ctest
     # to schedule by, so they are marked to start first

@@ -451,6 +451,7 @@ TEST(Field, CadMeshesHaveValidSignatures)
   }
 }
 
+#include <CGAL/Penner_parameterization/field/component_target_decisions.h>
 #include <CGAL/Penner_parameterization/field/drop_features_of_unresolved_targets.h>
 
 #include "features_test_support.h"
@@ -512,4 +513,67 @@ TEST(Field, DroppingAFeatureEdgeMergesAnUnresolvedSector)
       }
     EXPECT_EQ(center_sectors, 2u);
   }
+}
+
+// The decision per component (manual, section PennerComponentDecisions) on the fan with a 4-degree
+// sector beside a closed part without features (an octahedron): with the guards off the thin
+// sector is unresolved and its component alone is refused, naming it; the edges
+// drop_features_of_unresolved_targets() takes out are counted in that component; with the guards on the
+// thin sector is raised by quarter turns from its neighbours, and the octahedron keeps the field's targets.
+TEST(Field, EachComponentGetsItsOwnDecision)
+{
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  Mesh mesh = penner_features_test::make_fan_with_thin_sector(4., edges);
+  const std::size_t fan_faces = mesh.number_of_faces();
+  std::vector<Mesh::Vertex_index> o;
+  for (const std::array<double, 3>& p : {std::array<double, 3>{5, 0, 0}, {3, 0, 0}, {4, 1, 0}, {4, -1, 0}, {4, 0, 1}, {4, 0, -1}})
+    o.push_back(mesh.add_vertex(Mesh::Point(p[0], p[1], p[2])));
+  for (const std::array<int, 3>& f : {std::array<int, 3>{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}})
+    ASSERT_NE(mesh.add_face(o[f[0]], o[f[1]], o[f[2]]), Mesh::null_face());
+  const auto is_feature = PP::edge_is_feature_map(mesh);
+  for (const auto& [a, b] : edges)
+    put(is_feature, mesh.edge(mesh.halfedge(Mesh::Vertex_index(Mesh::size_type(a)), Mesh::Vertex_index(Mesh::size_type(b)))), true);
+  PP::Feature_options given;
+  given.source = PP::Feature_source::given;
+  PP::compute_feature_structure(mesh, given);
+  PP::Cross_field<Mesh::Point> field = PP::compute_cross_field(mesh, is_feature);
+
+  const PP::Holonomy_signature unguarded = PP::compute_holonomy_signature(mesh, is_feature, field, 0);
+  ASSERT_GE(unguarded.unresolved, 1u);
+  std::vector<PP::Component_target_decision> parts = PP::component_target_decisions(mesh, unguarded, {});
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_GE(parts[0].faces, fan_faces); // the feature refinement may split faces
+  EXPECT_EQ(parts[1].faces, 8u);
+  EXPECT_EQ(parts[0].unresolved, unguarded.unresolved);
+  EXPECT_EQ(parts[0].below_minimum, unguarded.below_minimum);
+  EXPECT_EQ(parts[0].raised, 0u);
+  ASSERT_LT(parts[0].first_unresolved, unguarded.targets.size());
+  const PP::Angle_target& first = unguarded.targets[parts[0].first_unresolved];
+  EXPECT_LT(first.quarter_turns, PP::Holonomy_signature::minimum_quarter_turns(first));
+  EXPECT_NE(parts[0].decision.find("refused: "), std::string::npos) << parts[0].decision;
+  EXPECT_EQ(parts[1].unresolved, 0u);
+  EXPECT_EQ(parts[1].decision, "the field's targets as they are");
+
+  Mesh dropped_mesh = mesh;
+  const std::vector<PP::Dropped_feature_edge> dropped = PP::drop_features_of_unresolved_targets(
+    dropped_mesh, PP::edge_is_feature_map(dropped_mesh), PP::edge_is_hard_map(dropped_mesh), unguarded);
+  ASSERT_FALSE(dropped.empty());
+  parts = PP::component_target_decisions(mesh, unguarded, dropped);
+  EXPECT_EQ(parts[0].dropped_feature_edges, dropped.size());
+  EXPECT_EQ(parts[1].dropped_feature_edges, 0u);
+  EXPECT_NE(parts[0].decision.find("feature edge(s) dropped, mapped without their alignment"), std::string::npos) << parts[0].decision;
+
+  const PP::Holonomy_signature guarded = PP::compute_holonomy_signature(mesh, is_feature, field);
+  ASSERT_EQ(guarded.unresolved, 0u);
+  parts = PP::component_target_decisions(mesh, guarded, {});
+  EXPECT_EQ(parts[0].below_minimum, guarded.below_minimum);
+  EXPECT_GE(parts[0].raised, 1u);
+  EXPECT_EQ(parts[0].raised, parts[0].below_minimum);
+  EXPECT_EQ(parts[0].unresolved, 0u);
+  EXPECT_EQ(parts[0].decision.find("refused"), std::string::npos) << parts[0].decision;
+  EXPECT_EQ(parts[1].below_minimum, 0u);
+  std::size_t cones = 0;
+  for (const PP::Angle_target& t : guarded.targets) cones += !t.is_sector && t.quarter_turns != 4;
+  EXPECT_EQ(parts[0].cones + parts[1].cones, cones);
+  EXPECT_EQ(parts[1].cones, 6u) << "the octahedron's six vertices (angle sum 4 pi/3 each) are all cones";
 }

@@ -170,6 +170,17 @@ TEST(FeatureMapsLarge, CadMeshesGiveValidFeatureAlignedObjFiles)
   for (const char* name : {"fandisk", "joint", "part", "blade"}) expect_valid_feature_aligned_obj(name);
 }
 
+// CGAL's cheese (genus 133, 8,779 feature edges, nearly all hard): on its own triangles the hard
+// features fix nearly every value, and the first map stays far above 10 (p99 4.5e3); by default the
+// run on the refined input maps it below 10, valid and exact (manual, section PennerInputRefinement).
+// The longest test of the suite (about two minutes).
+TEST(FeatureMapsLarge, CheeseMapsBelowTenByDefault)
+{
+  const std::string json = expect_valid_feature_aligned_obj("cheese");
+  EXPECT_LE(json_number(json, "quality", "symmetric_dirichlet_p99"), 10.);
+  EXPECT_GT(json_number(json, "features", "hard"), 8000.);
+}
+
 // CGAL's anchor, whose flat regions are long fans between the feature curves, keeps a 99th
 // percentile of 38 after the optimization and the refinement rounds. The pipeline then runs again on
 // the input with its faces refined inside themselves and keeps that map, below 10 (manual, section

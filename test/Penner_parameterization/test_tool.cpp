@@ -156,6 +156,63 @@ TEST(Tool, RepairWeldsAndMapsAnUnweldedSoup)
   EXPECT_EQ(run_tool("'" + input + "' --repair --weld-tolerance -1 -o '" + output + ".x'").status, 1);
 }
 
+// A small part beside a large one (a low-poly model's loose pieces): CGAL's sphere and a needle-like
+// tetrahedron whose tip has an angle sum of a few degrees, so the field's target there is below the
+// minimum of pi. The whole mesh maps; the report's field.components gives each part's decision (manual,
+// section PennerComponentDecisions): the sphere's targets as they are, the needle's raised by quarter
+// turns moved from its other vertices, and the tool prints the needle's line.
+TEST(Tool, ASmallPartGetsItsOwnDecisionAndTheMeshMaps)
+{
+  std::istringstream sphere(read_all(CGAL::data_file_path("meshes/sphere.off")));
+  std::string header;
+  std::size_t vertices = 0, faces = 0, edges = 0;
+  sphere >> header >> vertices >> faces >> edges;
+  ASSERT_EQ(header, "OFF");
+  std::ostringstream points, polygons;
+  points.precision(17);
+  for (std::size_t i = 0; i < vertices; ++i) {
+    double x, y, z;
+    sphere >> x >> y >> z;
+    points << x << " " << y << " " << z << "\n";
+  }
+  for (std::size_t i = 0; i < faces; ++i) {
+    std::size_t n, a, b, c;
+    sphere >> n >> a >> b >> c;
+    ASSERT_EQ(n, 3u);
+    polygons << "3 " << a << " " << b << " " << c << "\n";
+  }
+  points << "3 0 0\n3.02 0 0\n3 0.02 0\n3.01 0.01 2\n"; // the needle, its tip at (3.01, 0.01, 2)
+  const std::size_t o = vertices;
+  for (const std::array<std::size_t, 3>& t : {std::array<std::size_t, 3>{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}})
+    polygons << "3 " << o + t[0] << " " << o + t[1] << " " << o + t[2] << "\n";
+  const std::string input =
+    write_temp("sphere_and_needle.off", "OFF\n" + std::to_string(vertices + 4) + " " + std::to_string(faces + 4) + " 0\n" +
+                                          points.str() + polygons.str());
+  const std::string output = temp_path("sphere_and_needle.obj"), report = temp_path("sphere_and_needle.json");
+  std::remove(output.c_str());
+  const Tool_run run = run_tool("'" + input + "' -o '" + output + "' --report '" + report + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(exists(output));
+  const nlohmann::json j = nlohmann::json::parse(read_all(report));
+  EXPECT_EQ(j["layout"]["inverted"], 0);
+  EXPECT_LE(j["layout"]["max_cone_error"].get<double>(), 1e-10);
+  const nlohmann::json& parts = j["field"]["components"];
+  ASSERT_EQ(parts.size(), 2u) << parts.dump();
+  // the map comes from the run on the refined input (the needle's slivers keep the first above p99 10),
+  // whose faces are the input's cut into pieces
+  EXPECT_GE(parts[0]["faces"].get<long>(), long(faces));
+  EXPECT_GE(parts[1]["faces"].get<long>(), 4);
+  EXPECT_EQ(parts[0]["cones"].get<long>() + parts[1]["cones"].get<long>(), j["field"]["cones"].get<long>());
+  EXPECT_EQ(parts[0]["below_minimum"], 0);
+  EXPECT_EQ(parts[0]["decision"], "the field's targets as they are");
+  EXPECT_GE(parts[1]["below_minimum"].get<long>(), 1) << parts[1].dump();
+  EXPECT_EQ(parts[1]["raised"], parts[1]["below_minimum"]);
+  EXPECT_EQ(parts[1]["unresolved"], 0);
+  EXPECT_NE(parts[1]["decision"].get<std::string>().find("raised by quarter turns moved from neighbouring targets"), std::string::npos);
+  EXPECT_NE(run.out.find("  component 1 ("), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("  component 0 ("), std::string::npos) << "the sphere needed no decision: " << run.out;
+}
+
 TEST(Tool, TimeLimitStopsTheRun)
 {
   const std::string output = temp_path("timed_out.obj"), report = temp_path("timed_out.json");

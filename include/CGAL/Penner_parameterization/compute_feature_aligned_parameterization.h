@@ -6,6 +6,7 @@
 
 #include <CGAL/Penner_parameterization/features/Feature_cut_mesh.h>
 #include <CGAL/Penner_parameterization/features/compute_feature_structure.h>
+#include <CGAL/Penner_parameterization/field/component_target_decisions.h>
 #include <CGAL/Penner_parameterization/features/feature_property_maps.h>
 #include <CGAL/Penner_parameterization/field/compute_cross_field.h>
 #include <CGAL/Penner_parameterization/field/compute_holonomy_signature.h>
@@ -219,6 +220,9 @@ struct Feature_aligned_parameterization_result
   /// correction (`drop_features_of_unresolved_targets()`), in the order they were dropped; the
   /// feature structure, field and signature are those computed after the last drop
   std::vector<Dropped_feature_edge> dropped_feature_edges;
+  /// per connected component of `feature_mesh`: its cones, its targets below their minimum and what
+  /// became of them (manual, section PennerComponentDecisions)
+  std::vector<Component_target_decision> component_decisions;
   /// the targets the metric met (loops, cone and sector angles)
   Metric_targets targets;
   std::size_t cones = 0; ///< interior vertices with a target other than 2 pi
@@ -600,17 +604,23 @@ private:
       compute_field_and_signature();
     }
     for (const Angle_target& a : result.signature.targets) result.cones += (!a.is_sector && a.quarter_turns != 4);
+    result.component_decisions = component_target_decisions(work, result.signature, result.dropped_feature_edges);
     result.seconds.field = internal::seconds_since(stage);
     if (result.signature.unresolved > 0) {
       std::ostringstream m;
       m << result.signature.unresolved << " cone or sector targets stay below their minimum angle";
       if (!result.dropped_feature_edges.empty()) m << " after dropping " << result.dropped_feature_edges.size() << " feature edges";
-      for (const Angle_target& t : result.signature.targets)
-        if (t.quarter_turns < Holonomy_signature::minimum_quarter_turns(t)) {
-          m << " (the first: " << (t.is_sector ? "a sector of " : "a vertex of angle ") << t.input_angle * 180 / CGAL_PI
-            << " degrees at " << vertex_name(t.vertex) << ", target " << t.quarter_turns << " quarter turns)";
-          break;
-        }
+      const std::vector<Component_target_decision>& parts = result.component_decisions;
+      for (std::size_t c = 0; c < parts.size(); ++c) {
+        if (parts[c].unresolved == 0) continue;
+        const Angle_target& t = result.signature.targets[parts[c].first_unresolved];
+        m << " (the first: ";
+        // the part it is on, when there are several (a small part of a low-poly model)
+        if (parts.size() > 1) m << "in component " << c << " of " << parts.size() << ", " << parts[c].faces << " faces: ";
+        m << (t.is_sector ? "a sector of " : "a vertex of angle ") << t.input_angle * 180 / CGAL_PI << " degrees at "
+          << vertex_name(t.vertex) << ", target " << t.quarter_turns << " quarter turns)";
+        break;
+      }
       fail(Pipeline_stage::field, m.str(),
            "a larger --feature-angle (fewer, sharper feature edges) or --features none; if neither helps, report this mesh");
       return false;

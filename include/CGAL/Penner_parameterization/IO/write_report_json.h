@@ -207,6 +207,20 @@ Report_json field_to_json(const Feature_aligned_parameterization_result<P>& resu
     dropped.push_back(e);
   }
   j["dropped_feature_edges"] = dropped;
+  // per connected component, what became of its targets (manual, section PennerComponentDecisions)
+  Report_json components = Report_json::array();
+  for (const Component_target_decision& d : result.component_decisions) {
+    Report_json c = Report_json::object();
+    c["faces"] = d.faces;
+    c["cones"] = d.cones;
+    c["below_minimum"] = d.below_minimum;
+    c["raised"] = d.raised;
+    c["dropped_feature_edges"] = d.dropped_feature_edges;
+    c["unresolved"] = d.unresolved;
+    c["decision"] = d.decision;
+    components.push_back(c);
+  }
+  j["components"] = components;
   return j;
 }
 

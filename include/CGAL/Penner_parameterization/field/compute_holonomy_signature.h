@@ -33,6 +33,8 @@ struct Angle_target
   bool is_dangling_end = false;
   /// target angle in units of π/2
   int quarter_turns = 4;
+  /// the target as the field gave it, before the guards moved quarter turns to or from it
+  int field_quarter_turns = 4;
   /// Σ corner angles − Σ field rotations before rounding (radians); a multiple of π/2 up to round-off
   double raw_angle = 0.;
   /// Σ of the input metric's corner angles
@@ -172,7 +174,7 @@ Holonomy_signature compute_holonomy_signature(const CGAL::Surface_mesh<Point>& m
     }
   }
   for (Angle_target& t : signature.targets) {
-    t.quarter_turns = int(std::lround(t.raw_angle / quarter));
+    t.quarter_turns = t.field_quarter_turns = int(std::lround(t.raw_angle / quarter));
     signature.max_rounding_error = (std::max)(signature.max_rounding_error, std::abs(t.raw_angle - t.quarter_turns * quarter));
   }
 

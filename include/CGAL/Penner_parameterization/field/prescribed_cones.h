@@ -91,7 +91,7 @@ Holonomy_signature prescribed_signature(const CGAL::Surface_mesh<Point>& mesh, c
       signature.target_of_corner[std::size_t(h)] = int(signature.targets.size());
     }
     const double target = std::size_t(v) < cone_angles.size() ? cone_angles[std::size_t(v)] : (t.is_sector ? CGAL_PI : 2 * CGAL_PI);
-    t.quarter_turns = int(std::lround(target / (CGAL_PI / 2)));
+    t.quarter_turns = t.field_quarter_turns = int(std::lround(target / (CGAL_PI / 2)));
     t.raw_angle = target;
     signature.targets.push_back(t);
   }
