@@ -7,7 +7,6 @@
 #include <CGAL/Penner_parameterization/layout/internal/uv_constraint_elimination.h>
 #include <CGAL/Penner_parameterization/quads/internal/refine_along_traces.h>
 
-#include <CGAL/Kernel_traits.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -25,8 +24,9 @@ namespace internal {
 // along the traces (2 to 4 times as many faces): the T-mesh's arcs need to be edges only for the
 // start map, where every patch is its rectangle, and the optimization moves them anyway (manual,
 // section PennerIntegerGridMap). Both directions are exact in structure: an integer-grid map of M'
-// read at the original vertices is one of the seamless mesh (its cones and wall vertices are original
-// vertices, its charts differ by integer motions), and a map of the seamless mesh, affine on each of
+// read at the original vertices is one of the seamless mesh (its cones and the dangling ends of its
+// walls are original vertices, its walls run along original edges, and its charts differ by integer
+// motions), and a map of the seamless mesh, affine on each of
 // its triangles, is one of M' (each face of M' lies in one original triangle).
 
 // a rigid motion x -> R^k x + t of the integer grid, on doubles (t integer)
@@ -85,7 +85,8 @@ inline bool read_grid_motion(const CGAL::Epick::Point_2& a_from, const CGAL::Epi
 // and the pinned vertices (cones, dangling wall ends) of `mesh`, and per face of M' the motion from its
 // chart to that of its original face (the integer point of a quad vertex is read in the start map's
 // charts, manual section PennerQuadMesh, so the map goes back to them on M'). False with `problem`
-// set when an original corner is not found or a motion is not an integer one.
+// set when an original face has no piece, a piece is not reached by integer motions from the others,
+// or an original corner is not a vertex of M'.
 template <typename P>
 bool restrict_to_seamless_mesh(const CGAL::Surface_mesh<P>& mesh, const Trace_refined_mesh<P>& r,
                                const std::vector<CGAL::Epick::Point_2>& corner, const std::vector<char>& wall,
