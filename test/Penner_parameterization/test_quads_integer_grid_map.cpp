@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
@@ -179,6 +180,126 @@ TEST(IntegerGridMap, JointIsAnIntegerGridMap)
   EXPECT_GT(c.hard_sides, 0u);
   EXPECT_EQ(c.feature_off_grid, 0u);
   EXPECT_EQ(c.area, Q(double(r.quads)));
+}
+
+// validate_integer_grid_map() on two triangles of a unit square whose diagonal is a seam: the second
+// triangle's chart turned by a quarter and moved by t. An integer t passes; half a unit is a
+// non-integer translation; one end of the seam moved by 2^-40 is an inexact transition; with the
+// square at u = 0.1 the second chart's v = 0.1 - 2 rounds while 1.1 - 2 does not, so the two ends'
+// translations differ by a rounding that only the rationals see (the doubles' differences are not
+// exact there)
+TEST(IntegerGridMap, ValidationTellsIntegerInexactAndNonIntegerSeams)
+{
+  using H = Mesh::Halfedge_index;
+  Mesh square;
+  const auto v0 = square.add_vertex(K::Point_3(0, 0, 0)), v1 = square.add_vertex(K::Point_3(1, 0, 0)),
+             v2 = square.add_vertex(K::Point_3(1, 1, 0)), v3 = square.add_vertex(K::Point_3(0, 1, 0));
+  const auto f0 = square.add_face(v0, v1, v2), f1 = square.add_face(v0, v2, v3);
+  ASSERT_TRUE(f0 != Mesh::null_face() && f1 != Mesh::null_face());
+  auto uv = PP::halfedge_uv_map(square);
+  const std::map<Mesh::Vertex_index, K::Point_2> plane{
+    {v0, K::Point_2(0, 0)}, {v1, K::Point_2(1, 0)}, {v2, K::Point_2(1, 1)}, {v3, K::Point_2(0, 1)}};
+  auto lay_out = [&](double tx, double ty, double moved, double shift = 0.) {
+    auto at = [&](Mesh::Vertex_index v) { return K::Point_2(plane.at(v).x() + shift, plane.at(v).y()); };
+    for (H h : CGAL::halfedges_around_face(square.halfedge(f0), square)) put(uv, h, at(square.target(h)));
+    for (H h : CGAL::halfedges_around_face(square.halfedge(f1), square)) {
+      const K::Point_2 p = at(square.target(h));
+      // a quarter turn, then t; v2's corner moved by `moved`
+      put(uv, h, K::Point_2(-p.y() + tx + (square.target(h) == v2 ? moved : 0.), p.x() + ty));
+    }
+  };
+  auto no_wall = std::function<bool(Mesh::Edge_index)>([](Mesh::Edge_index) { return false; });
+  lay_out(3, -2, 0);
+  PP::Integer_grid_validation v = PP::validate_integer_grid_map(square, uv, no_wall);
+  EXPECT_EQ(v.seam_edges, 1u);
+  EXPECT_EQ(v.inexact_transitions, 0u);
+  EXPECT_EQ(v.non_integer_translations, 0u);
+  EXPECT_EQ(v.inverted + v.degenerate, 0u);
+  lay_out(0.5, 0, 0);
+  v = PP::validate_integer_grid_map(square, uv, no_wall);
+  EXPECT_EQ(v.inexact_transitions, 0u);
+  EXPECT_EQ(v.non_integer_translations, 1u);
+  EXPECT_FALSE(v.is_valid());
+  lay_out(3, -2, 0x1p-40);
+  v = PP::validate_integer_grid_map(square, uv, no_wall);
+  EXPECT_EQ(v.inexact_transitions, 1u);
+  EXPECT_FALSE(v.is_valid());
+  lay_out(3, -2, 0, 0.1);
+  v = PP::validate_integer_grid_map(square, uv, no_wall);
+  EXPECT_EQ(v.seam_edges, 1u);
+  EXPECT_EQ(v.inexact_transitions, 1u);
+  EXPECT_FALSE(v.is_valid());
+}
+
+// CGAL's octahedron: six cones, and T-mesh arcs of seamless length about 1e-13 that the quantization
+// makes a unit long; the start map's boundary values along such an arc need its fraction exactly (in
+// doubles the rounding of the coordinates is a thousandth of the arc, and the seams of the start map
+// are then not integer)
+TEST(IntegerGridMap, OctahedronArcsFarShorterThanTheirCoordinatesMap)
+{
+  const Mesh mesh = read_data_mesh("octahedron.off");
+  Mesh refined;
+  const auto seamless = PP::compute_feature_aligned_parameterization(mesh, refined);
+  ASSERT_TRUE(seamless.has_map()) << seamless.message;
+  Mesh igm;
+  const PP::Integer_grid_map_result r = PP::compute_integer_grid_map(refined, igm);
+  std::cout << "octahedron: " << PP::to_string(r.status) << " " << r.message << ", patches " << r.tmesh.patches << ", arcs "
+            << r.tmesh.arcs << ", quads " << r.quads << "\n";
+  ASSERT_TRUE(r.ok()) << r.message;
+  const Igm_check c = check_integer_grid_map(igm);
+  EXPECT_EQ(c.not_positive, 0u);
+  EXPECT_EQ(c.inexact_seams, 0u);
+  EXPECT_EQ(c.non_integer_translations, 0u);
+  EXPECT_EQ(c.cones, 6u);
+  EXPECT_EQ(c.cones_off_grid, 0u);
+  EXPECT_EQ(c.area, Q(double(r.quads)));
+}
+
+// the start map's patches are glued by integer motions found across the arcs, so that the map is
+// continuous across a spanning tree of the patches: on CGAL's sphere (18 patches) at least 17 arcs
+// between two patches have the identity transition along all their edges (with every rectangle at
+// the origin, as when the motions were read before the rectangles existed, only arcs between patches
+// that happen to line up do), and every motion is an integer one
+TEST(IntegerGridMap, StartMapPatchesAreGluedByIntegerMotions)
+{
+  const Mesh mesh = read_data_mesh("sphere.off");
+  Mesh refined;
+  const auto seamless = PP::compute_feature_aligned_parameterization(mesh, refined);
+  ASSERT_TRUE(seamless.has_map()) << seamless.message;
+  bool found = false;
+  const auto uv = PP::internal::find_refined_mesh_property<Mesh::Halfedge_index, K::Point_2>(
+    refined, PP::Refined_mesh_property_names::uv, found);
+  ASSERT_TRUE(found);
+  PP::Integer_grid_map_options<K::Point_3> options;
+  options.optimize = false; // the start map itself
+  Mesh igm;
+  PP::internal::Integer_grid_layout<K::Point_3> layout;
+  const PP::Integer_grid_map_result r = PP::compute_integer_grid_map(refined, uv, igm, options, &layout);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const Igm_check c = check_integer_grid_map(igm);
+  EXPECT_EQ(c.not_positive, 0u);
+  EXPECT_EQ(c.inexact_seams, 0u);
+  EXPECT_EQ(c.non_integer_translations, 0u);
+  auto igm_uv = PP::halfedge_uv_map(igm);
+  std::size_t glued = 0, between_patches = 0;
+  for (const PP::Tmesh_arc& arc : layout.tmesh.arcs) {
+    if (arc.patch[1] == PP::Tmesh_arc::none || arc.patch[0] == arc.patch[1]) continue;
+    ++between_patches;
+    bool identity = true;
+    for (std::size_t hi : arc.halfedges) {
+      const Mesh::Halfedge_index h(static_cast<Mesh::size_type>(hi)), o = igm.opposite(h);
+      identity = identity && get(igm_uv, igm.prev(h)) == get(igm_uv, o) && get(igm_uv, h) == get(igm_uv, igm.prev(o));
+    }
+    glued += identity;
+  }
+  for (const auto& motion : layout.motion) {
+    EXPECT_TRUE(motion.t.x.is_double() && is_integer(motion.t.x.to_double()));
+    EXPECT_TRUE(motion.t.y.is_double() && is_integer(motion.t.y.to_double()));
+  }
+  std::cout << "sphere: " << r.tmesh.patches << " patches, " << between_patches << " arcs between two patches, " << glued
+            << " of them without a seam in the start map\n";
+  EXPECT_EQ(r.tmesh.patches, 18u);
+  EXPECT_GE(glued + 1, r.tmesh.patches);
 }
 
 // a band of one triangle row around a cylinder, both boundary circles walls, no cone: every vertex is

@@ -24,6 +24,7 @@
 #include <Eigen/SparseLU>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -341,8 +342,10 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
   double area_uv = 0., area_3d = 0.;
   for (F f : m.faces()) {
     const H h0 = m.halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
-    const Exact_point d1 = r.uv[std::size_t(h1)] - r.uv[std::size_t(h0)], d2 = r.uv[std::size_t(h2)] - r.uv[std::size_t(h0)];
-    area_uv += CGAL::to_double(d1.x * d2.y - d1.y * d2.x) / 2;
+    // in doubles: the area only sets the scale of the targets
+    const auto uv_of = [&](H h) { return std::array<double, 2>{CGAL::to_double(r.uv[std::size_t(h)].x), CGAL::to_double(r.uv[std::size_t(h)].y)}; };
+    const auto p0 = uv_of(h0), p1 = uv_of(h1), p2 = uv_of(h2);
+    area_uv += ((p1[0] - p0[0]) * (p2[1] - p0[1]) - (p1[1] - p0[1]) * (p2[0] - p0[0])) / 2;
     area_3d += std::sqrt(CGAL::to_double(CGAL::squared_area(m.point(m.target(h0)), m.point(m.target(h1)), m.point(m.target(h2)))));
   }
   if (!(area_uv > 0.) || !(area_3d > 0.)) return finish(Integer_grid_map_result::Status::quantization_failed, "the map has no area");
@@ -374,11 +377,13 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
   for (std::size_t a = 0; a < tmesh.arcs.size(); ++a) result.total_deviation += std::abs(double(q.length[a]) - problem.target[a]);
   for (const auto& s : q.patch_size) result.quads += std::size_t(s[0]) * std::size_t(s[1]);
 
-  // 4. the start map, patch by patch, in exact rationals on the boundary
+  // 4. the start map, patch by patch. Where a corner lies (a side of its patch, a break between two
+  // arcs of a side) is decided exactly, on the intervals first; the rectangle coordinates are
+  // doubles, exact where they are integers (the patch corners and the arcs' ends), the rest a
+  // piecewise linear map of the seamless offset along the side
   clock = Clock::now();
   const std::size_t patches = tmesh.patches.size();
-  // per patch face corner: its rectangle coordinates (exact on the boundary, solved inside)
-  std::vector<Exact_point> rect(m.num_halfedges(), Exact_point{Exact(0), Exact(0)});
+  // per patch face corner: its rectangle coordinates (on the boundary from the sides, solved inside)
   std::vector<std::array<double, 2>> rect_double(m.num_halfedges(), {0., 0.});
   std::vector<char> on_boundary(m.num_halfedges(), 0);
   // per corner: its seamless position in its patch's chart, rounded, and its interior unknown
@@ -390,59 +395,111 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
     for (std::size_t k = 0; k < patch.faces.size(); ++k) chart_of_face[patch.faces[k]] = patch.chart[k];
   }
   auto seamless_position = [&](H h) { return chart_of_face[std::size_t(m.face(h))].apply(r.uv[std::size_t(h)]); };
+  using Interval = CGAL::Interval_nt<>;
+  auto interval = [](const Exact& x) { return Interval(CGAL::to_interval(x)); };
   auto solve_patches = [&](bool uniform) -> bool {
+    // the interior unknowns of all patches in one sparse system (block diagonal: one factorization
+    // instead of one per patch)
+    std::size_t unknowns = 0;
+    std::vector<Eigen::Triplet<double>> triplets;
+    std::vector<double> bu, bv, diagonal;
     for (std::size_t pi = 0; pi < patches; ++pi) {
       const Tmesh_patch& patch = tmesh.patches[pi];
-      const Exact W(q.patch_size[pi][0]), Hh(q.patch_size[pi][1]);
-      // the break points of each side: (seamless offset, integer offset) at the start of each arc
-      std::array<std::vector<std::pair<Exact, Exact>>, 4> breaks;
-      std::array<std::vector<std::pair<Exact, Exact>>, 4> slope; // per arc: (seamless length, integer length)
+      const double W = double(q.patch_size[pi][0]), Hh = double(q.patch_size[pi][1]);
+      // per side, per arc: (seamless offset, integer offset) at its start, (seamless length,
+      // integer length)
+      std::array<std::vector<std::pair<Exact, double>>, 4> breaks;
+      std::array<std::vector<std::pair<Exact, double>>, 4> slope;
       for (int s = 0; s < 4; ++s) {
-        Exact so(0), io(0);
+        Exact so(0);
+        double io = 0.;
         for (std::size_t a : patch.sides[std::size_t(s)]) {
           breaks[std::size_t(s)].push_back({so, io});
-          slope[std::size_t(s)].push_back({tmesh.arcs[a].length, Exact(q.length[a])});
+          slope[std::size_t(s)].push_back({tmesh.arcs[a].length, double(q.length[a])});
           so += tmesh.arcs[a].length;
-          io += Exact(q.length[a]);
+          io += double(q.length[a]);
         }
       }
-      auto map_side = [&](int s, const Exact& offset) -> Exact {
+      // the integer offset of a point at seamless offset `offset` along side s (near: its interval,
+      // exact(): the offset itself, computed only when the intervals cannot decide)
+      auto map_side = [&](int s, const Interval& near, const auto& exact, double rounded) -> double {
         const auto& b = breaks[std::size_t(s)];
+        const auto& sl = slope[std::size_t(s)];
+        auto compare_to = [&](const Exact& x) { // sign of offset - x
+          const Interval ix = interval(x);
+          if (near.inf() > ix.sup()) return 1;
+          if (near.sup() < ix.inf()) return -1;
+          return CGAL::compare(exact(), x) == CGAL::LARGER ? 1 : CGAL::compare(exact(), x) == CGAL::SMALLER ? -1 : 0;
+        };
         std::size_t k = 0;
-        while (k + 1 < b.size() && b[k + 1].first <= offset) ++k;
-        const auto& sl = slope[std::size_t(s)][k];
-        return b[k].second + (offset - b[k].first) * sl.second / sl.first;
+        while (k + 1 < b.size() && compare_to(b[k + 1].first) >= 0) ++k;
+        if (compare_to(b[k].first) == 0) return b[k].second;
+        if (compare_to(b[k].first + sl[k].first) == 0) return b[k].second + sl[k].second;
+        // the fraction of the arc: from the doubles unless the arc is so short against the
+        // coordinates that their rounding (a few units in the last place) would be more than 1e-12
+        // of it (an arc of seamless length 1e-13 that the quantization gave a length of 1: the
+        // octahedron's)
+        const double start = CGAL::to_double(b[k].first), length = CGAL::to_double(sl[k].first);
+        const double scale = (std::max)({std::abs(rounded), std::abs(start), 1.});
+        const double t = scale * 0x1p-50 > 1e-12 * length ? CGAL::to_double((exact() - b[k].first) / sl[k].first)
+                                                           : (rounded - start) / length;
+        return b[k].second + (std::min)(1., (std::max)(0., t)) * sl[k].second;
       };
       // the boundary corners
+      const Exact zero(0.);
       std::map<Exact_point, std::size_t> interior_index;
       for (std::size_t fi : patch.faces) {
         const F f(static_cast<typename Mesh::size_type>(fi));
+        const Chart_transition& chart = chart_of_face[fi];
         for (H h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
-          const Exact_point p = seamless_position(h);
-          Exact_point t;
+          const Exact_point& u = r.uv[std::size_t(h)];
+          const auto [rx, ry] = internal::rotate_quarter_turns(chart.r, interval(u.x), interval(u.y));
+          const Interval near[2] = {rx + interval(chart.t.x), ry + interval(chart.t.y)};
+          const auto [dx, dy] = internal::rotate_quarter_turns(chart.r, CGAL::to_double(u.x), CGAL::to_double(u.y));
+          const double rounded[2] = {dx + CGAL::to_double(chart.t.x), dy + CGAL::to_double(chart.t.y)};
+          Exact_point exact{Exact(0), Exact(0)};
+          bool computed = false;
+          auto p = [&]() -> const Exact_point& {
+            if (!computed) exact = chart.apply(u);
+            computed = true;
+            return exact;
+          };
+          auto is_at = [&](int c, const Exact& value) {
+            const Interval iv = interval(value);
+            if (near[c].sup() < iv.inf() || near[c].inf() > iv.sup()) return false;
+            return p()[c] == value;
+          };
+          std::array<double, 2> t{0., 0.};
           bool boundary = true;
-          if (p.y == 0) t = {map_side(0, p.x), Exact(0)};
-          else if (p.x == patch.width) t = {W, map_side(1, p.y)};
-          else if (p.y == patch.height) t = {W - map_side(2, patch.width - p.x), Hh};
-          else if (p.x == 0) t = {Exact(0), Hh - map_side(3, patch.height - p.y)};
-          else boundary = false;
+          if (is_at(1, zero))
+            t = {map_side(0, near[0], [&]() { return p().x; }, rounded[0]), 0.};
+          else if (is_at(0, patch.width))
+            t = {W, map_side(1, near[1], [&]() { return p().y; }, rounded[1])};
+          else if (is_at(1, patch.height))
+            t = {W - map_side(2, interval(patch.width) - near[0], [&]() { return patch.width - p().x; },
+                              CGAL::to_double(patch.width) - rounded[0]),
+                 Hh};
+          else if (is_at(0, zero))
+            t = {0., Hh - map_side(3, interval(patch.height) - near[1], [&]() { return patch.height - p().y; },
+                                   CGAL::to_double(patch.height) - rounded[1])};
+          else
+            boundary = false;
           on_boundary[std::size_t(h)] = boundary;
           if (boundary) {
-            rect[std::size_t(h)] = t;
-            rect_double[std::size_t(h)] = {CGAL::to_double(t.x), CGAL::to_double(t.y)};
+            rect_double[std::size_t(h)] = t;
           } else {
-            const auto it = interior_index.emplace(p, interior_index.size()).first;
+            const auto it = interior_index.emplace(p(), unknowns + interior_index.size()).first;
             interior_of[std::size_t(h)] = it->second;
           }
-          seamless_double[std::size_t(h)] = {CGAL::to_double(p.x), CGAL::to_double(p.y)};
+          seamless_double[std::size_t(h)] = {rounded[0], rounded[1]};
         }
       }
       if (interior_index.empty()) continue;
       // Floater's mean-value weights in the seamless chart (or uniform ones): sum_j w_ij (x_i - x_j) = 0
-      const std::size_t n = interior_index.size();
-      std::vector<Eigen::Triplet<double>> triplets;
-      Eigen::VectorXd bu = Eigen::VectorXd::Zero(Eigen::Index(n)), bv = Eigen::VectorXd::Zero(Eigen::Index(n));
-      std::vector<double> diagonal(n, 0.);
+      unknowns += interior_index.size();
+      bu.resize(unknowns, 0.);
+      bv.resize(unknowns, 0.);
+      diagonal.resize(unknowns, 0.);
       for (std::size_t fi : patch.faces) {
         const F f(static_cast<typename Mesh::size_type>(fi));
         for (H h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
@@ -464,80 +521,83 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
             if (!(w > 0.) || !std::isfinite(w)) return false;
             diagonal[i] += w;
             if (on_boundary[std::size_t(hn)]) {
-              bu[Eigen::Index(i)] += w * rect_double[std::size_t(hn)][0];
-              bv[Eigen::Index(i)] += w * rect_double[std::size_t(hn)][1];
+              bu[i] += w * rect_double[std::size_t(hn)][0];
+              bv[i] += w * rect_double[std::size_t(hn)][1];
             } else {
               triplets.emplace_back(int(i), int(interior_of[std::size_t(hn)]), -w);
             }
           }
         }
       }
-      for (std::size_t i = 0; i < n; ++i) triplets.emplace_back(int(i), int(i), diagonal[i]);
-      const Eigen::Index size = Eigen::Index(n);
-      Eigen::SparseMatrix<double> A(size, size);
-      A.setFromTriplets(triplets.begin(), triplets.end());
-      Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-      lu.compute(A);
-      if (lu.info() != Eigen::Success) return false;
-      const Eigen::VectorXd xu = lu.solve(bu), xv = lu.solve(bv);
-      if (!xu.allFinite() || !xv.allFinite()) return false;
-      for (std::size_t fi : patch.faces) {
-        const F f(static_cast<typename Mesh::size_type>(fi));
-        for (H h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
-          if (on_boundary[std::size_t(h)]) continue;
-          const std::size_t i = interior_of[std::size_t(h)];
-          rect_double[std::size_t(h)] = {xu[Eigen::Index(i)], xv[Eigen::Index(i)]};
-          rect[std::size_t(h)] = {Exact(xu[Eigen::Index(i)]), Exact(xv[Eigen::Index(i)])};
-        }
-      }
     }
+    if (unknowns == 0) return true;
+    for (std::size_t i = 0; i < unknowns; ++i) triplets.emplace_back(int(i), int(i), diagonal[i]);
+    const Eigen::Index size = Eigen::Index(unknowns);
+    Eigen::SparseMatrix<double> A(size, size);
+    A.setFromTriplets(triplets.begin(), triplets.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+    lu.compute(A);
+    if (lu.info() != Eigen::Success) return false;
+    const Eigen::VectorXd xu = lu.solve(Eigen::Map<const Eigen::VectorXd>(bu.data(), size)),
+                          xv = lu.solve(Eigen::Map<const Eigen::VectorXd>(bv.data(), size));
+    if (!xu.allFinite() || !xv.allFinite()) return false;
+    for (F f : m.faces())
+      for (H h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
+        if (on_boundary[std::size_t(h)]) continue;
+        const std::size_t i = interior_of[std::size_t(h)];
+        rect_double[std::size_t(h)] = {xu[Eigen::Index(i)], xv[Eigen::Index(i)]};
+      }
     return true;
   };
 
   // the motions that glue the patches: BFS across the arcs; rectangle x of patch Q -> R^r x + t of
-  // its parent's, both integer
+  // its parent's, both integer. They need the rectangles' boundaries (solve_patches()), and the
+  // arcs' ends there are integers, exactly in doubles
   std::vector<Chart_transition> motion(patches);
-  std::vector<char> placed(patches, 0);
-  std::string glue_problem;
-  for (std::size_t root = 0; root < patches && glue_problem.empty(); ++root) {
-    if (placed[root]) continue;
-    placed[root] = 1;
-    std::queue<std::size_t> queue;
-    queue.push(root);
-    while (!queue.empty() && glue_problem.empty()) {
-      const std::size_t pi = queue.front();
-      queue.pop();
-      for (int s = 0; s < 4; ++s)
-        for (std::size_t a : tmesh.patches[pi].sides[std::size_t(s)]) {
-          const Tmesh_arc& arc = tmesh.arcs[a];
-          if (arc.patch[1] == none) continue;
-          const std::size_t other = arc.patch[0] == pi ? arc.patch[1] : arc.patch[0];
-          if (placed[other]) continue;
-          // the arc's first halfedge, on patch[0]'s side, and its opposite on patch[1]'s
-          const H h(static_cast<typename Mesh::size_type>(arc.halfedges.front()));
-          const H o = m.opposite(h);
-          const H in_pi = arc.patch[0] == pi ? h : o, in_other = arc.patch[0] == pi ? o : h;
-          // the seamless rotation from other's chart to pi's
-          const Chart_transition to_pi =
-            chart_of_face[std::size_t(m.face(in_pi))].after(r.across[std::size_t(in_other)].after(chart_of_face[std::size_t(m.face(in_other))].inverse()));
-          // the two ends of the arc in both rectangles: source and target of in_pi are target and
-          // source of in_other
-          Chart_transition t;
-          t.r = to_pi.r;
-          const Exact_point a_pi = rect[std::size_t(m.prev(in_pi))], b_pi = rect[std::size_t(in_pi)];
-          const Exact_point a_other = rect[std::size_t(in_other)], b_other = rect[std::size_t(m.prev(in_other))];
-          t.t = a_pi - internal::rotate(t.r, a_other);
-          if (t.apply(b_other) != b_pi) {
-            glue_problem = "the integer lengths of arc " + std::to_string(a) + " disagree between its patches";
-            break;
+  auto glue_patches = [&]() -> std::string {
+    auto at = [&](H h) { return Exact_point{Exact(rect_double[std::size_t(h)][0]), Exact(rect_double[std::size_t(h)][1])}; };
+    std::vector<char> placed(patches, 0);
+    for (std::size_t root = 0; root < patches; ++root) {
+      if (placed[root]) continue;
+      placed[root] = 1;
+      std::queue<std::size_t> queue;
+      queue.push(root);
+      while (!queue.empty()) {
+        const std::size_t pi = queue.front();
+        queue.pop();
+        for (int s = 0; s < 4; ++s)
+          for (std::size_t a : tmesh.patches[pi].sides[std::size_t(s)]) {
+            const Tmesh_arc& arc = tmesh.arcs[a];
+            if (arc.patch[1] == none) continue;
+            const std::size_t other = arc.patch[0] == pi ? arc.patch[1] : arc.patch[0];
+            if (placed[other]) continue;
+            // the arc's first and last halfedges, on patch[0]'s side, and their opposites on patch[1]'s
+            const H first(static_cast<typename Mesh::size_type>(arc.halfedges.front()));
+            const H last(static_cast<typename Mesh::size_type>(arc.halfedges.back()));
+            const bool forward = arc.patch[0] == pi;
+            const H in_pi = forward ? first : m.opposite(first), in_other = forward ? m.opposite(first) : first;
+            // the seamless rotation from other's chart to pi's
+            const Chart_transition to_pi = chart_of_face[std::size_t(m.face(in_pi))].after(
+              r.across[std::size_t(in_other)].after(chart_of_face[std::size_t(m.face(in_other))].inverse()));
+            // the arc's two ends (integer points) in both rectangles: on patch[0]'s side the source
+            // of the first halfedge and the target of the last, on patch[1]'s the target of the
+            // first's opposite and the source of the last's
+            const Exact_point start0 = at(m.prev(first)), end0 = at(last);
+            const Exact_point start1 = at(m.opposite(first)), end1 = at(m.prev(m.opposite(last)));
+            const Exact_point &start_pi = forward ? start0 : start1, &end_pi = forward ? end0 : end1;
+            const Exact_point &start_other = forward ? start1 : start0, &end_other = forward ? end1 : end0;
+            Chart_transition t;
+            t.r = to_pi.r;
+            t.t = start_pi - internal::rotate(t.r, start_other);
+            if (t.apply(end_other) != end_pi) return "the integer lengths of arc " + std::to_string(a) + " disagree between its patches";
+            motion[other] = motion[pi].after(t);
+            placed[other] = 1;
+            queue.push(other);
           }
-          motion[other] = motion[pi].after(t);
-          placed[other] = 1;
-          queue.push(other);
-        }
+      }
     }
-  }
-  if (!glue_problem.empty()) return finish(Integer_grid_map_result::Status::map_failed, glue_problem);
+    return "";
+  };
 
   // the walls of the refined mesh, and the vertices that keep their integer point: the cones and the
   // dangling ends of the walls (a node of the T-mesh, where a feature's chain of quad edges ends; on
@@ -550,16 +610,23 @@ Integer_grid_map_result compute_integer_grid_map(const CGAL::Surface_mesh<P>& re
   auto assemble = [&]() {
     for (F f : m.faces()) {
       const Chart_transition& mo = motion[tmesh.patch_of_face[std::size_t(f)]];
+      const double tx = CGAL::to_double(mo.t.x), ty = CGAL::to_double(mo.t.y); // integers
       for (H h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
-        const Exact_point g = mo.apply(rect[std::size_t(h)]);
-        corner[std::size_t(h)] = Point_2(CGAL::to_double(g.x), CGAL::to_double(g.y));
+        const auto [x, y] = internal::rotate_quarter_turns(mo.r, rect_double[std::size_t(h)][0], rect_double[std::size_t(h)][1]);
+        corner[std::size_t(h)] = Point_2(x + tx, y + ty);
       }
     }
   };
   std::string snap_problem;
   long bad = -1;
+  bool glued = false;
   for (bool uniform : {false, true}) {
     if (!solve_patches(uniform)) continue;
+    if (!glued) {
+      const std::string glue_problem = glue_patches();
+      if (!glue_problem.empty()) return finish(Integer_grid_map_result::Status::map_failed, glue_problem);
+      glued = true;
+    }
     assemble();
     snap_problem.clear();
     bad = internal::snap_integer_grid_map(m, corner, wall, cone, snap_problem);

@@ -257,7 +257,7 @@ std::vector<Trace_start> seed_starts(const Exact_charts<P>& charts, typename CGA
       for (int s : {1, -1}) {
         const Exact_point d = axis_direction(m, s);
         const bool inside = cross_sign(e1, d) > 0 && cross_sign(d, e2) > 0;
-        bool along = cross_sign(e1, d) == 0 && CGAL::sign(dot(e1, d)) > 0;
+        bool along = cross_sign(e1, d) == 0 && dot_sign(e1, d) > 0;
         if (along && wall && (mesh.is_border(mesh.edge(mesh.next(h))) || (*wall)[std::size_t(mesh.edge(mesh.next(h)))]))
           along = false;
         if (!inside && !along) continue;
@@ -510,12 +510,15 @@ Tmesh_report compute_tmesh(const CGAL::Surface_mesh<P>& mesh, UVMap uv, Tmesh<P>
       bool reflex = false;
       for (std::size_t i = 0; i < loop.size(); ++i) {
         const H a = loop[(i + loop.size() - 1) % loop.size()], b = loop[i];
-        // direction of a and of b in the patch chart: each in its own face's chart, mapped
-        const Exact_point da = in_patch(a) - face_chart[std::size_t(m.face(a))].apply(r.uv[std::size_t(m.prev(a))]);
-        const Exact_point db = in_patch(b) - face_chart[std::size_t(m.face(b))].apply(r.uv[std::size_t(m.prev(b))]);
+        // direction of a and of b in the patch chart: each in its own face's chart, rotated (the
+        // translations cancel)
+        auto direction = [&](H g) {
+          return internal::rotate(face_chart[std::size_t(m.face(g))].r, r.uv[std::size_t(g)] - r.uv[std::size_t(m.prev(g))]);
+        };
+        const Exact_point da = direction(a), db = direction(b);
         const int turn = internal::cross_sign(da, db);
         if (turn > 0) corners.push_back(b);
-        else if (turn < 0 || CGAL::sign(internal::dot(da, db)) < 0) reflex = true;
+        else if (turn < 0 || internal::dot_sign(da, db) < 0) reflex = true;
       }
       if (reflex || corners.size() != 4) {
         bad_patches.push_back(id);
@@ -623,12 +626,51 @@ Tmesh_report compute_tmesh(const CGAL::Surface_mesh<P>& mesh, UVMap uv, Tmesh<P>
       for (std::size_t fi : patch.faces) patch.chart.push_back(normalize.after(face_chart[fi]));
     }
     // lengths, and the check that the sides are straight and opposite sides equal
-    for (Tmesh_arc& a : tmesh.arcs) {
-      a.length = Exact(0);
+    // an arc's halfedges all go one way along one axis of the patch chart (decided on the
+    // intervals: the coordinates along an iso-line are rationals, and a difference of two allocates),
+    // so its length is the distance of its ends, nodes whose coordinates are doubles; otherwise the
+    // sum of its pieces
+    using Interval = CGAL::Interval_nt<>;
+    auto one_way = [&](const Tmesh_arc& a, int& axis, int& sign) {
+      axis = -1;
       for (std::size_t hi : a.halfedges) {
         const H h(static_cast<typename Mesh::size_type>(hi));
-        const Exact_point d = r.uv[std::size_t(h)] - r.uv[std::size_t(m.prev(h))];
-        a.length += CGAL::abs(d.x) + CGAL::abs(d.y);
+        const Exact_point &p = r.uv[std::size_t(m.prev(h))], &q = r.uv[std::size_t(h)];
+        int fixed = -1;
+        if (p.x == q.x) fixed = 0;
+        else if (p.y == q.y) fixed = 1;
+        else return false;
+        const Interval d = Interval(CGAL::to_interval(q[1 - fixed])) - Interval(CGAL::to_interval(p[1 - fixed]));
+        if (!(d.inf() > 0) && !(d.sup() < 0)) return false;
+        // that direction in the patch chart
+        Exact_point v{Exact(0), Exact(0)};
+        v[1 - fixed] = Exact(d.inf() > 0 ? 1. : -1.);
+        const Exact_point w = internal::rotate(face_chart[std::size_t(m.face(h))].r, v);
+        const int w_axis = w.x != 0 ? 0 : 1, w_sign = CGAL::sign(w[w_axis]);
+        if (axis == -1) {
+          axis = w_axis;
+          sign = w_sign;
+        } else if (axis != w_axis || sign != w_sign) {
+          return false;
+        }
+      }
+      return axis != -1;
+    };
+    for (Tmesh_arc& a : tmesh.arcs) {
+      a.length = Exact(0);
+      int axis = -1, sign = 0;
+      if (one_way(a, axis, sign)) {
+        const H first(static_cast<typename Mesh::size_type>(a.halfedges.front()));
+        const H last(static_cast<typename Mesh::size_type>(a.halfedges.back()));
+        const Exact_point start = face_chart[std::size_t(m.face(first))].apply(r.uv[std::size_t(m.prev(first))]);
+        const Exact_point d = in_patch(last) - start;
+        a.length = sign > 0 ? d[axis] : -d[axis];
+      } else {
+        for (std::size_t hi : a.halfedges) {
+          const H h(static_cast<typename Mesh::size_type>(hi));
+          const Exact_point d = r.uv[std::size_t(h)] - r.uv[std::size_t(m.prev(h))];
+          a.length += CGAL::abs(d.x) + CGAL::abs(d.y);
+        }
       }
       a.length_double = CGAL::to_double(a.length);
     }

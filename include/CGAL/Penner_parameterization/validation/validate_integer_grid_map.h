@@ -61,6 +61,12 @@ Integer_grid_validation validate_integer_grid_map(const CGAL::Surface_mesh<P>& m
     return Point_2(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
   };
   auto integer = [](double x) { return std::isfinite(x) && x == std::floor(x); };
+  // d = x - y, and whether it is exact and finite
+  auto exact_difference = [](double x, double y, double& d) {
+    d = x - y;
+    const double z = d - x;
+    return (x - (d - z)) + (-y - z) == 0. && std::isfinite(d);
+  };
   for (auto f : mesh.faces()) {
     ++v.faces;
     const H h0 = mesh.halfedge(f), h1 = mesh.next(h0), h2 = mesh.next(h1);
@@ -92,6 +98,19 @@ Integer_grid_validation validate_integer_grid_map(const CGAL::Surface_mesh<P>& m
     ++v.seam_edges;
     const double x0 = b0.x() - a0.x(), y0 = b0.y() - a0.y(), x1 = b1.x() - a1.x(), y1 = b1.y() - a1.y();
     const int k = internal::quarter_turns_between(x0, y0, x1, y1);
+    // on the doubles when the four differences are exact in double precision (Knuth's two-sum):
+    // the common case, since the translations of an integer-grid map are small integers
+    {
+      const auto ra = internal::rotate_quarter_turns(k, a0.x(), a0.y()), rb = internal::rotate_quarter_turns(k, b0.x(), b0.y());
+      double t[4] = {0., 0., 0., 0.};
+      const bool exact = exact_difference(a1.x(), ra.first, t[0]) && exact_difference(a1.y(), ra.second, t[1]) &&
+                         exact_difference(b1.x(), rb.first, t[2]) && exact_difference(b1.y(), rb.second, t[3]);
+      if (exact) {
+        if (t[0] != t[2] || t[1] != t[3]) ++v.inexact_transitions;
+        else if (!integer(t[0]) || !integer(t[1])) ++v.non_integer_translations;
+        continue;
+      }
+    }
     auto rotated = [&](const Point_2& p) { return internal::rotate_quarter_turns(k, Q(p.x()), Q(p.y())); };
     const auto ra = rotated(a0), rb = rotated(b0);
     const Q tax = Q(a1.x()) - ra.first, tay = Q(a1.y()) - ra.second;

@@ -41,9 +41,34 @@ struct Exact_point
 inline Exact_point operator-(const Exact_point& a, const Exact_point& b) { return {a.x - b.x, a.y - b.y}; }
 inline Exact_point operator+(const Exact_point& a, const Exact_point& b) { return {a.x + b.x, a.y + b.y}; }
 
-/// sign of the cross product a x b
-inline int cross_sign(const Exact_point& a, const Exact_point& b) { return CGAL::sign(a.x * b.y - a.y * b.x); }
+/// sign of the cross product a x b: on the intervals when it is certain (the components of the
+/// directions along iso-lines are 0 or of one sign), on the rationals otherwise
+inline int cross_sign(const Exact_point& a, const Exact_point& b)
+{
+  {
+    CGAL::Protect_FPU_rounding<true> upward; // once for the three operations
+    using I = CGAL::Interval_nt<false>;
+    const I d = I(CGAL::to_interval(a.x)) * I(CGAL::to_interval(b.y)) - I(CGAL::to_interval(a.y)) * I(CGAL::to_interval(b.x));
+    if (d.inf() > 0) return 1;
+    if (d.sup() < 0) return -1;
+    if (d.inf() == 0 && d.sup() == 0) return 0; // both products are exactly 0
+  }
+  return CGAL::sign(a.x * b.y - a.y * b.x);
+}
 inline Exact dot(const Exact_point& a, const Exact_point& b) { return a.x * b.x + a.y * b.y; }
+/// sign of the dot product, filtered as `cross_sign()`
+inline int dot_sign(const Exact_point& a, const Exact_point& b)
+{
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    using I = CGAL::Interval_nt<false>;
+    const I d = I(CGAL::to_interval(a.x)) * I(CGAL::to_interval(b.x)) + I(CGAL::to_interval(a.y)) * I(CGAL::to_interval(b.y));
+    if (d.inf() > 0) return 1;
+    if (d.sup() < 0) return -1;
+    if (d.inf() == 0 && d.sup() == 0) return 0;
+  }
+  return CGAL::sign(dot(a, b));
+}
 inline int orientation_sign(const Exact_point& a, const Exact_point& b, const Exact_point& c) { return cross_sign(b - a, c - a); }
 
 /// An exact point's interval hull (CGAL's `Interval_nt`): the orientation of three points is decided

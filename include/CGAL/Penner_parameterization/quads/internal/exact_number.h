@@ -49,6 +49,8 @@ public:
 
   /// whether the value is held as a double
   bool is_double() const { return !m_rational.has_value(); }
+  /// whether the value is 0 (held as the double 0, as every 0 is)
+  bool is_zero() const { return !m_rational && m_double == 0.; }
   /// the value as a GMP rational (made on the fly for a double)
   CGAL::Gmpq rational() const { return m_rational ? *m_rational : CGAL::Gmpq(m_double); }
 
@@ -79,12 +81,16 @@ public:
   {
     double s = 0.;
     if (!a.m_rational && !b.m_rational && exact_sum(a.m_double, b.m_double, s)) return Exact_number(s);
+    if (b.is_zero()) return a; // a rational and a zero: no GMP arithmetic (the same for - * / below)
+    if (a.is_zero()) return b;
     return Exact_number(a.rational() + b.rational());
   }
   friend Exact_number operator-(const Exact_number& a, const Exact_number& b)
   {
     double s = 0.; // x - y is x + (-y) in IEEE arithmetic, rounding included
     if (!a.m_rational && !b.m_rational && exact_sum(a.m_double, -b.m_double, s)) return Exact_number(s);
+    if (b.is_zero()) return a;
+    if (a.is_zero()) return -b;
     return Exact_number(a.rational() - b.rational());
   }
   friend Exact_number operator*(const Exact_number& a, const Exact_number& b)
@@ -95,6 +101,9 @@ public:
       // the fused multiply-add gives a b - p exactly, away from underflow
       if (in_safe_range(p) && std::fma(a.m_double, b.m_double, -p) == 0.) return Exact_number(p);
     }
+    if (a.is_zero() || b.is_zero()) return Exact_number(0.);
+    if (b.is_double() && (b.m_double == 1. || b.m_double == -1.)) return b.m_double > 0. ? a : -a;
+    if (a.is_double() && (a.m_double == 1. || a.m_double == -1.)) return a.m_double > 0. ? b : -b;
     return Exact_number(a.rational() * b.rational());
   }
   friend Exact_number operator/(const Exact_number& a, const Exact_number& b)
@@ -105,6 +114,8 @@ public:
       // q is a / b exactly if q b - a is 0 exactly
       if (in_safe_range(q) && in_safe_range(a.m_double) && std::fma(q, b.m_double, -a.m_double) == 0.) return Exact_number(q);
     }
+    if (a.is_zero() && !b.is_zero()) return Exact_number(0.);
+    if (b.is_double() && (b.m_double == 1. || b.m_double == -1.)) return b.m_double > 0. ? a : -a;
     return Exact_number(a.rational() / b.rational());
   }
   Exact_number& operator+=(const Exact_number& b) { return *this = *this + b; }
@@ -138,7 +149,9 @@ public:
   template <typename I, typename std::enable_if<std::is_integral<I>::value, int>::type = 0>
   friend bool operator==(const Exact_number& a, I i)
   {
-    return a == Exact_number(i); // a double below 2^53, as the constructor decides
+    // a double below 2^53, as the constructor decides
+    if (std::abs(static_cast<double>(i)) < 0x1p53) return !a.m_rational && a.m_double == static_cast<double>(i);
+    return a == Exact_number(i);
   }
   template <typename I, typename std::enable_if<std::is_integral<I>::value, int>::type = 0>
   friend bool operator!=(const Exact_number& a, I i)

@@ -15,7 +15,6 @@
 #include <cstddef>
 #include <deque>
 #include <map>
-#include <set>
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
@@ -116,7 +115,9 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
   auto parameter = [&](H h, const Exact_point& p) {
     const Exact_point& a = charts.uv(mesh.prev(h));
     const Exact_point& b = charts.uv(h);
-    const int j = (b.x != a.x) ? 0 : 1;
+    // the same t from either coordinate where both vary; a coordinate of p that is a double (the
+    // iso-value of its trace) makes it a quotient of two doubles, one GMP operation instead of two
+    const int j = (b.x == a.x) ? 1 : (b.y == a.y) ? 0 : (p.x.is_double() || !p.y.is_double()) ? 0 : 1;
     const Exact t = (p[j] - a[j]) / (b[j] - a[j]);
     // halfedge(e, 0): CGAL's Edge_index keeps the halfedge it was made from, so halfedge(edge(h)) is h
     return h == mesh.halfedge(mesh.edge(h), 0) ? t : Exact(1) - t;
@@ -159,15 +160,38 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
     return p;
   };
 
-  // the points on every original edge: canonical parameters in (0, 1)
-  std::vector<std::set<Exact>> edge_points(mesh.num_edges());
+  // the points on every original edge: canonical parameters in (0, 1), each with its uv in the chart
+  // of the edge's home face (the face of halfedge(e, 0), or of halfedge(e, 1) on the border), read
+  // from the trace that ends there (so that the point's uv is never computed again from t)
+  auto home = [&](E e) { return mesh.is_border(mesh.halfedge(e, 0)) ? mesh.halfedge(e, 1) : mesh.halfedge(e, 0); };
+  struct Edge_point
+  {
+    Exact_point uv; // in the home face's chart
+    V vertex;       // of M', made below
+  };
+  std::vector<std::map<Exact, Edge_point>> edge_points(mesh.num_edges());
   // along-edge coverage: per original edge, the covered parameter intervals
   std::vector<std::vector<std::pair<Exact, Exact>>> covered(mesh.num_edges());
   for (F f : mesh.faces()) {
     for (const Trace_segment& s : traces.segments[std::size_t(f)]) {
-      for (const Exact& m : {s.lo, s.hi}) {
-        const Place pl = place(f, point_of(s, m));
-        if (pl.kind == 1) edge_points[std::size_t(mesh.edge(pl.h))].insert(pl.t);
+      for (int k = 0; k < 2; ++k) {
+        const Exact_point p = point_of(s, k == 0 ? s.lo : s.hi);
+        // where the tracer crossed an edge it says which and where; otherwise find out
+        Place pl;
+        if (s.end_halfedge[std::size_t(k)] != std::size_t(-1)) {
+          pl.kind = 1;
+          pl.h = H(static_cast<typename Mesh::size_type>(s.end_halfedge[std::size_t(k)]));
+          pl.t = s.end_parameter[std::size_t(k)];
+        } else {
+          pl = place(f, p);
+        }
+        if (pl.kind != 1) continue;
+        const E e = mesh.edge(pl.h);
+        auto& points = edge_points[std::size_t(e)];
+        const auto at = points.lower_bound(pl.t);
+        if (at != points.end() && !(pl.t < at->first)) continue; // found from the other face already
+        // from face(pl.h)'s chart to the home face's, where they differ
+        points.emplace_hint(at, pl.t, Edge_point{pl.h == home(e) ? p : charts.across(pl.h).apply(p), V()});
       }
       if (s.along != std::size_t(-1)) {
         const H h(static_cast<typename Mesh::size_type>(s.along));
@@ -185,16 +209,14 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
     out.mesh.add_vertex(mesh.point(v));
     out.vertex_origin.push_back(std::size_t(v));
   }
-  std::vector<std::map<Exact, V>> edge_vertex(mesh.num_edges());
   for (E e : mesh.edges()) {
     const H h = mesh.halfedge(e, 0);
     const P& a = mesh.point(mesh.source(h));
     const P& b = mesh.point(mesh.target(h));
-    for (const Exact& t : edge_points[std::size_t(e)]) {
+    for (auto& [t, point] : edge_points[std::size_t(e)]) {
       const double s = CGAL::to_double(t);
-      const V v = out.mesh.add_vertex(P(a.x() + s * (b.x() - a.x()), a.y() + s * (b.y() - a.y()), a.z() + s * (b.z() - a.z())));
+      point.vertex = out.mesh.add_vertex(P(a.x() + s * (b.x() - a.x()), a.y() + s * (b.y() - a.y()), a.z() + s * (b.z() - a.z())));
       out.vertex_origin.push_back(none);
-      edge_vertex[std::size_t(e)][t] = v;
     }
   }
 
@@ -217,7 +239,7 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
   for (F f : mesh.faces()) {
     // most faces meet no trace: they are faces of M' as they are
     bool plain = true;
-    for (H h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) plain = plain && edge_vertex[std::size_t(mesh.edge(h))].empty();
+    for (H h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) plain = plain && edge_points[std::size_t(mesh.edge(h))].empty();
     for (const Trace_segment& s : traces.segments[std::size_t(f)]) plain = plain && !(s.along == std::size_t(-1) && s.lo != s.hi);
     if (plain) {
       face_is_plain[std::size_t(f)] = 1;
@@ -259,26 +281,32 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
     // points on its edge in order from source(h) to target(h)
     std::vector<std::pair<std::size_t, std::size_t>> boundary_edges; // node pairs with their original halfedge
     std::vector<H> boundary_halfedge;
+    std::vector<std::pair<Exact, Exact>> boundary_parameters; // of their ends, along halfedge(e, 0)
     for (H h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
       const E e = mesh.edge(h);
       const bool canonical = h == mesh.halfedge(e, 0);
-      const Exact_point& a = charts.uv(mesh.prev(h));
-      const Exact_point& b = charts.uv(h);
-      std::vector<std::pair<Exact, V>> points; // parameter along h
-      for (const auto& entry : edge_vertex[std::size_t(e)]) points.push_back({canonical ? entry.first : Exact(1) - entry.first, entry.second});
-      std::sort(points.begin(), points.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      const H home_h = home(e);
+      // the points in the order from source(h) to target(h): increasing canonical parameter when h
+      // is halfedge(e, 0), decreasing otherwise; their uv in face(h)'s chart
+      std::vector<const std::pair<const Exact, Edge_point>*> points;
+      for (const auto& entry : edge_points[std::size_t(e)]) points.push_back(&entry);
+      if (!canonical) std::reverse(points.begin(), points.end());
       // the source corner is the original vertex source(h), which is M' vertex source(h) too
-      std::size_t previous = node(a, V(static_cast<typename Mesh::size_type>(std::size_t(mesh.source(h)))));
-      for (const auto& q : points) {
-        const Exact_point p = a + Exact_point{q.first * (b.x - a.x), q.first * (b.y - a.y)};
-        const std::size_t n = node(p, q.second);
+      std::size_t previous = node(charts.uv(mesh.prev(h)), V(static_cast<typename Mesh::size_type>(std::size_t(mesh.source(h)))));
+      Exact previous_t(canonical ? 0 : 1);
+      for (const auto* q : points) {
+        const Exact_point& p_home = q->second.uv;
+        const std::size_t n = node(h == home_h ? p_home : charts.across(home_h).apply(p_home), q->second.vertex);
         boundary_edges.push_back({previous, n});
         boundary_halfedge.push_back(h);
+        boundary_parameters.push_back({previous_t, q->first});
         previous = n;
+        previous_t = q->first;
       }
-      const std::size_t end = node(b, V(static_cast<typename Mesh::size_type>(std::size_t(mesh.target(h)))));
+      const std::size_t end = node(charts.uv(h), V(static_cast<typename Mesh::size_type>(std::size_t(mesh.target(h)))));
       boundary_edges.push_back({previous, end});
       boundary_halfedge.push_back(h);
+      boundary_parameters.push_back({previous_t, Exact(canonical ? 1 : 0)});
     }
     // the interior segments, grouped by line; the points on each line
     std::map<std::pair<int, Exact>, std::vector<std::pair<Exact, Exact>>> lines; // (fixed, c) -> intervals
@@ -320,7 +348,7 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
       const E e = mesh.edge(h);
       if (wall[std::size_t(e)] || mesh.is_border(e)) edge_is_arc[i] = 1;
       else {
-        Exact t0 = parameter(h, at[boundary_edges[i].first]), t1 = parameter(h, at[boundary_edges[i].second]);
+        Exact t0 = boundary_parameters[i].first, t1 = boundary_parameters[i].second;
         if (t1 < t0) std::swap(t0, t1);
         for (const auto& iv : covered[std::size_t(e)])
           if (iv.first <= t0 && t1 <= iv.second) edge_is_arc[i] = 1;
@@ -340,9 +368,10 @@ Trace_refined_mesh<P> refine_along_traces(const Exact_charts<P>& charts, const T
       }
       std::sort(on_line.begin(), on_line.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
       for (std::size_t k = 0; k + 1 < on_line.size(); ++k) {
-        const Exact mid = (on_line[k].first + on_line[k + 1].first) / 2;
+        // the piece between two neighbours on the line lies on a segment when one segment holds both
+        // ends (every segment end is a node on the line: no end falls strictly between them)
         bool inside = false;
-        for (const auto& iv : line.second) inside = inside || (iv.first <= mid && mid <= iv.second);
+        for (const auto& iv : line.second) inside = inside || (iv.first <= on_line[k].first && on_line[k + 1].first <= iv.second);
         if (!inside) continue;
         edges.push_back({on_line[k].second, on_line[k + 1].second});
         edge_is_arc.push_back(1);

@@ -10,6 +10,7 @@
 #include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -33,6 +34,11 @@ struct Trace_segment
   int sign = 1;                            ///< the trace moves from lo to hi (+1) or back (-1)
   std::size_t along = std::size_t(-1);     ///< the halfedge of the face it runs along; none inside
   double start_distance = 0., end_distance = 0.;
+  /// per end (lo, hi): the halfedge of the face on whose edge the end lies inside, where the trace
+  /// crossed that edge (none otherwise: a vertex, a point inside the face, or not known), and the
+  /// end's parameter along halfedge(edge, 0), so that the refinement need not find them again
+  std::array<std::size_t, 2> end_halfedge{{std::size_t(-1), std::size_t(-1)}};
+  std::array<Exact, 2> end_parameter{{Exact(0), Exact(0)}};
 };
 
 /// why a trace stopped
@@ -140,6 +146,8 @@ private:
     Kind kind = Kind::from_vertex;
     V vertex; // kind from_vertex
     H along;  // kind along_edge: the halfedge of `face` it runs along
+    H entry;  // kind on_edge: the halfedge of `face` whose edge p is on, and p's parameter along halfedge(edge, 0)
+    Exact entry_parameter;
     double distance = 0.;
     bool active = true;
   };
@@ -317,6 +325,25 @@ private:
     const Exact end = hit.found ? hit.at : best;
     const double d1 = d0 + std::abs(CGAL::to_double(end - m0));
     record(result, f, id, fixed, c, m0, end, s.sign, std::size_t(-1), d0, d1);
+    Exact exit_parameter(0);
+    {
+      Trace_segment& recorded = result.segments[std::size_t(f)].back();
+      const int start_end = s.sign > 0 ? 0 : 1; // m0 is lo when the trace moves up
+      if (s.kind == Kind::on_edge) {
+        recorded.end_halfedge[std::size_t(start_end)] = std::size_t(s.entry);
+        recorded.end_parameter[std::size_t(start_end)] = s.entry_parameter;
+      }
+      if (!hit.found && exit_vertex < 0) {
+        // from the end of halfedge(edge, 0) it starts at, on the fixed coordinate: a quotient of
+        // two differences of doubles
+        const bool canonical = exit_edge == m_mesh.halfedge(m_mesh.edge(exit_edge), 0);
+        const Exact_point& a = m_charts.uv(canonical ? m_mesh.prev(exit_edge) : exit_edge);
+        const Exact_point& b = m_charts.uv(canonical ? exit_edge : m_mesh.prev(exit_edge));
+        exit_parameter = (c - a[fixed]) / (b[fixed] - a[fixed]);
+        recorded.end_halfedge[std::size_t(1 - start_end)] = std::size_t(exit_edge);
+        recorded.end_parameter[std::size_t(1 - start_end)] = exit_parameter;
+      }
+    }
     s.distance = d1;
     if (hit.found) {
       stop_at_hit(result, f, id, hit, s.sign);
@@ -337,6 +364,8 @@ private:
     const Chart_transition& t = m_charts.across(exit_edge);
     s.face = m_mesh.face(m_mesh.opposite(exit_edge));
     s.p = t.apply(exit_point);
+    s.entry = m_mesh.opposite(exit_edge);
+    s.entry_parameter = exit_parameter;
     const auto axis = axis_of(t.apply_to_vector(axis_direction(s.moving, s.sign)));
     s.moving = axis.first;
     s.sign = axis.second;
@@ -374,7 +403,7 @@ private:
         s.kind = Kind::from_vertex;
         return;
       }
-      if (c1 == 0 && CGAL::sign(dot(e1, d)) > 0) {
+      if (c1 == 0 && dot_sign(e1, d) > 0) {
         s.face = m_mesh.face(h);
         s.p = w;
         s.along = m_mesh.next(h);
