@@ -4,6 +4,7 @@
 #ifndef CGAL_PENNER_PARAMETERIZATION_VALIDATION_VALIDATE_INTEGER_GRID_MAP_H
 #define CGAL_PENNER_PARAMETERIZATION_VALIDATION_VALIDATE_INTEGER_GRID_MAP_H
 
+#include <CGAL/Penner_parameterization/internal/exact_double_sum.h>
 #include <CGAL/Penner_parameterization/layout/internal/uv_constraint_elimination.h>
 #include <CGAL/Penner_parameterization/validation/validate_parameterization.h>
 
@@ -62,11 +63,7 @@ Integer_grid_validation validate_integer_grid_map(const CGAL::Surface_mesh<P>& m
   };
   auto integer = [](double x) { return std::isfinite(x) && x == std::floor(x); };
   // d = x - y, and whether it is exact and finite
-  auto exact_difference = [](double x, double y, double& d) {
-    d = x - y;
-    const double z = d - x;
-    return (x - (d - z)) + (-y - z) == 0. && std::isfinite(d);
-  };
+  auto exact_difference = [](double x, double y, double& d) { return internal::exact_double_sum(x, -y, d); };
   for (auto f : mesh.faces()) {
     ++v.faces;
     const H h0 = mesh.halfedge(f), h1 = mesh.next(h0), h2 = mesh.next(h1);

@@ -41,33 +41,34 @@ struct Exact_point
 inline Exact_point operator-(const Exact_point& a, const Exact_point& b) { return {a.x - b.x, a.y - b.y}; }
 inline Exact_point operator+(const Exact_point& a, const Exact_point& b) { return {a.x + b.x, a.y + b.y}; }
 
-/// sign of the cross product a x b: on the intervals when it is certain (the components of the
-/// directions along iso-lines are 0 or of one sign), on the rationals otherwise
+/// what `certain_sign_of_products()` returns when the intervals leave the sign open
+constexpr int uncertain_sign = 2;
+/// the sign of x1 y1 + x2 y2 (x1 y1 - x2 y2 with `subtract`) when the intervals of the terms make it
+/// certain (the components of the directions along iso-lines are 0 or of one sign): 1, -1, or 0 when
+/// both products are exactly 0; `uncertain_sign` otherwise
+inline int certain_sign_of_products(const Exact& x1, const Exact& y1, const Exact& x2, const Exact& y2, bool subtract)
+{
+  CGAL::Protect_FPU_rounding<true> upward; // once for the three operations
+  using I = CGAL::Interval_nt<false>;
+  const I p = I(CGAL::to_interval(x1)) * I(CGAL::to_interval(y1)), q = I(CGAL::to_interval(x2)) * I(CGAL::to_interval(y2));
+  const I d = subtract ? p - q : p + q;
+  if (d.inf() > 0) return 1;
+  if (d.sup() < 0) return -1;
+  if (d.inf() == 0 && d.sup() == 0) return 0;
+  return uncertain_sign;
+}
+/// sign of the cross product a x b: on the intervals when it is certain, on the rationals otherwise
 inline int cross_sign(const Exact_point& a, const Exact_point& b)
 {
-  {
-    CGAL::Protect_FPU_rounding<true> upward; // once for the three operations
-    using I = CGAL::Interval_nt<false>;
-    const I d = I(CGAL::to_interval(a.x)) * I(CGAL::to_interval(b.y)) - I(CGAL::to_interval(a.y)) * I(CGAL::to_interval(b.x));
-    if (d.inf() > 0) return 1;
-    if (d.sup() < 0) return -1;
-    if (d.inf() == 0 && d.sup() == 0) return 0; // both products are exactly 0
-  }
-  return CGAL::sign(a.x * b.y - a.y * b.x);
+  const int certain = certain_sign_of_products(a.x, b.y, a.y, b.x, true);
+  return certain != uncertain_sign ? certain : CGAL::sign(a.x * b.y - a.y * b.x);
 }
 inline Exact dot(const Exact_point& a, const Exact_point& b) { return a.x * b.x + a.y * b.y; }
 /// sign of the dot product, filtered as `cross_sign()`
 inline int dot_sign(const Exact_point& a, const Exact_point& b)
 {
-  {
-    CGAL::Protect_FPU_rounding<true> upward;
-    using I = CGAL::Interval_nt<false>;
-    const I d = I(CGAL::to_interval(a.x)) * I(CGAL::to_interval(b.x)) + I(CGAL::to_interval(a.y)) * I(CGAL::to_interval(b.y));
-    if (d.inf() > 0) return 1;
-    if (d.sup() < 0) return -1;
-    if (d.inf() == 0 && d.sup() == 0) return 0;
-  }
-  return CGAL::sign(dot(a, b));
+  const int certain = certain_sign_of_products(a.x, b.x, a.y, b.y, false);
+  return certain != uncertain_sign ? certain : CGAL::sign(dot(a, b));
 }
 inline int orientation_sign(const Exact_point& a, const Exact_point& b, const Exact_point& c) { return cross_sign(b - a, c - a); }
 

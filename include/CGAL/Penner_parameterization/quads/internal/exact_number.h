@@ -4,6 +4,8 @@
 #ifndef CGAL_PENNER_PARAMETERIZATION_QUADS_INTERNAL_EXACT_NUMBER_H
 #define CGAL_PENNER_PARAMETERIZATION_QUADS_INTERNAL_EXACT_NUMBER_H
 
+#include <CGAL/Penner_parameterization/internal/exact_double_sum.h>
+
 #include <CGAL/Gmpq.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Real_embeddable_traits.h>
@@ -80,7 +82,7 @@ public:
   friend Exact_number operator+(const Exact_number& a, const Exact_number& b)
   {
     double s = 0.;
-    if (!a.m_rational && !b.m_rational && exact_sum(a.m_double, b.m_double, s)) return Exact_number(s);
+    if (!a.m_rational && !b.m_rational && exact_double_sum(a.m_double, b.m_double, s)) return Exact_number(s);
     if (b.is_zero()) return a; // a rational and a zero: no GMP arithmetic (the same for - * / below)
     if (a.is_zero()) return b;
     return Exact_number(a.rational() + b.rational());
@@ -88,7 +90,7 @@ public:
   friend Exact_number operator-(const Exact_number& a, const Exact_number& b)
   {
     double s = 0.; // x - y is x + (-y) in IEEE arithmetic, rounding included
-    if (!a.m_rational && !b.m_rational && exact_sum(a.m_double, -b.m_double, s)) return Exact_number(s);
+    if (!a.m_rational && !b.m_rational && exact_double_sum(a.m_double, -b.m_double, s)) return Exact_number(s);
     if (b.is_zero()) return a;
     if (a.is_zero()) return -b;
     return Exact_number(a.rational() - b.rational());
@@ -164,13 +166,6 @@ public:
   friend bool operator>=(const Exact_number& a, const Exact_number& b) { return compare(a, b) >= 0; }
 
 private:
-  // Knuth's two-sum: s = fl(x + y), and true when the rounding error (x + y) - s is 0 and s finite
-  static bool exact_sum(double x, double y, double& s)
-  {
-    s = x + y;
-    const double yy = s - x;
-    return (x - (s - yy)) + (y - yy) == 0. && std::isfinite(s);
-  }
   // normal doubles of moderate exponent, where the exactness tests above cannot be fooled by
   // underflow (the uv of a map are far inside)
   static bool in_safe_range(double x)

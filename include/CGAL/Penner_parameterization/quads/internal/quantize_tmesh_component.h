@@ -102,6 +102,17 @@ inline std::vector<long long> rounded_guess(const Bi_graph& g)
   return x;
 }
 
+/// solves `net` into `sol`, with the resolution of its costs noted in `r`; false, with the status in
+/// `r`, when the flow is not optimal
+inline bool solve_to_optimum(const Network& net, Net_solution& sol, Component_report& r)
+{
+  sol = solve_network(net);
+  r.resolution = std::max(r.resolution, 1. / sol.scale);
+  if (sol.status == Net_status::optimal) return true;
+  r.status = sol.status;
+  return false;
+}
+
 /// Orientable component: an ordinary min-cost flow whose blocks are the exact marginals on a window
 /// around the rounded guess. When an edge ends outside its window (where the blocks underestimate its
 /// cost), its window moves to that value and grows, and the flow is solved again; once every edge is
@@ -129,12 +140,8 @@ inline bool solve_directed(const Bi_graph& g, const std::vector<char>& forward, 
       net.supply[std::size_t(t)] += center[e];
       add_directed_blocks(net, be, e, forward[e] != 0, window_blocks(be, center[e], lo[e], hi[e], be.lower));
     }
-    const Net_solution sol = solve_network(net);
-    r.resolution = std::max(r.resolution, 1. / sol.scale);
-    if (sol.status != Net_status::optimal) {
-      r.status = sol.status;
-      return false;
-    }
+    Net_solution sol;
+    if (!solve_to_optimum(net, sol, r)) return false;
     const std::vector<long long> change = edge_changes(net, sol, g.edges.size());
     x.assign(g.edges.size(), 0);
     bool inside = true, widened = false;
@@ -181,12 +188,8 @@ inline bool solve_cover(const Bi_graph& g, const Component_options& o, std::vect
   const int pairs = std::max(1, o.max_deviation / 2);
   for (std::size_t e = 0; e < g.edges.size(); ++e)
     add_cover_blocks(net, g.edges[e], e, even_blocks(g.edges[e], x[e], pairs), false);
-  const Net_solution sol = solve_network(net);
-  r.resolution = std::max(r.resolution, 1. / sol.scale);
-  if (sol.status != Net_status::optimal) {
-    r.status = sol.status;
-    return false;
-  }
+  Net_solution sol;
+  if (!solve_to_optimum(net, sol, r)) return false;
   const std::vector<long long> change = edge_changes(net, sol, g.edges.size());
   for (std::size_t e = 0; e < g.edges.size(); ++e) x[e] += change[e];
   return true;
@@ -292,12 +295,8 @@ inline bool local_search(const Bi_graph& g, const Component_options& o, std::vec
     bool moved = false;
     for (int pairs : {0, std::max(1, o.max_deviation / 2)}) {
       const Network net = step_network(g, x, pairs);
-      const Net_solution sol = solve_network(net);
-      r.resolution = std::max(r.resolution, 1. / sol.scale);
-      if (sol.status != Net_status::optimal) {
-        r.status = sol.status;
-        return false;
-      }
+      Net_solution sol;
+      if (!solve_to_optimum(net, sol, r)) return false;
       if (sol.objective >= 0.) {
         if (pairs == 0) {
           r.certified = true;
