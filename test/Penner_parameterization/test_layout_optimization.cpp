@@ -268,6 +268,50 @@ TEST(UvOptimization, ReusedFactorizationsStillConvergeToTheIsometry)
   for (std::size_t i = 1; i < r.energy_history.size(); ++i) EXPECT_LE(r.energy_history[i], r.energy_history[i - 1]);
 }
 
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+TEST(UvOptimization, NewtonSolverFactorsLargeHessiansSupernodalAndFallsBackToLdlt)
+{
+  // Above Fill_reducing_ordering::supernodal_flops the Hessian is factored by CHOLMOD's supernodal
+  // LL^T; with the threshold lowered, the 100 x 100 grid takes that path. A positive definite matrix
+  // gives the LDL^T's direction up to rounding; an indefinite one has no LL^T, and the LDL^T under the
+  // same ordering takes over.
+  using Solver = CGAL::Penner_parameterization::internal::Uv_newton_solver;
+  const int side = 100, n = side * side;
+  const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(n, -1., 1.);
+  const Eigen::SparseMatrix<double> definite = sparse_test::grid_laplacian_lower(side, 4.5);
+  Solver simplicial, supernodal;
+  supernodal.set_supernodal_flops(0.);
+  Eigen::VectorXd x_simplicial, x_supernodal;
+  ASSERT_TRUE(simplicial.factor(definite));
+  ASSERT_TRUE(simplicial.solve(rhs, x_simplicial));
+  EXPECT_FALSE(simplicial.supernodal_factored());
+  ASSERT_TRUE(supernodal.factor(definite));
+  EXPECT_TRUE(supernodal.supernodal_factored());
+  ASSERT_TRUE(supernodal.solve(rhs, x_supernodal));
+  const Eigen::SparseMatrix<double> full = definite.selfadjointView<Eigen::Lower>();
+  EXPECT_LT((full * x_supernodal - rhs).norm(), 1e-12 * rhs.norm());
+  EXPECT_LT((x_supernodal - x_simplicial).norm(), 1e-12 * x_simplicial.norm());
+  // the same pattern, indefinite (eigenvalues 0.00097 (a^2 + b^2) - 0.011 as in the test below)
+  const Eigen::SparseMatrix<double> indefinite = sparse_test::grid_laplacian_lower(side, 4. - 0.011);
+  ASSERT_TRUE(supernodal.factor(indefinite));
+  EXPECT_FALSE(supernodal.supernodal_factored()) << "an indefinite matrix has no Cholesky factor";
+  ASSERT_TRUE(supernodal.solve(rhs, x_supernodal));
+  const Eigen::SparseMatrix<double> full_indefinite = indefinite.selfadjointView<Eigen::Lower>();
+  EXPECT_LT((full_indefinite * x_supernodal - rhs).norm(), 1e-10 * rhs.norm());
+  // definite again: supernodal again; after a second failure, LDL^T only
+  ASSERT_TRUE(supernodal.factor(definite));
+  EXPECT_TRUE(supernodal.supernodal_factored());
+  ASSERT_TRUE(supernodal.solve(rhs, x_supernodal));
+  EXPECT_LT((x_supernodal - x_simplicial).norm(), 1e-12 * x_simplicial.norm());
+  ASSERT_TRUE(supernodal.factor(indefinite));
+  EXPECT_FALSE(supernodal.supernodal_factored());
+  ASSERT_TRUE(supernodal.factor(definite));
+  EXPECT_FALSE(supernodal.supernodal_factored()) << "two failures: the LDL^T from then on";
+  ASSERT_TRUE(supernodal.solve(rhs, x_supernodal));
+  EXPECT_EQ((x_supernodal - x_simplicial).cwiseAbs().maxCoeff(), 0.) << "the simplicial factor itself";
+}
+#endif
+
 TEST(UvOptimization, NewtonSolverSwitchesBetweenTheOrderings)
 {
   // The solver of the reduced system on a 100 x 100 grid Laplacian (the size from which it factors

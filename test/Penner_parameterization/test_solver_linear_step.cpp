@@ -139,6 +139,32 @@ TEST(Solver_linear_step, KeepsTheOrderingWhileThePatternChangesALittle)
   EXPECT_LT((Eigen::MatrixXd(J_small) * d + F_small).norm(), 1e-10);
 }
 
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+TEST(Solver_linear_step, SupernodalFactorizationGivesTheSimplicialStep)
+{
+  // Above Fill_reducing_ordering::supernodal_flops the normal matrix is factored supernodal (maps of
+  // more than about 100,000 faces); with the threshold lowered, the 10,000-row grid takes that path,
+  // and its step is the simplicial one up to rounding.
+  const Row_major J = grid_jacobian(100, 5);
+  const Eigen::VectorXd F = Eigen::VectorXd::LinSpaced(J.rows(), -1., 1.);
+  Step simplicial, supernodal;
+  supernodal.set_supernodal_flops(0.);
+  Eigen::VectorXd d_simplicial, d_supernodal;
+  ASSERT_TRUE(simplicial.compute(J, F, d_simplicial));
+  ASSERT_TRUE(supernodal.compute(J, F, d_supernodal));
+  EXPECT_FALSE(simplicial.supernodal()) << "a grid of 10,000 rows is far below the default threshold";
+  EXPECT_TRUE(supernodal.supernodal());
+  EXPECT_LT((J * d_supernodal + F).norm(), 1e-10 * F.norm());
+  const double difference = (d_supernodal - d_simplicial).norm() / d_simplicial.norm();
+  std::cout << "grid step, supernodal against simplicial: " << difference << " (relative)\n";
+  EXPECT_LT(difference, 1e-12);
+  // the reused factorization solves as well
+  const Eigen::VectorXd G = Eigen::VectorXd::LinSpaced(J.rows(), 2., -3.);
+  ASSERT_TRUE(supernodal.resolve(J, G, d_supernodal));
+  EXPECT_LT((J * d_supernodal + G).norm(), 1e-10 * G.norm());
+}
+#endif
+
 TEST(Solver_linear_step, OrderingPermutesSymmetricallyAndKeepsExplicitZeros)
 {
   // the 2D grid Laplacian of 100 x 100 vertices, with an explicit zero on its pattern

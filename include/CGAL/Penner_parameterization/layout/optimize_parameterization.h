@@ -310,7 +310,10 @@ Uv_constraint_rows uv_constraint_rows(const CGAL::Surface_mesh<P>& mesh, const C
 
 /// The Newton solver of the reduced system: Eigen's simplicial LDL^T, analyzed once (the pattern is
 /// fixed), on the matrix permuted by CHOLMOD's better of AMD and METIS (`Fill_reducing_ordering`) when
-/// it has at least `Fill_reducing_ordering::min_rows` rows, with Eigen's AMD otherwise.
+/// it has at least `Fill_reducing_ordering::min_rows` rows, with Eigen's AMD otherwise. Where the
+/// factor takes at least `Fill_reducing_ordering::supernodal_flops` operations (maps of more than
+/// about 100,000 faces), CHOLMOD's supernodal LL^T of the permuted matrix comes first, and the
+/// LDL^T only when the Hessian, semidefinite up to rounding, has no LL^T.
 /// Measured on fandisk's map (12,335 free variables) Eigen factors in 55 ms, CHOLMOD's simplicial
 /// LDL^T in 70 ms, and CHOLMOD's supernodal LL^T in 72 ms with Debian's reference BLAS, which moreover
 /// fails on the (projected, hence only semidefinite up to rounding) Hessian at almost every step and
@@ -335,6 +338,26 @@ public:
     }
     if (permuted()) {
       m_ordering.permute(lower, m_permuted);
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+      // a semidefinite Hessian (up to rounding) may have no LL^T: then LDL^T under the same ordering,
+      // and after two such failures LDL^T only, so that a map whose Hessians have none does not pay
+      // for a failed factorization at every step
+      m_supernodal_factored = false;
+      if (m_ordering.prefers_supernodal() && m_supernodal_failures < 2) {
+        if (!m_supernodal_solver) {
+          m_supernodal_solver = std::make_unique<Supernodal_solver>();
+          m_supernodal_solver->cholmod().print = 0;
+          m_supernodal_solver->cholmod().nmethods = 1;
+          m_supernodal_solver->cholmod().method[0].ordering = CHOLMOD_NATURAL; // the rows arrive permuted
+          m_supernodal_solver->analyzePattern(m_permuted);
+        }
+        m_supernodal_solver->factorize(m_permuted);
+        m_supernodal_factored = m_supernodal_solver->info() == Eigen::Success;
+        if (m_supernodal_factored) return true;
+        ++m_supernodal_failures;
+        m_supernodal_solver.reset(); // a failed numeric factorization may leave the analysis unusable
+      }
+#endif
       if (!m_permuted_solver) {
         m_permuted_solver = std::make_unique<Permuted_solver>();
         m_permuted_solver->analyzePattern(m_permuted);
@@ -357,6 +380,14 @@ public:
       x = m_own_solver->solve(rhs);
       return m_own_solver->info() == Eigen::Success && x.allFinite();
     }
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+    if (m_supernodal_factored) {
+      m_permuted_x = m_supernodal_solver->solve(m_ordering.permutation() * rhs);
+      if (m_supernodal_solver->info() != Eigen::Success || !m_permuted_x.allFinite()) return false;
+      x = m_ordering.permutation().transpose() * m_permuted_x;
+      return true;
+    }
+#endif
     if (!m_permuted_solver) return false;
     m_permuted_x = m_permuted_solver->solve(m_ordering.permutation() * rhs);
     if (m_permuted_solver->info() != Eigen::Success || !m_permuted_x.allFinite()) return false;
@@ -372,6 +403,10 @@ public:
     if (!permuted()) return false;
     m_own_ordering = true;
     m_permuted_solver.reset();
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+    m_supernodal_solver.reset();
+    m_supernodal_factored = false;
+#endif
     return true;
   }
   /// undoes `use_own_ordering()`; false (and nothing changes) when there is nothing to undo
@@ -384,6 +419,17 @@ public:
   }
   /// whether the factorizations are under the fill-reducing ordering (false before the first `factor()`)
   bool permuted() const { return m_analyzed && m_ordering.active() && !m_own_ordering; }
+  /// whether the last factorization is CHOLMOD's supernodal LL^T
+  bool supernodal_factored() const
+  {
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+    return m_supernodal_factored;
+#else
+    return false;
+#endif
+  }
+  /// `Fill_reducing_ordering::set_supernodal_flops()` of the ordering; before the first `factor()`
+  void set_supernodal_flops(double flops) { m_ordering.set_supernodal_flops(flops); }
 
 private:
   using Own_solver = Eigen::SimplicialLDLT<Sparse_matrix>; // with Eigen's AMD ordering
@@ -392,6 +438,13 @@ private:
   // (the solvers are not copyable)
   std::unique_ptr<Own_solver> m_own_solver;
   std::unique_ptr<Permuted_solver> m_permuted_solver;
+#ifdef CGAL_PENNER_HAS_CHOLMOD
+  // above `Fill_reducing_ordering::supernodal_flops`, CHOLMOD's supernodal LL^T on the permuted matrix
+  using Supernodal_solver = Eigen::CholmodSupernodalLLT<Sparse_matrix, Eigen::Lower>;
+  std::unique_ptr<Supernodal_solver> m_supernodal_solver;
+  bool m_supernodal_factored = false; // the last factorization is the supernodal one
+  int m_supernodal_failures = 0;
+#endif
   Fill_reducing_ordering m_ordering;
   Sparse_matrix m_permuted;
   Eigen::VectorXd m_permuted_x;

@@ -39,6 +39,7 @@ public:
     const Eigen::Index n = lower.rows();
     m_permutation.setIdentity(n);
     m_fill = 0.;
+    m_flops = 0.;
     m_active = false;
     if (n < min_rows) return true;
 #ifdef CGAL_PENNER_HAS_CHOLMOD
@@ -58,6 +59,7 @@ public:
       // CHOLMOD's Perm[k] is the old index of new index k; Eigen's twistedBy(P) puts old i at P(i)
       for (Eigen::Index k = 0; k < n; ++k) m_permutation.indices()[order[k]] = static_cast<int>(k);
       m_fill = common.lnz;
+      m_flops = common.fl;
       m_active = true;
     }
     if (factor) cholmod_free_factor(&factor, &common);
@@ -74,6 +76,22 @@ public:
   bool active() const { return m_active; }
   /// the entries of the Cholesky factor under this ordering, as CHOLMOD counted them (0 without it)
   double fill() const { return m_fill; }
+  /// the floating-point operations of a factorization under this ordering, as CHOLMOD counted them
+  /// (0 without it)
+  double flops() const { return m_flops; }
+  /// Factorizations of at least this many operations run supernodal, smaller ones simplicial. With
+  /// Debian's reference BLAS the supernodes pay only on large factors (manual, section
+  /// PennerLinearSolves): fandisk_large cut four-to-one factors its feature solve's normal matrix
+  /// (2.0e9 operations) supernodal in half the simplicial time and its post-optimization's Hessian
+  /// (2.6e9) in 0.7-0.9 of it; a 92,000-face noisy sphere's (0.6e9 and 1.2e9) take the same time
+  /// both ways, and fandisk_large's own Hessian (3.4e8) is faster simplicial (0.87).
+  static constexpr double supernodal_flops = 1.5e9;
+  /// whether a factorization under this ordering should be supernodal: at least `supernodal_flops`
+  /// operations, or the threshold of `set_supernodal_flops()`
+  bool prefers_supernodal() const { return m_active && m_flops >= m_supernodal_flops; }
+  /// the threshold of `prefers_supernodal()` (the tests lower it to reach the supernodal path on small
+  /// matrices); it outlives `compute()`
+  void set_supernodal_flops(double flops) { m_supernodal_flops = flops; }
   const Permutation& permutation() const { return m_permutation; }
 
   /// `permuted` = P A P^T in lower-triangle storage, for A given by its lower triangle; explicit zeros
@@ -94,6 +112,8 @@ public:
 private:
   Permutation m_permutation;
   double m_fill = 0.;
+  double m_flops = 0.;
+  double m_supernodal_flops = supernodal_flops;
   bool m_active = false;
   Sparse_matrix m_upper;
 };

@@ -37,9 +37,11 @@ class Min_norm_step
 public:
   using Sparse_matrix = Eigen::SparseMatrix<double>;
 #ifdef CGAL_PENNER_HAS_CHOLMOD
-  // under an active ordering CHOLMOD's simplicial LL^T: with Debian's reference BLAS it factors the
-  // METIS-ordered normal matrix of a 92,000-face feature solve in 0.2-0.3 s, the supernodal one in
-  // 0.35-0.45 s; otherwise the supernodal LL^T with CHOLMOD's own ordering (`configure_solver()`)
+  // under an active ordering CHOLMOD's simplicial LL^T up to `Fill_reducing_ordering::supernodal_flops`
+  // and the supernodal one above: with Debian's reference BLAS the simplicial factors the
+  // METIS-ordered normal matrix of a 92,000-face feature solve (0.6e9 operations) in 0.2-0.3 s, the
+  // supernodal in 0.35-0.45 s, but the supernodes pay on larger factors; without an active ordering
+  // the supernodal LL^T with CHOLMOD's own ordering (`configure_solver()`)
   using Solver = Eigen::CholmodDecomposition<Sparse_matrix, Eigen::Lower>;
   static constexpr const char* solver_name = "cholmod";
 #else
@@ -121,6 +123,11 @@ public:
   std::size_t analyses() const { return m_analyses; }
   /// number of fill-reducing orderings computed so far (see `analyze()`)
   std::size_t orderings() const { return m_orderings; }
+  /// whether the factorization is CHOLMOD's supernodal one under the fill-reducing ordering
+  /// (`Fill_reducing_ordering::prefers_supernodal()`)
+  bool supernodal() const { return m_ordering.prefers_supernodal(); }
+  /// `Fill_reducing_ordering::set_supernodal_flops()` of the ordering
+  void set_supernodal_flops(double flops) { m_ordering.set_supernodal_flops(flops); }
   /// seconds spent in the last `compute()` (normal matrix, analysis, factorization, solves)
   double last_seconds() const { return m_last_seconds; }
   /// seconds of the product J J^T in the last `compute()`
@@ -191,7 +198,7 @@ private:
 #ifdef CGAL_PENNER_HAS_CHOLMOD
     // the rows arrive permuted by an active m_ordering
     if (m_ordering.active()) {
-      m_solver.setMode(Eigen::CholmodSimplicialLLt);
+      m_solver.setMode(m_ordering.prefers_supernodal() ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
       m_solver.cholmod().nmethods = 1;
       m_solver.cholmod().method[0].ordering = CHOLMOD_NATURAL;
     } else {
