@@ -26,6 +26,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -36,6 +37,10 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/resource.h>
+#endif
 
 namespace PP = CGAL::Penner_parameterization;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -290,6 +295,31 @@ Options parse_arguments(int argc, char** argv, bool& help)
   return options;
 }
 
+// The process's peak resident memory so far in MB, 0 where the platform does not say; the report's
+// peak_memory_mb holds it at the end of each stage (manual, section PennerScale). On Linux it is
+// /proc/self/status's VmHWM, the peak of this program alone: getrusage's ru_maxrss keeps the peak of
+// the process before its exec, so a run started from a large parent (a Python test) would report
+// the parent's size at every stage.
+double peak_resident_mb()
+{
+#if defined(__linux__)
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::atof(line.c_str() + 6) / 1024.; // in kB
+#endif
+#if defined(__unix__) || defined(__APPLE__)
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return 0.;
+#if defined(__APPLE__)
+  return double(usage.ru_maxrss) / (1024. * 1024.); // bytes there
+#else
+  return double(usage.ru_maxrss) / 1024.; // KiB on Linux and the BSDs
+#endif
+#else
+  return 0.;
+#endif
+}
+
 void print_signature(const PP::Holonomy_signature& signature, const PP::Signature_corrections& corrections)
 {
   std::map<int, std::size_t> cones;
@@ -372,6 +402,13 @@ int main(int argc, char** argv)
   Json report = Json::object();
   report["input_file"] = options.input;
   Json timings = Json::object();
+  // the peak so far when a stage ends, under the stage's name (the largest where a stage runs twice)
+  Json peak_memory = Json::object();
+  auto record_peak_memory = [&](const std::string& stage) {
+    const double mb = peak_resident_mb();
+    if (mb > 0.) peak_memory[stage] = std::max(std::round(10. * mb) / 10., peak_memory.value(stage, 0.));
+  };
+  std::string stage_name = "input";
   int status = exit_ok;
   try {
     auto stage_start = std::chrono::steady_clock::now();
@@ -434,13 +471,13 @@ int main(int argc, char** argv)
 
     PP::Parameterization_visitor visitor;
     // --time-limit: every callback of the pipeline may stop it
-    std::string stage_name = "input";
     bool timed_out = false;
     auto within_time = [&]() {
       if (options.time_limit > 0. && PP::internal::seconds_since(start) > options.time_limit) timed_out = true;
       return !timed_out;
     };
     visitor.stage_started = [&](PP::Pipeline_stage s) {
+      record_peak_memory(stage_name);
       stage_name = PP::to_string(s);
       if (!within_time()) return false;
       if (!options.quiet) std::cout << "[" << PP::to_string(s) << "]\n";
@@ -646,6 +683,11 @@ int main(int argc, char** argv)
   }
   timings["total"] = PP::internal::seconds_since(start);
   report["timings"] = timings;
+  record_peak_memory(stage_name); // the last stage ends with the files written
+  if (!peak_memory.empty()) {
+    peak_memory["total"] = std::round(10. * peak_resident_mb()) / 10.;
+    report["peak_memory_mb"] = peak_memory;
+  }
   if (!options.report.empty()) {
     try {
       PP::IO::write_report_json_file(options.report, report);

@@ -8,37 +8,17 @@ cones, targets below their minimum and how they were resolved (by a correction, 
 edge), soft edges met, p99 symmetric Dirichlet, the map's validity (inverted triangles, largest hard
 feature error), seconds and peak MB; then how many exited 0. Standard library only.
 """
-import json
 import re
 import sys
 
-
-def get(record, *keys):
-    value = record.get("report", {})
-    for key in keys:
-        if not isinstance(value, dict) or key not in value:
-            return None
-        value = value[key]
-    return value
-
-
-def fmt(value, digits=3):
-    if value is None:
-        return "-"
-    if isinstance(value, float):
-        return "%.*g" % (digits, value)
-    return str(value)
+from report_table import fmt, get, read_results
 
 
 def main(argv):
     if len(argv) != 2:
         print(__doc__, file=sys.stderr)
         return 1
-    rows = []
-    with open(argv[1]) as f:
-        for line in f:
-            if line.strip():
-                rows.append(json.loads(line))
+    rows = read_results(argv[1])
     print("| faces | noise | seed | exit | feature edges (hard, soft) | cones | below min: corrected, dropped, left |"
           " soft met | p99 | inverted | hard error | s | MB |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")

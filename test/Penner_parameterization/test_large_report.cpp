@@ -26,14 +26,14 @@ namespace PPR = CGAL::Penner_parameterization;
 using Report = PPR::IO::Report_json;
 using Report_mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
 
-// the report without what measures time: the `timings` section and every member named seconds...,
-// ..._seconds or seconds_per_solve, at any depth
+// the report without what measures time or the process: the `timings` and `peak_memory_mb` sections
+// (the tool's own) and every member named seconds..., ..._seconds or seconds_per_solve, at any depth
 void erase_timings(Report& j)
 {
   if (!j.is_object()) return;
   for (auto it = j.begin(); it != j.end();) {
     const std::string& key = it.key();
-    const bool timing = key == "timings" || key.rfind("seconds", 0) == 0 ||
+    const bool timing = key == "timings" || key == "peak_memory_mb" || key.rfind("seconds", 0) == 0 ||
                         (key.size() > 8 && key.compare(key.size() - 8, 8, "_seconds") == 0);
     if (timing) {
       it = j.erase(it);

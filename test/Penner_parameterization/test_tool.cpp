@@ -520,7 +520,7 @@ TEST(Tool, ReportParsesAsJson)
   std::vector<std::string> sections;
   for (auto it = j.begin(); it != j.end(); ++it) sections.push_back(it.key());
   EXPECT_EQ(sections, (std::vector<std::string>{"input_file", "input", "features", "field", "solve", "layout", "quality",
-                                                "optimization", "refinement", "status", "timings"}));
+                                                "optimization", "refinement", "status", "timings", "peak_memory_mb"}));
   EXPECT_EQ(j["input"]["faces"].get<int>(), 446);
   EXPECT_EQ(j["input"]["genus"], nlohmann::ordered_json::array({2}));
   EXPECT_EQ(j["status"].get<std::string>(), "parameterized");
@@ -529,6 +529,20 @@ TEST(Tool, ReportParsesAsJson)
   EXPECT_GE(j["quality"]["symmetric_dirichlet_p99"].get<double>(), 4.);
   EXPECT_GT(j["timings"]["total"].get<double>(), 0.);
   EXPECT_GE(j["timings"]["total"].get<double>(), j["timings"]["solve"].get<double>());
+  // the running peak at the end of each stage, in the order the stages ran: it never falls, and the
+  // total is the largest
+  const nlohmann::ordered_json& memory = j["peak_memory_mb"];
+  std::vector<std::string> stages;
+  double last = 0.;
+  for (auto it = memory.begin(); it != memory.end(); ++it) {
+    stages.push_back(it.key());
+    EXPECT_GE(it.value().get<double>(), last) << it.key();
+    last = it.value().get<double>();
+  }
+  EXPECT_EQ(stages, (std::vector<std::string>{"input", "features", "field", "solve", "layout", "stitching", "simplification",
+                                              "validation", "optimization", "total"}));
+  EXPECT_GT(memory["input"].get<double>(), 1.);
+  EXPECT_LT(memory["total"].get<double>(), 4096.);
 }
 
 // The post-optimization is on by default and reported; --no-optimize writes the layout's map.

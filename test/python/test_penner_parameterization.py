@@ -112,10 +112,11 @@ def test_face_map_names_input_faces(fandisk):
 
 
 def strip(report):
-    """the report without what depends on the machine and the file name: timings, and every member
-    with "seconds" in its name"""
+    """the report without what depends on the machine and the file name: timings, the tool's peak
+    memory, and every member with "seconds" in its name"""
     if isinstance(report, dict):
-        return {k: strip(v) for k, v in report.items() if k not in ("timings", "input_file") and "seconds" not in k}
+        return {k: strip(v) for k, v in report.items()
+                if k not in ("timings", "peak_memory_mb", "input_file") and "seconds" not in k}
     if isinstance(report, list):
         return [strip(v) for v in report]
     return report
@@ -129,7 +130,8 @@ def test_report_and_obj_equal_the_tools(fandisk, tmp_path):
     with open(report) as f:
         tool_report = json.load(f)
     assert strip(r.report) == strip(tool_report)
-    assert r.report.keys() - {"input_file"} == tool_report.keys() - {"input_file"}
+    # the tool's peak memory is its own process's; the module runs inside Python's
+    assert r.report.keys() - {"input_file"} == tool_report.keys() - {"input_file", "peak_memory_mb"}
     mine = tmp_path / "module.obj"
     pp.write_obj(str(mine), r)
     assert mine.read_bytes() == obj.read_bytes()
