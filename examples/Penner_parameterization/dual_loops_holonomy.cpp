@@ -6,6 +6,7 @@
 // Delaunay flips of the Penner triangulation, and prints their holonomy angles and the size of the
 // constraint matrix C of paper eq. (3).
 
+#include <CGAL/Penner_parameterization/input/read_triangle_mesh.h>
 #include <CGAL/Penner_parameterization/intrinsic/Dual_loop_set.h>
 #include <CGAL/Penner_parameterization/intrinsic/Penner_triangulation.h>
 #include <CGAL/Penner_parameterization/intrinsic/holonomy.h>
@@ -13,7 +14,6 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <cstdlib>
@@ -30,8 +30,10 @@ int main(int argc, char** argv)
 {
   const std::string filename = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/eight.off");
   Mesh tm;
-  if (!CGAL::IO::read_polygon_mesh(filename, tm) || !CGAL::is_triangle_mesh(tm)) {
-    std::cerr << "Cannot read a triangle mesh from " << filename << "\n";
+  try {
+    PP::read_triangle_mesh(filename, tm); // a clear error for a file that is not a valid triangle mesh
+  } catch (const PP::Input_error& e) {
+    std::cerr << "error: " << e.what() << std::endl;
     return EXIT_FAILURE;
   }
   try {

@@ -5,12 +5,12 @@
 // first argument): sharp edges detected at 45 degrees, every hard feature edge on an iso-line of the
 // map. Prints what each stage did and writes the map as OBJ, with the aligned features as 'l' lines.
 
-#include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
 #include <CGAL/Penner_parameterization/IO/write_parameterized_obj.h>
+#include <CGAL/Penner_parameterization/compute_feature_aligned_parameterization.h>
+#include <CGAL/Penner_parameterization/input/read_triangle_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -26,8 +26,10 @@ int main(int argc, char** argv)
   const std::string name = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/fandisk.off");
   const std::string output = argc > 2 ? argv[2] : "feature_aligned_parameterization.obj";
   Mesh mesh;
-  if (!CGAL::IO::read_polygon_mesh(name, mesh) || !CGAL::is_triangle_mesh(mesh)) {
-    std::cerr << "cannot read a triangle mesh from " << name << std::endl;
+  try {
+    PP::read_triangle_mesh(name, mesh); // a clear error for a file that is not a valid triangle mesh
+  } catch (const PP::Input_error& e) {
+    std::cerr << "error: " << e.what() << std::endl;
     return EXIT_FAILURE;
   }
 

@@ -4,11 +4,11 @@
 // Builds the intrinsic triangulation of a mesh (its symmetric double cover if it has boundary),
 // changes its Penner coordinates, flips to Del(M, lambda) and reports the corner-angle derivatives.
 
+#include <CGAL/Penner_parameterization/input/read_triangle_mesh.h>
 #include <CGAL/Penner_parameterization/intrinsic/Penner_triangulation.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <cstdlib>
 #include <iostream>
@@ -22,8 +22,10 @@ int main(int argc, char** argv)
 
   const std::string name = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/mushroom.off");
   Mesh tm;
-  if (!CGAL::IO::read_polygon_mesh(name, tm) || !CGAL::is_triangle_mesh(tm)) {
-    std::cerr << "cannot read a triangle mesh from " << name << std::endl;
+  try {
+    PP::read_triangle_mesh(name, tm); // a clear error for a file that is not a valid triangle mesh
+  } catch (const PP::Input_error& e) {
+    std::cerr << "error: " << e.what() << std::endl;
     return EXIT_FAILURE;
   }
 

@@ -8,13 +8,13 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <cstdlib>
 #include <iostream>
 
 #ifdef CGAL_PENNER_HAS_LEMON
 #include <CGAL/Penner_parameterization/IO/write_parameterized_obj.h>
+#include <CGAL/Penner_parameterization/input/read_triangle_mesh.h>
 #include <CGAL/Penner_parameterization/quads/compute_quad_mesh.h>
 
 #include <fstream>
@@ -29,8 +29,10 @@ int main(int argc, char** argv)
   const std::string name = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/fandisk.off");
   const double quad_size = argc > 2 ? std::atof(argv[2]) : 0.; // 0: about half as many quads as faces
   Mesh mesh;
-  if (!CGAL::IO::read_polygon_mesh(name, mesh) || !CGAL::is_triangle_mesh(mesh)) {
-    std::cerr << "cannot read a triangle mesh from " << name << std::endl;
+  try {
+    PP::read_triangle_mesh(name, mesh); // a clear error for a file that is not a valid triangle mesh
+  } catch (const PP::Input_error& e) {
+    std::cerr << "error: " << e.what() << std::endl;
     return EXIT_FAILURE;
   }
   Mesh quads;
