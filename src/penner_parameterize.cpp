@@ -406,7 +406,8 @@ int main(int argc, char** argv)
   Json peak_memory = Json::object();
   auto record_peak_memory = [&](const std::string& stage) {
     const double mb = peak_resident_mb();
-    if (mb > 0.) peak_memory[stage] = std::max(std::round(10. * mb) / 10., peak_memory.value(stage, 0.));
+    // the peak never falls, so a stage that runs again (on the refined input) keeps its later value
+    if (mb > 0.) peak_memory[stage] = std::round(10. * mb) / 10.;
   };
   std::string stage_name = "input";
   int status = exit_ok;

@@ -381,18 +381,9 @@ public:
       return m_own_solver->info() == Eigen::Success && x.allFinite();
     }
 #ifdef CGAL_PENNER_HAS_CHOLMOD
-    if (m_supernodal_factored) {
-      m_permuted_x = m_supernodal_solver->solve(m_ordering.permutation() * rhs);
-      if (m_supernodal_solver->info() != Eigen::Success || !m_permuted_x.allFinite()) return false;
-      x = m_ordering.permutation().transpose() * m_permuted_x;
-      return true;
-    }
+    if (m_supernodal_factored) return m_ordering.solve(*m_supernodal_solver, rhs, x);
 #endif
-    if (!m_permuted_solver) return false;
-    m_permuted_x = m_permuted_solver->solve(m_ordering.permutation() * rhs);
-    if (m_permuted_solver->info() != Eigen::Success || !m_permuted_x.allFinite()) return false;
-    x = m_ordering.permutation().transpose() * m_permuted_x;
-    return true;
+    return m_permuted_solver && m_ordering.solve(*m_permuted_solver, rhs, x);
   }
 
   /// from the next `factor()` on, factors with Eigen's own AMD ordering; false (and nothing changes)
@@ -447,7 +438,6 @@ private:
 #endif
   Fill_reducing_ordering m_ordering;
   Sparse_matrix m_permuted;
-  Eigen::VectorXd m_permuted_x;
   bool m_analyzed = false, m_own_ordering = false;
 };
 

@@ -109,6 +109,18 @@ public:
     permuted = m_upper.transpose();
   }
 
+  /// x = A^-1 rhs with `solver`, which factors P A P^T (the matrix of `permute()`): rhs permuted,
+  /// solved and permuted back; false when the solver fails or gives a value that is not finite
+  template <typename Solver>
+  bool solve(const Solver& solver, const Eigen::VectorXd& rhs, Eigen::VectorXd& x)
+  {
+    m_permuted_rhs = m_permutation * rhs;
+    m_permuted_x = solver.solve(m_permuted_rhs);
+    if (solver.info() != Eigen::Success || !m_permuted_x.allFinite()) return false;
+    x = m_permutation.transpose() * m_permuted_x;
+    return true;
+  }
+
 private:
   Permutation m_permutation;
   double m_fill = 0.;
@@ -116,6 +128,7 @@ private:
   double m_supernodal_flops = supernodal_flops;
   bool m_active = false;
   Sparse_matrix m_upper;
+  Eigen::VectorXd m_permuted_rhs, m_permuted_x;
 };
 
 } // namespace internal

@@ -212,11 +212,7 @@ private:
   // mu = -N^{-1} F with the factorization of P N P^T
   bool solve_factored(const Eigen::VectorXd& F)
   {
-    m_permuted_rhs = m_ordering.permutation() * (-F);
-    m_permuted_mu = m_solver.solve(m_permuted_rhs);
-    if (m_solver.info() != Eigen::Success || !m_permuted_mu.allFinite()) return false;
-    m_mu = m_ordering.permutation().transpose() * m_permuted_mu;
-    return true;
+    return m_ordering.solve(m_solver, -F, m_mu);
   }
 
   // The lower triangle of N = J J^T, column by column: N(i, j) = sum_k J(i, k) J(j, k) for i >= j, from
@@ -326,7 +322,6 @@ private:
   Solver m_solver;
   Fill_reducing_ordering m_ordering;
   Sparse_matrix m_normal, m_permuted, m_columns;
-  Eigen::VectorXd m_permuted_rhs, m_permuted_mu;
   std::vector<int> m_normal_outer, m_normal_inner, m_list;
   std::vector<double> m_normal_values, m_accumulator, m_fitted_values;
   std::vector<char> m_occupied;
