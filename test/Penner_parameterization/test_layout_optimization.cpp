@@ -287,6 +287,7 @@ TEST(UvOptimization, NewtonSolverFactorsLargeHessiansSupernodalAndFallsBackToLdl
   EXPECT_FALSE(simplicial.supernodal_factored());
   ASSERT_TRUE(supernodal.factor(definite));
   EXPECT_TRUE(supernodal.supernodal_factored());
+  EXPECT_FALSE(supernodal.holds_permuted_ldlt());
   ASSERT_TRUE(supernodal.solve(rhs, x_supernodal));
   const Eigen::SparseMatrix<double> full = definite.selfadjointView<Eigen::Lower>();
   EXPECT_LT((full * x_supernodal - rhs).norm(), 1e-12 * rhs.norm());
@@ -295,12 +296,14 @@ TEST(UvOptimization, NewtonSolverFactorsLargeHessiansSupernodalAndFallsBackToLdl
   const Eigen::SparseMatrix<double> indefinite = sparse_test::grid_laplacian_lower(side, 4. - 0.011);
   ASSERT_TRUE(supernodal.factor(indefinite));
   EXPECT_FALSE(supernodal.supernodal_factored()) << "an indefinite matrix has no Cholesky factor";
+  EXPECT_TRUE(supernodal.holds_permuted_ldlt());
   ASSERT_TRUE(supernodal.solve(rhs, x_supernodal));
   const Eigen::SparseMatrix<double> full_indefinite = indefinite.selfadjointView<Eigen::Lower>();
   EXPECT_LT((full_indefinite * x_supernodal - rhs).norm(), 1e-10 * rhs.norm());
-  // definite again: supernodal again; after a second failure, LDL^T only
+  // definite again: supernodal again, and the LDL^T released; after a second failure, LDL^T only
   ASSERT_TRUE(supernodal.factor(definite));
   EXPECT_TRUE(supernodal.supernodal_factored());
+  EXPECT_FALSE(supernodal.holds_permuted_ldlt()) << "one factor at a time";
   ASSERT_TRUE(supernodal.solve(rhs, x_supernodal));
   EXPECT_LT((x_supernodal - x_simplicial).norm(), 1e-12 * x_simplicial.norm());
   ASSERT_TRUE(supernodal.factor(indefinite));

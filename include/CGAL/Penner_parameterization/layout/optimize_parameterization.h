@@ -353,7 +353,10 @@ public:
         }
         m_supernodal_solver->factorize(m_permuted);
         m_supernodal_factored = m_supernodal_solver->info() == Eigen::Success;
-        if (m_supernodal_factored) return true;
+        if (m_supernodal_factored) {
+          m_permuted_solver.reset(); // one factor at a time: the LDL^T of an earlier failure goes
+          return true;
+        }
         ++m_supernodal_failures;
         m_supernodal_solver.reset(); // a failed numeric factorization may leave the analysis unusable
       }
@@ -419,6 +422,9 @@ public:
     return false;
 #endif
   }
+  /// whether the LDL^T under the fill-reducing ordering is held: after a supernodal factorization
+  /// failed, until the next one succeeds (the two factors are never both held)
+  bool holds_permuted_ldlt() const { return bool(m_permuted_solver); }
   /// `Fill_reducing_ordering::set_supernodal_flops()` of the ordering; before the first `factor()`
   void set_supernodal_flops(double flops) { m_ordering.set_supernodal_flops(flops); }
 
