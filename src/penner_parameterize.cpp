@@ -402,12 +402,13 @@ int main(int argc, char** argv)
   Json report = Json::object();
   report["input_file"] = options.input;
   Json timings = Json::object();
-  // the peak so far when a stage ends, under the stage's name (the largest where a stage runs twice)
+  // the peak so far when a stage ends, under the stage's name; the peak never falls, so a stage that
+  // runs again (on the refined input) keeps its later, larger value
   Json peak_memory = Json::object();
+  auto peak_mb = []() { return std::round(10. * peak_resident_mb()) / 10.; };
   auto record_peak_memory = [&](const std::string& stage) {
-    const double mb = peak_resident_mb();
-    // the peak never falls, so a stage that runs again (on the refined input) keeps its later value
-    if (mb > 0.) peak_memory[stage] = std::round(10. * mb) / 10.;
+    const double mb = peak_mb();
+    if (mb > 0.) peak_memory[stage] = mb;
   };
   std::string stage_name = "input";
   int status = exit_ok;
@@ -686,7 +687,7 @@ int main(int argc, char** argv)
   report["timings"] = timings;
   record_peak_memory(stage_name); // the last stage ends with the files written
   if (!peak_memory.empty()) {
-    peak_memory["total"] = std::round(10. * peak_resident_mb()) / 10.;
+    peak_memory["total"] = peak_mb();
     report["peak_memory_mb"] = peak_memory;
   }
   if (!options.report.empty()) {
